@@ -1,0 +1,70 @@
+# hydroride: design tool for semi-active hydro-pneumatic suspensions of mining trucks.
+cmake_minimum_required(VERSION 3.22)
+project(hydroride VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HYDRORIDE_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(HYDRORIDE_NATIVE "Tune the code for the CPU it is built on (-march=native)" ON)
+option(HYDRORIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings and floating-point rules shared by every target of the project.
+add_library(hydroride_build_flags INTERFACE)
+target_compile_options(hydroride_build_flags INTERFACE
+  -Wall -Wextra -Wpedantic
+  # No fused multiply-add contraction: a candidate's arithmetic must not depend on
+  # whether the compiler vectorised the loop it sits in (bitwise determinism).
+  -ffp-contract=off)
+if(HYDRORIDE_NATIVE AND NOT HYDRORIDE_SANITIZE)
+  target_compile_options(hydroride_build_flags INTERFACE -march=native)
+endif()
+if(HYDRORIDE_SANITIZE)
+  target_compile_options(hydroride_build_flags INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(hydroride_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The reference truck ships as a data file and is also compiled into the binary, so
+# `hydroride` works with no file at hand; one source of truth for both.
+set(HYDRORIDE_REFERENCE_TRUCK "${CMAKE_CURRENT_SOURCE_DIR}/studies/reference_truck.toml")
+
+add_subdirectory(core)
+add_subdirectory(studies)
+add_subdirectory(app)
+
+if(HYDRORIDE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS hydroride_core hydroride_studies hydroride_build_flags hydroride
+  EXPORT hydrorideTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY core/include/ studies/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT hydrorideTargets NAMESPACE hydroride::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydroride)
+configure_package_config_file(cmake/hydrorideConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/hydrorideConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydroride)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hydrorideConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hydrorideConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/hydrorideConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydroride)

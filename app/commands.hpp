@@ -1,0 +1,12 @@
+// The subcommands of `hydroride`: each file app/cmd_<name>.cpp registers one.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace hydroride::app {
+
+void register_strut_command(CLI::App& app);
+void register_road_command(CLI::App& app);
+void register_simulate_command(CLI::App& app);
+
+}  // namespace hydroride::app

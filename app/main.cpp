@@ -1,0 +1,32 @@
+// hydroride: design the semi-active hydro-pneumatic suspension of a mining truck.
+// Every error a user can cause ends here as one line on stderr and a non-zero exit.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "hydroride/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "hydroride: simulate, tune and fit the semi-active hydro-pneumatic suspension of a\n"
+      "mining truck (7-DOF truck, van der Waals struts, ISO 8608 roads, skyhook control).\n"
+      "SI units throughout; pressures are absolute. `hydroride <command> --help` explains\n"
+      "each command."};
+  app.require_subcommand(1);
+  hydroride::app::register_strut_command(app);
+  hydroride::app::register_road_command(app);
+  hydroride::app::register_simulate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  } catch (const hydroride::InputError& error) {
+    std::cerr << "hydroride: error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "hydroride: internal error: " << error.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The test command: installs what is missing, builds, and runs every test through ctest.
+# Usage: scripts/test.sh [--sanitize]   (--sanitize: AddressSanitizer + UBSan build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh "$@"
+build_dir=build
+[ "${1:-}" = "--sanitize" ] && build_dir=build-sanitize
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
+ctest --test-dir "$build_dir" --output-on-failure --parallel "$(nproc)"

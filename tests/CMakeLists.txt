@@ -1,0 +1,17 @@
+# Catch2 v2 tests; one executable per area so ctest can run them in parallel.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+add_library(hydroride_test_main OBJECT test_main.cpp)
+target_link_libraries(hydroride_test_main PUBLIC Catch2::Catch2)
+file(GLOB HYDRORIDE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(REMOVE_ITEM HYDRORIDE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
+foreach(source ${HYDRORIDE_TEST_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE hydroride_test_main hydroride_studies Catch2::Catch2)
+  target_compile_definitions(${name} PRIVATE
+    HYDRORIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HYDRORIDE_BINARY="$<TARGET_FILE:hydroride>")
+  add_dependencies(${name} hydroride)
+  catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
+endforeach()
