@@ -29,7 +29,7 @@ double cg_to_rear_axle_m(const TruckParams& truck, const LoadCase& load) {
   return load.front_axle_share * truck.wheelbase_m;
 }
 
-double static_strut_load_N(const TruckParams& truck, const LoadCase& load, Axle axle) {
+double static_strut_load_N(const LoadCase& load, Axle axle) {
   const double weight_N = load.sprung_mass_kg * kGravity_mps2;
   const double share = axle == Axle::front ? load.front_axle_share : 1.0 - load.front_axle_share;
   return weight_N * share / 2.0;

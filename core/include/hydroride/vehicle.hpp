@@ -67,6 +67,6 @@ struct TruckParams {
 double cg_to_front_axle_m(const TruckParams& truck, const LoadCase& load);
 double cg_to_rear_axle_m(const TruckParams& truck, const LoadCase& load);
 // Static load on one strut of the axle: front m_s g b / (2L), rear m_s g a / (2L).
-double static_strut_load_N(const TruckParams& truck, const LoadCase& load, Axle axle);
+double static_strut_load_N(const LoadCase& load, Axle axle);
 
 }  // namespace hydroride
