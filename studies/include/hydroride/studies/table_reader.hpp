@@ -51,6 +51,9 @@ class TableReader {
   TableReader table(std::string_view key);
   std::optional<TableReader> optional_table(std::string_view key);
 
+  // The raw node of a key (nullptr when absent), for shapes the getters do not cover.
+  const toml::node* node(std::string_view key) const { return find(key); }
+
   // Marks a key as handled by someone else (so finish() does not reject it).
   void skip(std::string_view key);
   // Throws on the first key that no getter read.

@@ -1,0 +1,42 @@
+// ISO 2631-1 frequency weighting Wk (vertical whole-body vibration), MODEL.md section 7:
+// W = Hh Hl Ht Hs with band limits f1 = 0.4 Hz, f2 = 100 Hz (Q = 1/sqrt 2), the
+// acceleration-velocity transition f3 = f4 = 12.5 Hz (Q4 = 0.63) and the upward step
+// f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91, gain 1.
+#pragma once
+
+#include <array>
+
+namespace hydroride {
+
+// |Wk(j 2 pi f)| of the analogue weighting.
+double wk_magnitude(double frequency_Hz);
+
+// One second-order section, transposed direct form II: y = (b0 + b1 z^-1 + b2 z^-2) /
+// (1 + a1 z^-1 + a2 z^-2) x.
+struct Biquad {
+  double b0 = 1, b1 = 0, b2 = 0, a1 = 0, a2 = 0;
+};
+
+// The weighting discretised for a sample interval (bilinear transform, each section
+// pre-warped at its own corner frequency). The state lives with the caller, so one
+// set of coefficients serves every candidate of a batch.
+struct WkFilter {
+  std::array<Biquad, 4> sections;
+  using State = std::array<double, 8>;  // two per section
+
+  explicit WkFilter(double dt_s);
+  // Filters one sample, updating `state`.
+  double step(double input, State& state) const {
+    double x = input;
+    for (int k = 0; k < 4; ++k) {
+      const Biquad& s = sections[k];
+      const double y = s.b0 * x + state[2 * k];
+      state[2 * k] = s.b1 * x - s.a1 * y + state[2 * k + 1];
+      state[2 * k + 1] = s.b2 * x - s.a2 * y;
+      x = y;
+    }
+    return x;
+  }
+};
+
+}  // namespace hydroride

@@ -1,0 +1,42 @@
+// A scenario: one drive of the truck (road, speed, manoeuvre, load case, time grid).
+// The road is sampled once and shared by every candidate simulated on the scenario.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "hydroride/road.hpp"
+
+namespace hydroride {
+
+// A body acceleration input: ramped in from `start_s` over `ramp_s`, held for `hold_s`,
+// ramped out over `ramp_s` (MODEL.md 6). Zero by default.
+struct Manoeuvre {
+  double value_mps2 = 0.0;
+  double start_s = 0.0;
+  double hold_s = 0.0;
+  double ramp_s = 0.0;
+  double at(double t_s) const;
+};
+
+struct Scenario {
+  std::string name;
+  std::shared_ptr<const RoadProfile> road;  // front-axle road position x, both tracks
+  double speed_mps = 50.0 / 3.6;            // at t = 0
+  double duration_s = 40.0;
+  double dt_s = 1e-3;
+  double warmup_s = 5.0;                    // metrics cover [warmup, duration)
+  std::string load_case = "loaded";
+  Manoeuvre longitudinal;                   // a_x(t): braking < 0
+  Manoeuvre lateral;                        // a_y(t): a left turn > 0
+  double gas_temperature_K = 0.0;           // <= 0: the precharge temperature
+  // Initial displacement from equilibrium (z, theta, phi, then the wheels front_left,
+  // front_right, rear_left, rear_right), for free-response checks; zero for drives.
+  std::array<double, 7> initial_displacement{};
+};
+
+// Road length a scenario needs ahead of x = 0 (m), with a margin.
+double scenario_road_length_m(double speed_mps, double duration_s, const Manoeuvre& longitudinal);
+
+}  // namespace hydroride

@@ -1,0 +1,36 @@
+// Writes simulation results for people and for other tools: metrics as JSON, the
+// controller comparison as Markdown and CSV (improvements over a baseline beside the
+// paper's), and recorded runs as CSV. Every column carries its unit.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hydroride/metrics.hpp"
+#include "hydroride/simulate.hpp"
+#include "hydroride/studies/study.hpp"
+
+namespace hydroride::studies {
+
+// results[s][c]: scenario s of the study, controller c.
+using ResultGrid = std::vector<std::vector<RunResult>>;
+
+// { "<scenario>": { "<controller>": { <metric>: value, ..., "status", "reason" } } }
+void write_metrics_json(const std::filesystem::path& file, const Study& study,
+                        const ResultGrid& results);
+// Per scenario and metric: each controller's value and its improvement over `passive`
+// (100 (1 - value / passive)), and the paper's figure where it gives one.
+void write_comparison_csv(const std::filesystem::path& file, const Study& study,
+                          const ResultGrid& results);
+void write_comparison_markdown(const std::filesystem::path& file, const Study& study,
+                               const ResultGrid& results);
+// The Markdown comparison as text (also printed by `simulate`).
+std::string comparison_markdown(const Study& study, const ResultGrid& results);
+// One row per recorded sample; `every` keeps every n-th row.
+void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& series, int every);
+
+// 100 (1 - value / reference), the improvement of MODEL.md 7.
+double improvement_pct(double value, double reference);
+
+}  // namespace hydroride::studies

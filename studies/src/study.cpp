@@ -1,0 +1,252 @@
+#include "hydroride/studies/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "hydroride/input_error.hpp"
+#include "hydroride/metrics.hpp"
+#include "hydroride/studies/road_csv.hpp"
+#include "hydroride/studies/table_reader.hpp"
+#include "hydroride/studies/truck_loader.hpp"
+
+namespace hydroride::studies {
+
+namespace {
+
+// Every profile starts this far behind the rear axle and is blended in over it, so a
+// run starts at equilibrium (MODEL.md 6).
+constexpr double kLeadIn_m = 10.0;
+
+ControllerParams read_controller(TableReader table, const std::string& name) {
+  ControllerParams p;
+  p.name = name;
+  const std::string law = table.string_or("law", name);
+  if (!parse_control_law(law, p.law)) {
+    const std::string expected = "unknown control law '" + law +
+                                 "' (expected passive, skyhook, skyhook_onoff, groundhook, hybrid, "
+                                 "modal_skyhook or compensated_skyhook)";
+    if (table.has("law")) table.fail("law", expected);
+    table.fail_table(expected + "; name the law with law = \"...\"");
+  }
+  p.passive_opening = table.in_range_or("passive_opening", 0.0, 1.0, p.passive_opening);
+  p.c_sky_front_Nspm = table.non_negative_or("c_sky_front_Nspm", p.c_sky_front_Nspm);
+  p.c_sky_rear_Nspm = table.non_negative_or("c_sky_rear_Nspm", p.c_sky_rear_Nspm);
+  p.c_gnd_front_Nspm = table.non_negative_or("c_gnd_front_Nspm", p.c_gnd_front_Nspm);
+  p.c_gnd_rear_Nspm = table.non_negative_or("c_gnd_rear_Nspm", p.c_gnd_rear_Nspm);
+  p.hybrid_alpha = table.in_range_or("hybrid_alpha", 0.0, 1.0, p.hybrid_alpha);
+  p.c_heave_Nspm = table.non_negative_or("c_heave_Nspm", p.c_heave_Nspm);
+  p.c_pitch_Nmspr = table.non_negative_or("c_pitch_Nmspr", p.c_pitch_Nmspr);
+  p.c_roll_Nmspr = table.non_negative_or("c_roll_Nmspr", p.c_roll_Nmspr);
+  p.k_pitch = table.in_range_or("k_pitch", 0.0, 10.0, p.k_pitch);
+  p.k_roll = table.in_range_or("k_roll", 0.0, 10.0, p.k_roll);
+  table.finish();
+  return p;
+}
+
+Manoeuvre read_manoeuvre(TableReader& table, const std::string& prefix) {
+  Manoeuvre m;
+  m.value_mps2 = table.in_range_or(prefix + "_acc_mps2", -15.0, 15.0, 0.0);
+  m.start_s = table.non_negative_or(prefix + "_start_s", 0.0);
+  m.hold_s = table.non_negative_or(prefix + "_hold_s", 0.0);
+  m.ramp_s = table.non_negative_or(prefix + "_ramp_s", 0.0);
+  return m;
+}
+
+RoadLevel read_level(TableReader& table) {
+  const std::string level = table.choice_or("road_level", {"mean", "lower", "upper"}, "mean");
+  if (level == "lower") return RoadLevel::lower;
+  if (level == "upper") return RoadLevel::upper;
+  return RoadLevel::mean;
+}
+
+std::string format(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+// Reads a scenario and samples its road, from x = -L - lead-in to beyond the run's end.
+Scenario read_scenario(TableReader table, const std::string& name, const TruckParams& truck,
+                       const StudyDocument& document, std::string& description) {
+  Scenario s;
+  s.name = name;
+  const bool has_kmh = table.has("speed_kmh");
+  if (has_kmh && table.has("speed_mps")) table.fail("speed_mps", "give speed_kmh or speed_mps, not both");
+  s.speed_mps = has_kmh ? table.in_range("speed_kmh", 0.0, 200.0) / 3.6
+                        : table.in_range_or("speed_mps", 0.0, 60.0, s.speed_mps);
+  s.duration_s = table.positive("duration_s");
+  s.dt_s = table.positive_or("dt_s", s.dt_s);
+  if (s.dt_s > 0.02) table.fail("dt_s", "must be <= 0.02 s (the wheel modes need a finer step)");
+  if (s.dt_s > s.duration_s) table.fail("dt_s", "must be shorter than duration_s");
+  s.warmup_s = table.non_negative_or("warmup_s", 0.0);
+  if (s.warmup_s >= s.duration_s)
+    table.fail("warmup_s", "must be shorter than duration_s = " + format(s.duration_s) + " s");
+  s.load_case = table.string_or("load_case", "loaded");
+  bool known_load = false;
+  for (const auto& load : truck.load_cases) known_load = known_load || load.name == s.load_case;
+  if (!known_load) table.fail("load_case", "the truck defines no such load case");
+  s.longitudinal = read_manoeuvre(table, "longitudinal");
+  s.lateral = read_manoeuvre(table, "lateral");
+  s.gas_temperature_K = table.positive_or("gas_temperature_K", 0.0);
+
+  const double dx = table.positive_or("road_dx_m", 0.02);
+  const double x_start = -truck.wheelbase_m - kLeadIn_m;
+  const double length = scenario_road_length_m(s.speed_mps, s.duration_s, s.longitudinal) - x_start;
+  const std::string road = table.choice_or("road", {"iso8608", "long_slope", "csv", "flat"}, "iso8608");
+  RoadProfile profile;
+  description = road;
+  if (road == "iso8608") {
+    Iso8608Params p;
+    const std::string road_class = table.string_or("road_class", "C");
+    if (road_class.size() != 1 || road_class[0] < 'A' || road_class[0] > 'H')
+      table.fail("road_class", "expected an ISO 8608 class, A to H");
+    p.road_class = road_class[0];
+    p.level = read_level(table);
+    p.coherence_k = table.non_negative_or("coherence_k", p.coherence_k);
+    p.track_width_m = truck.road_track_m;
+    p.n_min_cycles_per_m = table.positive_or("n_min_cycles_per_m", p.n_min_cycles_per_m);
+    p.n_max_cycles_per_m = table.positive_or("n_max_cycles_per_m", p.n_max_cycles_per_m);
+    if (p.n_max_cycles_per_m <= p.n_min_cycles_per_m)
+      table.fail("n_max_cycles_per_m", "must exceed n_min_cycles_per_m");
+    if (p.n_max_cycles_per_m * dx > 0.5)
+      table.fail("road_dx_m", "too coarse for n_max_cycles_per_m (needs dx <= 1 / (2 n_max))");
+    const auto seed = static_cast<std::uint64_t>(table.integer_or("seed", 1, 0, INT64_MAX));
+    const std::string method = table.choice_or("road_method", {"harmonic", "filtered_noise"}, "harmonic");
+    profile = method == "harmonic" ? iso8608_harmonic(p, x_start, length, dx, seed)
+                                   : iso8608_filtered_noise(p, x_start, length, dx, seed);
+    description = "ISO 8608 class " + road_class + " (" + method + ", seed " + std::to_string(seed) + ")";
+  } else if (road == "long_slope") {
+    const double height = table.positive_or("bump_height_m", 0.12);
+    const double wavelength = table.positive_or("bump_length_m", 4.0);
+    const double start = table.number_or("bump_start_m", 20.0);
+    profile = long_slope(height, wavelength, start, x_start, length, dx);
+    description = "long slope " + format(height) + " m x " + format(wavelength) + " m";
+  } else if (road == "csv") {
+    const std::string file = table.string("road_file");
+    std::filesystem::path path(file);
+    if (path.is_relative())
+      path = std::filesystem::path(document.origin(table.key_path("road_file"))).parent_path() / path;
+    profile = read_road_csv(path, dx);
+    description = "measured profile " + file;
+  } else {
+    profile.x_start_m = x_start;
+    profile.dx_m = length;
+    profile.z_left_m.assign(2, 0.0);
+    profile.z_right_m.assign(2, 0.0);
+  }
+  if (road != "csv" && road != "flat") {
+    const double envelope = table.non_negative_or("tyre_envelope_m", 0.0);
+    if (envelope > 0.0) apply_tyre_envelope(profile, envelope);
+    blend_in(profile, kLeadIn_m);
+  }
+  s.road = std::make_shared<const RoadProfile>(std::move(profile));
+  description += ", " + format(s.speed_mps * 3.6) + " km/h, " + format(s.duration_s) + " s, " +
+                 s.load_case;
+  table.finish();
+  return s;
+}
+
+PaperResult read_paper_result(TableReader table) {
+  PaperResult r;
+  r.scenario = table.string("scenario");
+  r.controller = table.string("controller");
+  r.baseline = table.string_or("baseline", "passive");
+  r.metric = table.string("metric");
+  r.improvement_pct = table.number("improvement_pct");
+  bool known = false;
+  for (const char* key : kMetricKeys) known = known || r.metric == key;
+  if (!known) table.fail("metric", "not a metric key");
+  table.finish();
+  return r;
+}
+
+std::vector<std::string> string_list(TableReader& table, const std::string& key) {
+  table.skip(key);
+  std::vector<std::string> names;
+  const auto* array = table.has(key) ? table.node(key)->as_array() : nullptr;
+  if (!array) table.fail(key, "expected a list of names");
+  for (const auto& item : *array) {
+    if (!item.is_string()) table.fail(key, "expected a list of names (strings)");
+    names.push_back(*item.value<std::string>());
+  }
+  return names;
+}
+
+// The tables to read, in the order the study lists them (all of them, in key order with
+// "passive" first, when it lists none): the baseline leads every report.
+std::vector<std::string> ordered(TableReader& tables, const std::vector<std::string>& order,
+                                 const std::string& order_key) {
+  if (!order.empty()) {
+    for (const auto& name : order) {
+      if (!tables.has(name))
+        throw InputError(order_key + ": '" + name + "' has no [" + tables.key_path(name) + "] table");
+    }
+    for (const auto& name : tables.keys()) tables.skip(name);  // defined but not run
+    return order;
+  }
+  std::vector<std::string> names = tables.keys();
+  std::stable_partition(names.begin(), names.end(), [](const std::string& n) { return n == "passive"; });
+  return names;
+}
+
+}  // namespace
+
+Study load_study(const StudyDocument& document) {
+  Study study;
+  study.truck = read_truck(document);
+  TableReader root = TableReader::root(document);
+  root.skip("truck");
+  root.skip("strut");
+  std::vector<std::string> controller_order, scenario_order;
+  if (auto info = root.optional_table("study")) {
+    study.name = info->string_or("name", "");
+    info->skip("description");
+    if (info->has("controllers")) controller_order = string_list(*info, "controllers");
+    if (info->has("scenarios")) scenario_order = string_list(*info, "scenarios");
+    info->finish();
+  }
+  if (auto controllers = root.optional_table("controller")) {
+    for (const auto& name : ordered(*controllers, controller_order, "study.controllers"))
+      study.controllers.push_back(read_controller(controllers->table(name), name));
+    controllers->finish();
+  }
+  if (auto scenarios = root.optional_table("scenario")) {
+    for (const auto& name : ordered(*scenarios, scenario_order, "study.scenarios")) {
+      std::string description;
+      study.scenarios.push_back(
+          read_scenario(scenarios->table(name), name, study.truck, document, description));
+      study.scenario_descriptions.push_back(description);
+    }
+    scenarios->finish();
+  }
+  root.skip("paper_result");
+  if (const auto* results = document.root().get("paper_result")) {
+    const auto* array = results->as_array();
+    if (!array) root.fail("paper_result", "expected an array of tables ([[paper_result]])");
+    for (std::size_t k = 0; k < array->size(); ++k) {
+      const auto* table = array->get(k)->as_table();
+      if (!table) root.fail("paper_result", "expected an array of tables ([[paper_result]])");
+      study.paper_results.push_back(read_paper_result(
+          TableReader(document, *table, "paper_result[" + std::to_string(k) + "]")));
+    }
+  }
+  root.finish();
+  return study;
+}
+
+Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  StudyDocument document = StudyDocument::embedded_reference_truck();
+  if (!path.empty()) {
+    StudyDocument file = StudyDocument::from_file(path);
+    file.merge_under(document);
+    document = std::move(file);
+  }
+  for (const auto& assignment : overrides) document.apply_override(assignment);
+  Study study = load_study(document);
+  if (study.name.empty()) study.name = path.empty() ? "reference_truck" : path.stem().string();
+  return study;
+}
+
+}  // namespace hydroride::studies
