@@ -27,7 +27,10 @@ target_compile_options(hydroride_build_flags INTERFACE
   -Wall -Wextra -Wpedantic
   # No fused multiply-add contraction: a candidate's arithmetic must not depend on
   # whether the compiler vectorised the loop it sits in (bitwise determinism).
-  -ffp-contract=off)
+  -ffp-contract=off
+  # GCC 12 reports false "may be used uninitialized" inside its own AVX-512 intrinsic
+  # headers when Eigen's dense code is built with -march=native.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(HYDRORIDE_NATIVE AND NOT HYDRORIDE_SANITIZE)
   target_compile_options(hydroride_build_flags INTERFACE -march=native)
 endif()
