@@ -6,7 +6,11 @@
 // the strut shortens; every force is the force the strut puts on the body, up positive.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+
+#include "hydroride/constants.hpp"
 
 namespace hydroride {
 
@@ -62,7 +66,10 @@ struct StrutParams {
   double bumpstop_stiffness_Npm = 5.0e7;
   double bumpstop_damping_Nspm = 5.0e4;
 
-  // Linear strut (type = linear): F = F_static + k (s - s_static) + c v.
+  // Linear strut (type = linear): F = F_static + k (s - s_static) + c v, with the static
+  // stroke at mid-stroke (s_static = s_max / 2) whatever the load, so both load cases
+  // have the same travel each way. It has no valve: the damper is c v at any opening,
+  // and opening_for_force returns `hold`. The bump stops act as for the gas strut.
   double spring_stiffness_Npm = 0.0;
   double damping_Nspm = 0.0;
 };
@@ -102,6 +109,13 @@ class StrutModel {
   double passive_opening_default() const { return 0.5; }
   double min_opening() const { return x_min_; }
   StrutType type() const { return type_; }
+  // Gas amount n (mol), co-volume n b (m^3) and piston area A1 (m^2); zero for a linear strut.
+  double gas_moles() const { return moles_; }
+  double co_volume_m3() const { return co_volume_m3_; }
+  double piston_area_m2() const { return piston_area_m2_; }
+  // Effective flow area C(v, x_e) of MODEL.md 3.2 (m^2): fixed orifices, the check valves
+  // when v > 0, and the proportional valve at opening x_e (clamped to [x_min, 1]).
+  double flow_area_m2(double velocity_mps, double opening) const;
 
   // Spring force (gas, or linear spring) at stroke s (N, absolute, not a deviation).
   double spring_force_N(double stroke_m) const;
@@ -109,7 +123,9 @@ class StrutModel {
   double spring_rate_Npm(double stroke_m) const;
   // Bump-stop force at s with compression velocity v (zero inside the free stroke).
   double stop_force_N(double stroke_m, double velocity_mps) const;
-  // Damper force at compression velocity v and valve opening x_e in [x_min, 1].
+  // Damper force at compression velocity v and valve opening x_e in [x_min, 1] (an
+  // opening outside is clamped to it): orifices capped by the relief, plus the laminar
+  // and seal-friction terms.
   double damper_force_N(double velocity_mps, double opening) const;
   // Inverse valve map: the opening that gives `wanted_force_N` at v (MODEL.md 3.2),
   // clamped to [x_min, 1]; fully open when the force is not dissipative; `hold` when
@@ -136,6 +152,99 @@ class StrutModel {
   double hold_velocity_mps_ = 1e-4, valve_time_constant_s_ = 0.015;
   double stop_stiffness_Npm_ = 0, stop_damping_Nspm_ = 0;
   double linear_k_Npm_ = 0, linear_c_Nspm_ = 0;
+  double half_rho_A2_ = 0;          // rho A2 / 2: F = sign(v) (rho A2 / 2) (A2 |v| / C)^n_e
+  double min_free_volume_m3_ = 0;   // keeps V - n b positive past the lock (finite forces)
+
+  double seal_friction_N(double velocity_mps) const;
 };
+
+// ---- Inline members: called per step per candidate by the simulator's inner loop, so
+// they are branch-light, allocate nothing and never throw.
+
+inline double StrutModel::spring_force_N(double stroke_m) const {
+  if (type_ == StrutType::linear)
+    return static_load_N_ + linear_k_Npm_ * (stroke_m - static_stroke_m_);
+  return (gas_pressure_Pa(stroke_m) - kAtmosphere_Pa) * piston_area_m2_;
+}
+
+inline double StrutModel::gas_volume_m3(double stroke_m) const {
+  return volume0_m3_ - piston_area_m2_ * stroke_m;
+}
+
+inline bool StrutModel::gas_locked(double stroke_m) const {
+  return type_ == StrutType::hydropneumatic && gas_volume_m3(stroke_m) <= co_volume_m3_;
+}
+
+inline double StrutModel::gas_pressure_Pa(double stroke_m) const {
+  if (type_ == StrutType::linear) return 0.0;
+  // Past the lock the volume is held just above n b: the force is then huge but finite,
+  // and gas_locked() is what tells the simulator the run has diverged.
+  const double volume = std::max(gas_volume_m3(stroke_m), co_volume_m3_ + min_free_volume_m3_);
+  const double free_volume = volume - co_volume_m3_;
+  const double repulsion = gas_exponent_ == 1.0 ? gas_constant_K_ / free_volume
+                                                : gas_constant_K_ * std::pow(free_volume, -gas_exponent_);
+  return repulsion - attraction_Pa_m6_ / (volume * volume);
+}
+
+inline double StrutModel::spring_rate_Npm(double stroke_m) const {
+  if (type_ == StrutType::linear) return linear_k_Npm_;
+  // dF/ds = -A1^2 dP/dV with P = K (V - nb)^-gamma - a n^2 / V^2.
+  const double volume = std::max(gas_volume_m3(stroke_m), co_volume_m3_ + min_free_volume_m3_);
+  const double free_volume = volume - co_volume_m3_;
+  const double dP_dV = -gas_exponent_ * gas_constant_K_ * std::pow(free_volume, -gas_exponent_ - 1.0) +
+                       2.0 * attraction_Pa_m6_ / (volume * volume * volume);
+  return -piston_area_m2_ * piston_area_m2_ * dP_dV;
+}
+
+// The elastomer cannot pull: beyond s_max the stop only pushes the strut out (force >= 0),
+// below 0 only pulls it in (force <= 0), even when a fast rebound would make k x + c v
+// change sign.
+inline double StrutModel::stop_force_N(double stroke_m, double velocity_mps) const {
+  const double over = stroke_m - stroke_max_m_;
+  const double bump = over > 0.0
+                          ? std::max(0.0, stop_stiffness_Npm_ * over + stop_damping_Nspm_ * velocity_mps)
+                          : 0.0;
+  const double rebound = stroke_m < 0.0
+                             ? std::min(0.0, stop_stiffness_Npm_ * stroke_m + stop_damping_Nspm_ * velocity_mps)
+                             : 0.0;
+  return bump + rebound;
+}
+
+inline double StrutModel::seal_friction_N(double velocity_mps) const {
+  return friction_N_ != 0.0 ? friction_N_ * std::tanh(velocity_mps / friction_velocity_mps_) : 0.0;
+}
+
+inline double StrutModel::flow_area_m2(double velocity_mps, double opening) const {
+  const double x = std::clamp(opening, x_min_, 1.0);
+  return fixed_area_m2_ + (velocity_mps > 0.0 ? check_area_m2_ : 0.0) + valve_full_area_m2_ * x;
+}
+
+inline double StrutModel::damper_force_N(double velocity_mps, double opening) const {
+  if (type_ == StrutType::linear) return linear_c_Nspm_ * velocity_mps;
+  const double q = annulus_area_m2_ * std::abs(velocity_mps) / flow_area_m2(velocity_mps, opening);
+  const double orifice = half_rho_A2_ * (flow_exponent_ == 2.0 ? q * q : std::pow(q, flow_exponent_));
+  // The relief valves cap the pressure drop, so the orifice force, not the seal friction
+  // or the laminar leak, is what saturates at A2 dP_relief.
+  const double capped = std::copysign(std::min(orifice, relief_force_N_), velocity_mps);
+  return capped + laminar_Nspm_ * velocity_mps + seal_friction_N(velocity_mps);
+}
+
+inline double StrutModel::opening_for_force(double wanted_force_N, double velocity_mps,
+                                            double hold) const {
+  // Near v = 0 the sign of v, hence which force is dissipative, is noise: hold the command.
+  if (std::abs(velocity_mps) < hold_velocity_mps_) return hold;
+  // A linear damper has no valve: whatever it is told, the command stays where it is.
+  if (type_ == StrutType::linear) return hold;
+  const double orifice = wanted_force_N - laminar_Nspm_ * velocity_mps - seal_friction_N(velocity_mps);
+  // A force that pushes along the motion (or zero) cannot come from an orifice: open fully,
+  // the least force the valve can give.
+  if (!(orifice * velocity_mps > 0.0)) return 1.0;
+  const double ratio = half_rho_A2_ / std::abs(orifice);
+  const double wanted_area =
+      annulus_area_m2_ * std::abs(velocity_mps) *
+      (flow_exponent_ == 2.0 ? std::sqrt(ratio) : std::pow(ratio, 1.0 / flow_exponent_));
+  const double fixed_area = fixed_area_m2_ + (velocity_mps > 0.0 ? check_area_m2_ : 0.0);
+  return std::clamp((wanted_area - fixed_area) / valve_full_area_m2_, x_min_, 1.0);
+}
 
 }  // namespace hydroride
