@@ -137,11 +137,17 @@ std::string comparison_markdown(const Study& study, const ResultGrid& results) {
           md << " (" << number(improvement_pct(*value, *reference), "%+.1f") << "%)";
         md << " |";
       }
+      // The paper's figure, and ours for the same controller and baseline.
       std::string paper_text;
       for (const auto& p : study.paper_results) {
-        if (p.scenario == scenario && p.metric == key) {
-          paper_text += (paper_text.empty() ? "" : "; ") + p.controller + " vs " + p.baseline +
-                        " " + number(p.improvement_pct, "%+.2f") + "%";
+        if (p.scenario != scenario || p.metric != key) continue;
+        paper_text += (paper_text.empty() ? "" : "; ") + p.controller + " vs " + p.baseline + " " +
+                      number(p.improvement_pct, "%+.2f") + "%";
+        const int c = controller_index(study, p.controller), b = controller_index(study, p.baseline);
+        if (c >= 0 && b >= 0) {
+          const auto ours = metric_of(results[s][c], key), base = metric_of(results[s][b], key);
+          if (ours && base && *base != 0.0)
+            paper_text += " (ours " + number(improvement_pct(*ours, *base), "%+.1f") + "%)";
         }
       }
       md << " " << paper_text << " |\n";
