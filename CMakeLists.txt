@@ -46,6 +46,7 @@ set(HYDRORIDE_REFERENCE_TRUCK "${CMAKE_CURRENT_SOURCE_DIR}/studies/reference_tru
 
 add_subdirectory(core)
 add_subdirectory(studies)
+add_subdirectory(optimize)
 add_subdirectory(app)
 
 if(HYDRORIDE_BUILD_TESTS)
@@ -55,12 +56,12 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS hydroride_core hydroride_studies hydroride_build_flags hydroride
+install(TARGETS hydroride_core hydroride_studies hydroride_optimize hydroride_build_flags hydroride
   EXPORT hydrorideTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY core/include/ studies/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ studies/include/ optimize/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT hydrorideTargets NAMESPACE hydroride::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydroride)
 configure_package_config_file(cmake/hydrorideConfig.cmake.in

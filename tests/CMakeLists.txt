@@ -8,7 +8,7 @@ list(REMOVE_ITEM HYDRORIDE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cp
 foreach(source ${HYDRORIDE_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE hydroride_test_main hydroride_studies Catch2::Catch2)
+  target_link_libraries(${name} PRIVATE hydroride_test_main hydroride_optimize hydroride_studies Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE
     HYDRORIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HYDRORIDE_BINARY="$<TARGET_FILE:hydroride>")

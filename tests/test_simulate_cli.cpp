@@ -2,6 +2,7 @@
 // non-zero exit for bad study files.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -102,4 +103,28 @@ TEST_CASE("a command-line override replaces a study value") {
   const std::string output = simulate(kGoodStudy, code, "--set scenario.short_c.road_class=Z");
   CHECK(code == 2);
   CHECK_THAT(output, Catch::Contains("scenario.short_c.road_class = \"Z\"") && Catch::Contains("--set"));
+}
+
+TEST_CASE("a scenario can drive over a measured road profile") {
+  std::filesystem::create_directories(kDir);
+  {
+    std::ofstream csv(kDir / "haul_road.csv");
+    csv << "x_m,z_left_m,z_right_m\n";
+    for (int k = 0; k <= 400; ++k) {
+      const double x = 0.5 * k;
+      csv << x << "," << 0.02 * std::sin(0.7 * x) << "," << 0.015 * std::sin(0.5 * x + 1.0) << "\n";
+    }
+  }
+  const std::string road_keys = "road = \"csv\"\nroad_file = \"haul_road.csv\"\n";
+  int code = -1;
+  std::string output = simulate(with("road_class = \"C\"", road_keys), code);
+  INFO(output);
+  CHECK(code == 0);
+  CHECK_THAT(output, Catch::Contains("measured profile haul_road.csv"));
+  // 40 km/h for 30 s needs 333 m of road; the file has 200 m.
+  const std::string long_run = "[controller.passive]\n[scenario.long]\n" + road_keys +
+                               "speed_kmh = 40\nduration_s = 30.0\n";
+  output = simulate(long_run, code);
+  CHECK(code == 2);
+  CHECK_THAT(output, Catch::Contains("road_file") && Catch::Contains("the run needs it to x ="));
 }

@@ -157,7 +157,9 @@ void control(const LaneConfig& c, const LaneState& s, const CornerForces& f, con
     double wanted = 0;
     switch (p.law) {
       case ControlLaw::skyhook_onoff:
-        x_cmd[i] = (-zsd * v > 0.0) ? strut.min_opening() : 1.0;
+        // Near v = 0 the command holds (MODEL.md 3.2), so sensor noise cannot chatter it.
+        if (std::abs(v) >= strut.hold_velocity_mps())
+          x_cmd[i] = (-zsd * v > 0.0) ? strut.min_opening() : 1.0;
         continue;
       case ControlLaw::skyhook:
       case ControlLaw::compensated_skyhook:
@@ -278,6 +280,14 @@ void finish_metrics(Lane& lane) {
   auto& metrics = lane.result.metrics;
   metrics.clear();
   for (std::size_t k = 0; k < kMetricKeys.size(); ++k) metrics.emplace_back(kMetricKeys[k], values[k]);
+  for (double value : values) {
+    if (!std::isfinite(value)) {  // never pass a NaN on as a result
+      lane.result.status = RunStatus::diverged;
+      lane.result.reason = "a metric is not finite (the weighting filter or a state overflowed)";
+      metrics.clear();
+      return;
+    }
+  }
   for (std::size_t p = 0; p < a.points.size(); ++p) {
     const auto& point = a.points[p];
     const std::string& name = lane.config.point_names[p];
@@ -292,18 +302,22 @@ void finish_metrics(Lane& lane) {
 // Builds a lane, or answers it as infeasible without simulating.
 Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
   Lane lane;
+  auto reject = [&lane](const std::string& reason) {
+    lane.result.status = RunStatus::infeasible;
+    lane.result.reason = reason;
+    lane.running = false;
+    return lane;
+  };
+  if (!scenario.road) return reject("the scenario has no road");
+  if (!(scenario.dt_s > 0.0) || !(scenario.duration_s > scenario.warmup_s) || scenario.warmup_s < 0.0)
+    return reject("the scenario needs dt > 0 and 0 <= warm-up < duration");
   const TruckParams& truck = candidate.truck;
   LaneConfig& c = lane.config;
   const LoadCase* load = nullptr;
   for (const auto& l : truck.load_cases) {
     if (l.name == scenario.load_case) load = &l;
   }
-  if (!load) {
-    lane.result.status = RunStatus::infeasible;
-    lane.result.reason = "the truck has no load case '" + scenario.load_case + "'";
-    lane.running = false;
-    return lane;
-  }
+  if (!load) return reject("the truck has no load case '" + scenario.load_case + "'");
   const double a = cg_to_front_axle_m(truck, *load), b = cg_to_rear_axle_m(truck, *load);
   c.sprung_kg = load->sprung_mass_kg;
   c.pitch_inertia = load->pitch_inertia_kgm2;
@@ -372,12 +386,15 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
   return lane;
 }
 
+// Braking to a stop holds the truck still: once stopped, a braking demand no longer
+// decelerates the body (no speed change, no dive moment).
 Drive drive_at(const Scenario& scenario, double t, double x, double u) {
-  return {x, u, scenario.longitudinal.at(t), scenario.lateral.at(t)};
+  double ax = scenario.longitudinal.at(t);
+  if (u <= 0.0 && ax < 0.0) ax = 0.0;
+  return {x, u, ax, scenario.lateral.at(t)};
 }
 
-// Speed never goes below zero: braking to a stop holds the truck still.
-double speed_rate(const Drive& d) { return (d.u_mps <= 0.0 && d.ax_mps2 < 0.0) ? 0.0 : d.ax_mps2; }
+double speed_rate(const Drive& d) { return d.ax_mps2; }
 
 void road_under(const RoadProfile& road, double x_front, double u, double wheelbase,
                 CornerRoad& out) {

@@ -35,6 +35,23 @@ int controller_index(const Study& study, const std::string& name) {
   return -1;
 }
 
+// The baseline of the improvements: the controller named "passive", else the first one
+// with the passive law; -1 when the study runs none.
+int passive_index(const Study& study) {
+  const int named = controller_index(study, "passive");
+  if (named >= 0) return named;
+  for (std::size_t c = 0; c < study.controllers.size(); ++c) {
+    if (study.controllers[c].law == ControlLaw::passive) return static_cast<int>(c);
+  }
+  return -1;
+}
+
+// Metrics for which "lower is better" does not hold, so an improvement in percent would
+// mislead: closeness to topping out, dissipated energy, and hit counts (often 0 / 0).
+bool has_improvement(const std::string& key) {
+  return key != "min_stroke_use" && key != "energy_dissipated_J" && key != "bumpstop_hits";
+}
+
 std::optional<double> metric_of(const RunResult& result, const std::string& key) {
   if (result.status != RunStatus::ok) return std::nullopt;
   for (const auto& [name, value] : result.metrics) {
@@ -96,7 +113,7 @@ void write_comparison_csv(const std::filesystem::path& file, const Study& study,
   auto out = open_output(file);
   out << "scenario,metric,controller,status,value,improvement_over_passive_pct,"
          "paper_improvement_over_passive_pct\n";
-  const int passive = controller_index(study, "passive");
+  const int passive = passive_index(study);
   for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
     const std::string& scenario = study.scenarios[s].name;
     for (const auto& key : metric_keys(results[s])) {
@@ -104,7 +121,7 @@ void write_comparison_csv(const std::filesystem::path& file, const Study& study,
         const RunResult& result = results[s][c];
         const auto value = metric_of(result, key);
         std::optional<double> reference;
-        if (passive >= 0) reference = metric_of(results[s][passive], key);
+        if (passive >= 0 && has_improvement(key)) reference = metric_of(results[s][passive], key);
         const auto paper = paper_figure(study, scenario, study.controllers[c].name, "passive", key);
         out << scenario << "," << key << "," << study.controllers[c].name << ","
             << run_status_name(result.status) << "," << (value ? number(*value, "%.10g") : "")
@@ -117,7 +134,7 @@ void write_comparison_csv(const std::filesystem::path& file, const Study& study,
 
 std::string comparison_markdown(const Study& study, const ResultGrid& results) {
   std::ostringstream md;
-  const int passive = controller_index(study, "passive");
+  const int passive = passive_index(study);
   for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
     const std::string& scenario = study.scenarios[s].name;
     md << "### " << scenario << "\n\n" << study.scenario_descriptions[s] << "\n\n";
@@ -129,7 +146,7 @@ std::string comparison_markdown(const Study& study, const ResultGrid& results) {
     for (const auto& key : metric_keys(results[s])) {
       md << "| `" << key << "` |";
       std::optional<double> reference;
-      if (passive >= 0) reference = metric_of(results[s][passive], key);
+      if (passive >= 0 && has_improvement(key)) reference = metric_of(results[s][passive], key);
       for (std::size_t c = 0; c < study.controllers.size(); ++c) {
         const auto value = metric_of(results[s][c], key);
         md << " " << (value ? number(*value, "%.4g") : run_status_name(results[s][c].status));
@@ -158,8 +175,9 @@ std::string comparison_markdown(const Study& study, const ResultGrid& results) {
         md << "\n" << study.controllers[c].name << ": " << run_status_name(result.status) << ", "
            << result.reason << "\n";
     }
-    md << "\nImprovements in brackets are over `passive`: 100 (1 - value / passive); "
-          "positive is better.\n\n";
+    md << "\nImprovements in brackets are over `"
+       << (passive >= 0 ? study.controllers[passive].name : std::string("passive"))
+       << "`: 100 (1 - value / baseline); positive is better.\n\n";
   }
   return md.str();
 }

@@ -78,7 +78,8 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
                         : table.in_range_or("speed_mps", 0.0, 60.0, s.speed_mps);
   s.duration_s = table.positive("duration_s");
   s.dt_s = table.positive_or("dt_s", s.dt_s);
-  if (s.dt_s > 0.02) table.fail("dt_s", "must be <= 0.02 s (the wheel modes need a finer step)");
+  // The wheel modes (4-7 Hz) and the 100 Hz band limit of the Wk weighting need a fine step.
+  if (s.dt_s > 0.002) table.fail("dt_s", "must be <= 0.002 s");
   if (s.dt_s > s.duration_s) table.fail("dt_s", "must be shorter than duration_s");
   s.warmup_s = table.non_negative_or("warmup_s", 0.0);
   if (s.warmup_s >= s.duration_s)
@@ -128,7 +129,21 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
     std::filesystem::path path(file);
     if (path.is_relative())
       path = std::filesystem::path(document.origin(table.key_path("road_file"))).parent_path() / path;
-    profile = read_road_csv(path, dx);
+    // The measured profile on the scenario's grid: held at its first height before it
+    // starts (then blended in from zero like every profile), and it must reach the end.
+    const RoadProfile measured = read_road_csv(path, dx);
+    const double needed_end = x_start + length - 20.0;
+    if (measured.x_end_m() < needed_end)
+      table.fail("road_file", "the profile ends at x = " + format(measured.x_end_m()) +
+                                  " m; the run needs it to x = " + format(needed_end) + " m");
+    profile.x_start_m = x_start;
+    profile.dx_m = dx;
+    const auto samples = static_cast<std::size_t>(std::ceil(length / dx)) + 1;
+    for (std::size_t k = 0; k < samples; ++k) {
+      const auto at = measured.at(x_start + k * dx);
+      profile.z_left_m.push_back(at.z_left_m);
+      profile.z_right_m.push_back(at.z_right_m);
+    }
     description = "measured profile " + file;
   } else {
     profile.x_start_m = x_start;
@@ -136,7 +151,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
     profile.z_left_m.assign(2, 0.0);
     profile.z_right_m.assign(2, 0.0);
   }
-  if (road != "csv" && road != "flat") {
+  if (road != "flat") {
     const double envelope = table.non_negative_or("tyre_envelope_m", 0.0);
     if (envelope > 0.0) apply_tyre_envelope(profile, envelope);
     blend_in(profile, kLeadIn_m);
@@ -191,6 +206,24 @@ std::vector<std::string> ordered(TableReader& tables, const std::vector<std::str
   return names;
 }
 
+// A paper figure must name a scenario and controllers the study runs.
+void check_paper_result(const PaperResult& p, const Study& study) {
+  auto has_controller = [&study](const std::string& name) {
+    for (const auto& c : study.controllers) {
+      if (c.name == name) return true;
+    }
+    return false;
+  };
+  bool has_scenario = false;
+  for (const auto& s : study.scenarios) has_scenario = has_scenario || s.name == p.scenario;
+  if (!has_scenario)
+    throw InputError("paper_result: scenario '" + p.scenario + "' is not run by the study");
+  for (const auto* name : {&p.controller, &p.baseline}) {
+    if (!has_controller(*name))
+      throw InputError("paper_result: controller '" + *name + "' is not run by the study");
+  }
+}
+
 }  // namespace
 
 Study load_study(const StudyDocument& document) {
@@ -232,6 +265,7 @@ Study load_study(const StudyDocument& document) {
           TableReader(document, *table, "paper_result[" + std::to_string(k) + "]")));
     }
   }
+  for (const auto& p : study.paper_results) check_paper_result(p, study);
   root.finish();
   return study;
 }

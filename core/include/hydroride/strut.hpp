@@ -106,8 +106,8 @@ class StrutModel {
   double stroke_max_m() const { return stroke_max_m_; }
   double annulus_area_m2() const { return annulus_area_m2_; }
   double valve_time_constant_s() const { return valve_time_constant_s_; }
-  double passive_opening_default() const { return 0.5; }
   double min_opening() const { return x_min_; }
+  double hold_velocity_mps() const { return hold_velocity_mps_; }
   StrutType type() const { return type_; }
   // Gas amount n (mol), co-volume n b (m^3) and piston area A1 (m^2); zero for a linear strut.
   double gas_moles() const { return moles_; }
