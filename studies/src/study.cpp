@@ -230,8 +230,8 @@ Study load_study(const StudyDocument& document) {
   Study study;
   study.truck = read_truck(document);
   TableReader root = TableReader::root(document);
-  root.skip("truck");
-  root.skip("strut");
+  for (const char* section : {"truck", "strut", "design", "objective", "constraint", "optimize", "pareto"})
+    root.skip(section);
   std::vector<std::string> controller_order, scenario_order;
   if (auto info = root.optional_table("study")) {
     study.name = info->string_or("name", "");
@@ -270,7 +270,7 @@ Study load_study(const StudyDocument& document) {
   return study;
 }
 
-Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+StudyDocument study_document(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   StudyDocument document = StudyDocument::embedded_reference_truck();
   if (!path.empty()) {
     StudyDocument file = StudyDocument::from_file(path);
@@ -278,7 +278,11 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
     document = std::move(file);
   }
   for (const auto& assignment : overrides) document.apply_override(assignment);
-  Study study = load_study(document);
+  return document;
+}
+
+Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  Study study = load_study(study_document(path, overrides));
   if (study.name.empty()) study.name = path.empty() ? "reference_truck" : path.stem().string();
   return study;
 }

@@ -32,10 +32,15 @@ struct Study {
   std::vector<PaperResult> paper_results;
 };
 
+// The study file (none: just the embedded reference truck) layered over the embedded
+// reference truck, with `overrides` ("key=value") applied.
+StudyDocument study_document(const std::filesystem::path& path, const std::vector<std::string>& overrides);
 // Reads a study file (or the embedded reference truck with no scenarios when `path` is
 // empty), applies `overrides` ("key=value"), validates everything and samples roads.
 Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides);
-// The same from a document already layered and overridden.
+// The same from a document already layered and overridden. The sections that drive the
+// optimisers (`design`, `objective`, `constraint`, `optimize`, `pareto`) are left to
+// their own readers.
 Study load_study(const StudyDocument& document);
 
 }  // namespace hydroride::studies
