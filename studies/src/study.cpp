@@ -111,8 +111,8 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
     p.n_max_cycles_per_m = table.positive_or("n_max_cycles_per_m", p.n_max_cycles_per_m);
     if (p.n_max_cycles_per_m <= p.n_min_cycles_per_m)
       table.fail("n_max_cycles_per_m", "must exceed n_min_cycles_per_m");
-    if (p.n_max_cycles_per_m * dx > 0.5)
-      table.fail("road_dx_m", "too coarse for n_max_cycles_per_m (needs dx <= 1 / (2 n_max))");
+    if (p.n_max_cycles_per_m * dx >= 0.5)
+      table.fail("road_dx_m", "too coarse for n_max_cycles_per_m (needs dx < 1 / (2 n_max))");
     const auto seed = static_cast<std::uint64_t>(table.integer_or("seed", 1, 0, INT64_MAX));
     const std::string method = table.choice_or("road_method", {"harmonic", "filtered_noise"}, "harmonic");
     profile = method == "harmonic" ? iso8608_harmonic(p, x_start, length, dx, seed)
