@@ -8,5 +8,6 @@ namespace hydroride::app {
 void register_strut_command(CLI::App& app);
 void register_road_command(CLI::App& app);
 void register_simulate_command(CLI::App& app);
+void register_bench_command(CLI::App& app);
 
 }  // namespace hydroride::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   hydroride::app::register_strut_command(app);
   hydroride::app::register_road_command(app);
   hydroride::app::register_simulate_command(app);
+  hydroride::app::register_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

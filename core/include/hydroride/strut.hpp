@@ -11,6 +11,7 @@
 #include <string>
 
 #include "hydroride/constants.hpp"
+#include "hydroride/strut_law.hpp"
 
 namespace hydroride {
 
@@ -89,6 +90,19 @@ double vdw_moles(const VanDerWaalsConstants& c, double pressure_Pa, double volum
 double vdw_pressure_Pa(const VanDerWaalsConstants& c, double moles, double volume_m3,
                        double temperature_K);
 
+// The coefficients a prepared strut computes its forces from (see strut_law.hpp), for
+// code that keeps many struts side by side (the batched simulator).
+struct StrutCoefficients {
+  StrutType type;
+  double static_load_N, static_stroke_m, stroke_max_m;
+  double piston_area_m2, volume0_m3, co_volume_m3, min_free_volume_m3, attraction_Pa_m6;
+  double gas_constant_K, gas_exponent;  // P = K / (V - nb)^gamma - a n^2 / V^2
+  double annulus_area_m2, half_rho_A2, fixed_area_m2, check_area_m2, valve_full_area_m2;
+  double min_opening, flow_exponent, relief_force_N, laminar_Nspm, friction_N,
+      friction_velocity_mps, hold_velocity_mps, valve_time_constant_s;
+  double stop_stiffness_Npm, stop_damping_Nspm, linear_k_Npm, linear_c_Nspm;
+};
+
 // One strut prepared for one static load and gas temperature: every coefficient the
 // simulator's inner loop needs, derived once. Methods are inline and branch-light so a
 // loop over candidates vectorises.
@@ -108,6 +122,14 @@ class StrutModel {
   double valve_time_constant_s() const { return valve_time_constant_s_; }
   double min_opening() const { return x_min_; }
   double hold_velocity_mps() const { return hold_velocity_mps_; }
+  StrutCoefficients coefficients() const {
+    return {type_, static_load_N_, static_stroke_m_, stroke_max_m_, piston_area_m2_, volume0_m3_,
+            co_volume_m3_, min_free_volume_m3_, attraction_Pa_m6_, gas_constant_K_, gas_exponent_,
+            annulus_area_m2_, half_rho_A2_, fixed_area_m2_, check_area_m2_, valve_full_area_m2_,
+            x_min_, flow_exponent_, relief_force_N_, laminar_Nspm_, friction_N_,
+            friction_velocity_mps_, hold_velocity_mps_, valve_time_constant_s_,
+            stop_stiffness_Npm_, stop_damping_Nspm_, linear_k_Npm_, linear_c_Nspm_};
+  }
   StrutType type() const { return type_; }
   // Gas amount n (mol), co-volume n b (m^3) and piston area A1 (m^2); zero for a linear strut.
   double gas_moles() const { return moles_; }
@@ -177,13 +199,12 @@ inline bool StrutModel::gas_locked(double stroke_m) const {
 
 inline double StrutModel::gas_pressure_Pa(double stroke_m) const {
   if (type_ == StrutType::linear) return 0.0;
-  // Past the lock the volume is held just above n b: the force is then huge but finite,
-  // and gas_locked() is what tells the simulator the run has diverged.
-  const double volume = std::max(gas_volume_m3(stroke_m), co_volume_m3_ + min_free_volume_m3_);
-  const double free_volume = volume - co_volume_m3_;
-  const double repulsion = gas_exponent_ == 1.0 ? gas_constant_K_ / free_volume
-                                                : gas_constant_K_ * std::pow(free_volume, -gas_exponent_);
-  return repulsion - attraction_Pa_m6_ / (volume * volume);
+  const double volume = gas_volume_m3(stroke_m);
+  return gas_exponent_ == 1.0
+             ? strut_law::gas_pressure_Pa<true>(volume, co_volume_m3_, min_free_volume_m3_,
+                                                attraction_Pa_m6_, gas_constant_K_, gas_exponent_)
+             : strut_law::gas_pressure_Pa<false>(volume, co_volume_m3_, min_free_volume_m3_,
+                                                 attraction_Pa_m6_, gas_constant_K_, gas_exponent_);
 }
 
 inline double StrutModel::spring_rate_Npm(double stroke_m) const {
@@ -196,55 +217,47 @@ inline double StrutModel::spring_rate_Npm(double stroke_m) const {
   return -piston_area_m2_ * piston_area_m2_ * dP_dV;
 }
 
-// The elastomer cannot pull: beyond s_max the stop only pushes the strut out (force >= 0),
-// below 0 only pulls it in (force <= 0), even when a fast rebound would make k x + c v
-// change sign.
 inline double StrutModel::stop_force_N(double stroke_m, double velocity_mps) const {
-  const double over = stroke_m - stroke_max_m_;
-  const double bump = over > 0.0
-                          ? std::max(0.0, stop_stiffness_Npm_ * over + stop_damping_Nspm_ * velocity_mps)
-                          : 0.0;
-  const double rebound = stroke_m < 0.0
-                             ? std::min(0.0, stop_stiffness_Npm_ * stroke_m + stop_damping_Nspm_ * velocity_mps)
-                             : 0.0;
-  return bump + rebound;
+  return strut_law::stop_force_N(stroke_m, velocity_mps, stroke_max_m_, stop_stiffness_Npm_,
+                                 stop_damping_Nspm_);
 }
 
 inline double StrutModel::seal_friction_N(double velocity_mps) const {
-  return friction_N_ != 0.0 ? friction_N_ * std::tanh(velocity_mps / friction_velocity_mps_) : 0.0;
+  return friction_N_ != 0.0 ? strut_law::seal_friction_N(velocity_mps, friction_N_, friction_velocity_mps_)
+                            : 0.0;
 }
 
 inline double StrutModel::flow_area_m2(double velocity_mps, double opening) const {
-  const double x = std::clamp(opening, x_min_, 1.0);
-  return fixed_area_m2_ + (velocity_mps > 0.0 ? check_area_m2_ : 0.0) + valve_full_area_m2_ * x;
+  return strut_law::flow_area_m2(velocity_mps, opening, x_min_, fixed_area_m2_, check_area_m2_,
+                                 valve_full_area_m2_);
 }
 
 inline double StrutModel::damper_force_N(double velocity_mps, double opening) const {
   if (type_ == StrutType::linear) return linear_c_Nspm_ * velocity_mps;
-  const double q = annulus_area_m2_ * std::abs(velocity_mps) / flow_area_m2(velocity_mps, opening);
-  const double orifice = half_rho_A2_ * (flow_exponent_ == 2.0 ? q * q : std::pow(q, flow_exponent_));
+  const double area = flow_area_m2(velocity_mps, opening);
   // The relief valves cap the pressure drop, so the orifice force, not the seal friction
   // or the laminar leak, is what saturates at A2 dP_relief.
-  const double capped = std::copysign(std::min(orifice, relief_force_N_), velocity_mps);
-  return capped + laminar_Nspm_ * velocity_mps + seal_friction_N(velocity_mps);
+  const double orifice =
+      flow_exponent_ == 2.0
+          ? strut_law::orifice_force_N<true>(velocity_mps, area, annulus_area_m2_, half_rho_A2_,
+                                             flow_exponent_, relief_force_N_)
+          : strut_law::orifice_force_N<false>(velocity_mps, area, annulus_area_m2_, half_rho_A2_,
+                                              flow_exponent_, relief_force_N_);
+  return orifice + laminar_Nspm_ * velocity_mps + seal_friction_N(velocity_mps);
 }
 
 inline double StrutModel::opening_for_force(double wanted_force_N, double velocity_mps,
                                             double hold) const {
-  // Near v = 0 the sign of v, hence which force is dissipative, is noise: hold the command.
-  if (std::abs(velocity_mps) < hold_velocity_mps_) return hold;
   // A linear damper has no valve: whatever it is told, the command stays where it is.
   if (type_ == StrutType::linear) return hold;
-  const double orifice = wanted_force_N - laminar_Nspm_ * velocity_mps - seal_friction_N(velocity_mps);
-  // A force that pushes along the motion (or zero) cannot come from an orifice: open fully,
-  // the least force the valve can give.
-  if (!(orifice * velocity_mps > 0.0)) return 1.0;
-  const double ratio = half_rho_A2_ / std::abs(orifice);
-  const double wanted_area =
-      annulus_area_m2_ * std::abs(velocity_mps) *
-      (flow_exponent_ == 2.0 ? std::sqrt(ratio) : std::pow(ratio, 1.0 / flow_exponent_));
-  const double fixed_area = fixed_area_m2_ + (velocity_mps > 0.0 ? check_area_m2_ : 0.0);
-  return std::clamp((wanted_area - fixed_area) / valve_full_area_m2_, x_min_, 1.0);
+  const double other = laminar_Nspm_ * velocity_mps + seal_friction_N(velocity_mps);
+  return flow_exponent_ == 2.0
+             ? strut_law::valve_opening<true>(wanted_force_N, velocity_mps, hold, hold_velocity_mps_,
+                                              other, half_rho_A2_, annulus_area_m2_, flow_exponent_,
+                                              fixed_area_m2_, check_area_m2_, valve_full_area_m2_, x_min_)
+             : strut_law::valve_opening<false>(wanted_force_N, velocity_mps, hold, hold_velocity_mps_,
+                                               other, half_rho_A2_, annulus_area_m2_, flow_exponent_,
+                                               fixed_area_m2_, check_area_m2_, valve_full_area_m2_, x_min_);
 }
 
 }  // namespace hydroride

@@ -1,0 +1,184 @@
+// `hydroride bench`: the evaluator's speed on the reference scenario (class C, 50 km/h,
+// 40 s at dt 1 ms, loaded reference truck, compensated skyhook, every metric), with
+// candidates spread over the controller gains so no two are alike. Repeated runs, median
+// reported; figures printed and written to DIR/bench.json.
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "hydroride/evaluate.hpp"
+#include "hydroride/input_error.hpp"
+#include "hydroride/studies/study.hpp"
+
+namespace hydroride::app {
+
+namespace {
+
+struct BenchOptions {
+  int threads = 0;
+  int candidates = 256;
+  int repeats = 3;
+  std::string out = "results/bench";
+};
+
+constexpr const char* kReferenceScenario = R"(
+[scenario.bench]
+road = "iso8608"
+road_class = "C"
+seed = 1
+speed_kmh = 50.0
+duration_s = 40.0
+warmup_s = 5.0
+dt_s = 0.001
+load_case = "loaded"
+[controller.compensated_skyhook]
+)";
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// Candidates spread over the gains by an additive recurrence (golden-ratio steps), so
+// each differs from every other and the set is the same on every run.
+std::vector<Candidate> spread_candidates(const studies::Study& study, int count) {
+  std::vector<Candidate> candidates;
+  const double steps[4] = {0.6180339887, 0.7548776662, 0.5698402910, 0.8191725134};
+  for (int k = 0; k < count; ++k) {
+    Candidate c{study.truck, study.controllers.front()};
+    double u[4];
+    for (int d = 0; d < 4; ++d) u[d] = std::fmod(0.5 + steps[d] * (k + 1), 1.0);
+    c.controller.c_sky_front_Nspm = 1.0e5 + 4.0e5 * u[0];
+    c.controller.c_sky_rear_Nspm = 2.0e5 + 8.0e5 * u[1];
+    c.controller.k_pitch = 0.5 + 1.0 * u[2];
+    c.controller.k_roll = 0.5 + 1.0 * u[3];
+    candidates.push_back(std::move(c));
+  }
+  return candidates;
+}
+
+// Median wall time (s) of evaluating `candidates` on `scenario`.
+double time_batch(const Scenario& scenario, const std::vector<Candidate>& candidates, int threads,
+                  int repeats) {
+  std::vector<double> times;
+  for (int r = 0; r < repeats; ++r) {
+    const auto start = Clock::now();
+    const MetricsTable table = evaluate({scenario}, candidates, {threads});
+    times.push_back(seconds_since(start));
+    if (table.status(0, 0) != RunStatus::ok)
+      throw InputError("bench: the reference candidate did not run: " + table.reason(0, 0));
+  }
+  return median(times);
+}
+
+double peak_rss_MB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
+void progress(const std::string& text) {
+  if (isatty(2)) std::cerr << "bench: " << text << "\n";
+}
+
+void run_bench(const BenchOptions& options) {
+  auto document = studies::StudyDocument::from_string(kReferenceScenario, "<bench scenario>");
+  document.merge_under(studies::StudyDocument::embedded_reference_truck());
+  const auto road_start = Clock::now();
+  const studies::Study study = studies::load_study(document);
+  const double road_ms = seconds_since(road_start) * 1e3;  // dominated by sampling the road
+  const Scenario& scenario = study.scenarios.front();
+  const int all_threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const auto candidates = spread_candidates(study, options.candidates);
+
+  progress("lone candidate");
+  const double lone_s = time_batch(scenario, {candidates.front()}, 1, options.repeats * 3);
+  progress("batch of " + std::to_string(options.candidates) + " on 1 thread");
+  const double one_thread_s = time_batch(scenario, candidates, 1, options.repeats);
+  progress("batch on " + std::to_string(all_threads) + " threads");
+  const double all_threads_s = time_batch(scenario, candidates, all_threads, options.repeats);
+
+  // Linearity: cost against simulated time and against batch size.
+  nlohmann::ordered_json by_duration = nlohmann::ordered_json::array();
+  for (const double duration : {10.0, 20.0, 40.0}) {
+    progress("duration " + std::to_string(duration) + " s");
+    Scenario shorter = scenario;
+    shorter.duration_s = duration;
+    const int n = std::max(8, options.candidates / 4);
+    const double s = time_batch(shorter, spread_candidates(study, n), all_threads, options.repeats);
+    by_duration.push_back({{"duration_s", duration}, {"candidates", n}, {"wall_s", s},
+                           {"wall_s_per_simulated_s", s / duration}, {"peak_rss_MB", peak_rss_MB()}});
+  }
+  nlohmann::ordered_json by_count = nlohmann::ordered_json::array();
+  for (const int n : {options.candidates / 4, options.candidates / 2, options.candidates}) {
+    progress("batch of " + std::to_string(n));
+    const double s = time_batch(scenario, spread_candidates(study, std::max(1, n)), all_threads, options.repeats);
+    by_count.push_back({{"candidates", n}, {"wall_s", s}, {"wall_s_per_candidate", s / std::max(1, n)}});
+  }
+
+  const double per_s_1 = options.candidates / one_thread_s;
+  const double per_s_all = options.candidates / all_threads_s;
+  nlohmann::ordered_json result = {
+      {"scenario", "class C (mean), 50 km/h, 40 s, dt 1 ms, loaded reference truck, compensated_skyhook"},
+      {"candidates", options.candidates},
+      {"evals_per_s_1_thread", per_s_1},
+      {"evals_per_s_all_threads", per_s_all},
+      {"threads", all_threads},
+      {"lone_candidate_ms", lone_s * 1e3},
+      {"parallel_efficiency", per_s_all / (per_s_1 * all_threads)},
+      {"block_size", kBlockSize},
+      {"road_generation_ms", road_ms},
+      {"repeats", options.repeats},
+      {"cost_against_duration", by_duration},
+      {"cost_against_candidates", by_count},
+      {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()}}},
+  };
+  std::filesystem::create_directories(options.out);
+  const auto file = std::filesystem::path(options.out) / "bench.json";
+  std::ofstream(file) << result.dump(2) << "\n";
+  std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
+}
+
+}  // namespace
+
+void register_bench_command(CLI::App& app) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Time the batched evaluator on the reference scenario (class C, 50 km/h, 40 s at\n"
+      "dt 1 ms, loaded reference truck, compensated skyhook, every metric): evaluations per\n"
+      "second on one and on all threads, a lone candidate's time, the parallel efficiency,\n"
+      "and the cost at three run lengths and three batch sizes. Writes DIR/bench.json.");
+  cmd->add_option("--threads", options->threads, "Threads for the parallel runs (0: all cores)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--candidates", options->candidates, "Candidates in the batch")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--repeats", options->repeats, "Repeats of each timing (the median is reported)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
+  cmd->callback([options] { run_bench(*options); });
+}
+
+}  // namespace hydroride::app

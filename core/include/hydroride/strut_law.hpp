@@ -1,0 +1,106 @@
+// The strut's force laws (MODEL.md 3) as plain functions of their coefficients, so the
+// one-strut model (StrutModel) and the simulator's batched kernel, which keeps the same
+// coefficients lane by lane, compute each force with the very same arithmetic.
+//
+// Template flags select a branch at compile time where the batched kernel needs a loop
+// free of library calls (pow, tanh) to vectorise; the runtime callers pick the flag from
+// the coefficient, so both paths give identical numbers.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace hydroride::strut_law {
+
+// Absolute gas pressure of the process law P = K / (V - n b)^gamma - a n^2 / V^2.
+// Past the lock the volume is held `min_free_m3` above n b: the force is then huge but
+// finite, and the caller's lock check is what ends the run.
+template <bool kIsothermal>
+inline double gas_pressure_Pa(double volume_m3, double co_volume_m3, double min_free_m3,
+                              double attraction_Pa_m6, double process_constant,
+                              [[maybe_unused]] double exponent) {
+  const double volume = std::max(volume_m3, co_volume_m3 + min_free_m3);
+  const double free_volume = volume - co_volume_m3;
+  const double volume2 = volume * volume;
+  if constexpr (kIsothermal) {
+    // K / (V - nb) - a n^2 / V^2 over one common denominator: one division, not two.
+    return (process_constant * volume2 - attraction_Pa_m6 * free_volume) / (free_volume * volume2);
+  } else {
+    return process_constant * std::pow(free_volume, -exponent) - attraction_Pa_m6 / volume2;
+  }
+}
+
+// The elastomer stops cannot pull: beyond s_max the force only pushes the strut out
+// (>= 0), below 0 it only pulls it in (<= 0), even when a fast rebound would make
+// k x + c v change sign.
+inline double stop_force_N(double stroke_m, double velocity_mps, double stroke_max_m,
+                           double stiffness_Npm, double damping_Nspm) {
+  const double over = stroke_m - stroke_max_m;
+  const double bump = over > 0.0 ? std::max(0.0, stiffness_Npm * over + damping_Nspm * velocity_mps) : 0.0;
+  const double rebound =
+      stroke_m < 0.0 ? std::min(0.0, stiffness_Npm * stroke_m + damping_Nspm * velocity_mps) : 0.0;
+  return bump + rebound;
+}
+
+// Effective flow area C(v, x_e): fixed orifices, the check valves in compression (v > 0),
+// and the proportional valve at its opening, clamped to [x_min, 1] (all K S products).
+inline double flow_area_m2(double velocity_mps, double opening, double min_opening,
+                           double fixed_area_m2, double check_area_m2, double valve_full_area_m2) {
+  const double x = std::clamp(opening, min_opening, 1.0);
+  return fixed_area_m2 + (velocity_mps > 0.0 ? check_area_m2 : 0.0) + valve_full_area_m2 * x;
+}
+
+// Orifice force sign(v) (rho A2 / 2) (A2 |v| / C)^n_e, its magnitude capped at the relief
+// force A2 dP_relief.
+template <bool kSquareLaw>
+inline double orifice_force_N(double velocity_mps, double flow_area, double annulus_area_m2,
+                              double half_rho_A2, double flow_exponent, double relief_force_N) {
+  const double q = annulus_area_m2 * std::abs(velocity_mps) / flow_area;
+  double force;
+  if constexpr (kSquareLaw) {
+    force = half_rho_A2 * (q * q);
+  } else {
+    force = half_rho_A2 * std::pow(q, flow_exponent);
+  }
+  return std::copysign(std::min(force, relief_force_N), velocity_mps);
+}
+
+// Seal friction F tanh(v / v_f).
+inline double seal_friction_N(double velocity_mps, double friction_N, double friction_velocity_mps) {
+  return friction_N * std::tanh(velocity_mps / friction_velocity_mps);
+}
+
+// Inverse valve map (MODEL.md 3.2): the opening that gives the wanted damper force at
+// compression velocity v. `other_force_N` is the laminar and friction force at v, which the
+// orifice does not make. Near v = 0 the command holds (that rule comes first); a force that
+// is not dissipative opens the valve fully; otherwise the opening is clamped to [x_min, 1].
+// Written as selects, not branches, so a loop over candidates vectorises.
+template <bool kSquareLaw>
+inline double valve_opening(double wanted_force_N, double velocity_mps, double hold,
+                            double hold_velocity_mps, double other_force_N, double half_rho_A2,
+                            double annulus_area_m2, double flow_exponent, double fixed_area_m2,
+                            double check_area_m2, double valve_full_area_m2, double min_opening) {
+  const double orifice = wanted_force_N - other_force_N;
+  const double ratio = half_rho_A2 / std::abs(orifice);
+  double root;
+  if constexpr (kSquareLaw) {
+    root = std::sqrt(ratio);
+  } else {
+    root = std::pow(ratio, 1.0 / flow_exponent);
+  }
+  const double wanted_area = annulus_area_m2 * std::abs(velocity_mps) * root;
+  const double fixed_area = fixed_area_m2 + (velocity_mps > 0.0 ? check_area_m2 : 0.0);
+  const double opening = std::clamp((wanted_area - fixed_area) / valve_full_area_m2, min_opening, 1.0);
+  const double dissipative = orifice * velocity_mps > 0.0 ? opening : 1.0;
+  return std::abs(velocity_mps) < hold_velocity_mps ? hold : dissipative;
+}
+
+// Skyhook on/off: hardest when the skyhook force -zs' would be dissipative (-zs' v > 0),
+// softest otherwise; near v = 0 the command holds.
+inline double onoff_opening(double body_velocity_mps, double velocity_mps, double hold,
+                            double hold_velocity_mps, double min_opening) {
+  const double wanted = -body_velocity_mps * velocity_mps > 0.0 ? min_opening : 1.0;
+  return std::abs(velocity_mps) < hold_velocity_mps ? hold : wanted;
+}
+
+}  // namespace hydroride::strut_law
