@@ -28,10 +28,14 @@ target_compile_options(hydroride_build_flags INTERFACE
   # No fused multiply-add contraction: a candidate's arithmetic must not depend on
   # whether the compiler vectorised the loop it sits in (bitwise determinism).
   -ffp-contract=off
+  # sqrt never sets errno, so a loop over candidates that takes square roots has no
+  # branch to a library call and vectorises (the values are the same IEEE roots).
+  -fno-math-errno
   # GCC 12 reports false "may be used uninitialized" inside its own AVX-512 intrinsic
   # headers when Eigen's dense code is built with -march=native.
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(HYDRORIDE_NATIVE AND NOT HYDRORIDE_SANITIZE)
+  # A block of 8 candidates fills one 512-bit register where the CPU has them.
   target_compile_options(hydroride_build_flags INTERFACE -march=native)
 endif()
 if(HYDRORIDE_SANITIZE)

@@ -5,32 +5,16 @@
 
 #include <omp.h>
 
-#include <memory>
-
 #include "batch_kernel.hpp"
+#include "kernels.hpp"
 
 namespace hydroride {
 
 using namespace detail;
 
-namespace {
-
-template <int W>
-void run_lanes(const Scenario& scenario, Lane* lanes, int count, bool fast, TimeSeries* series) {
-  if (fast) {
-    auto kernel = std::make_unique<BlockKernel<W, true>>(lanes, count);
-    kernel->run(scenario, series);
-  } else {
-    auto kernel = std::make_unique<BlockKernel<W, false>>(lanes, count);
-    kernel->run(scenario, series);
-  }
-}
-
-}  // namespace
-
 RunResult simulate(const Scenario& scenario, const Candidate& candidate, TimeSeries* series) {
   Lane lane = prepare_lane(scenario, candidate);
-  if (lane.running) run_lanes<1>(scenario, &lane, 1, fast_struts(lane.config), series);
+  if (lane.running) run_lone_lane(scenario, lane, fast_struts(lane.config), series);
   return lane.result;
 }
 
@@ -66,7 +50,7 @@ std::vector<RunResult> simulate_batch(const Scenario& scenario,
     std::vector<Lane> group;
     group.reserve(blocks[b].members.size());
     for (const int k : blocks[b].members) group.push_back(std::move(lanes[k]));
-    run_lanes<kBlockSize>(scenario, group.data(), static_cast<int>(group.size()), blocks[b].fast, nullptr);
+    run_block_lanes(scenario, group.data(), static_cast<int>(group.size()), blocks[b].fast);
     for (std::size_t m = 0; m < group.size(); ++m) lanes[blocks[b].members[m]] = std::move(group[m]);
   }
   std::vector<RunResult> results;

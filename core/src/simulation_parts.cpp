@@ -47,16 +47,17 @@ double accumulate(Lane& lane, const std::array<double, 3>& body_acc, const Corne
   accumulate_points(lane, body_acc, wk, in_window);
   bool any_lift = false;
   for (int i = 0; i < kCorners; ++i) {
-    const double s = f.stroke[i], s_max = c.strut[i].stroke_max_m();
-    const bool in_stop = s > s_max || s < 0.0;
+    const double s = f.stroke[i];
+    const bool in_stop = s > c.strut[i].stroke_max_m() || s < 0.0;
     if (in_window) {
       if (in_stop && !a.in_stop[i]) ++a.hits;
       const double travel = s - c.strut[i].static_stroke_m();
       a.sum_travel2[i] += travel * travel;
-      const double ratio = (f.tyre[i] - c.tyre_static_N[i]) / c.tyre_static_N[i];
+      const double ratio = (f.tyre[i] - c.tyre_static_N[i]) * c.inv_tyre_static[i];
       a.sum_tyre_ratio2[i] += ratio * ratio;
-      a.max_use = std::max(a.max_use, s / s_max);
-      a.min_use = std::min(a.min_use, s / s_max);
+      const double use = s * c.inv_stroke_max[i];
+      a.max_use = std::max(a.max_use, use);
+      a.min_use = std::min(a.min_use, use);
       a.energy_J += f.damper[i] * f.velocity[i] * dt;
       any_lift = any_lift || f.tyre[i] <= 0.0;
     }
@@ -236,6 +237,8 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
     c.valve_tau_s[i] = c.strut[i].valve_time_constant_s();
     c.inv_unsprung[i] = 1.0 / c.unsprung_kg[i];
     c.inv_valve_tau[i] = 1.0 / c.valve_tau_s[i];
+    c.inv_tyre_static[i] = 1.0 / c.tyre_static_N[i];
+    c.inv_stroke_max[i] = 1.0 / c.strut[i].stroke_max_m();
   }
   c.inv_sprung = 1.0 / c.sprung_kg;
   c.inv_pitch_inertia = 1.0 / c.pitch_inertia;

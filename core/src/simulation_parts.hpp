@@ -49,7 +49,7 @@ struct LaneConfig {
       strut_static_N{}, valve_tau_s{};
   double sprung_kg = 0, pitch_inertia = 0, roll_inertia = 0, h_pitch = 0, h_roll = 0;
   // Derived once so the inner loop multiplies instead of dividing.
-  std::array<double, kCorners> inv_unsprung{}, inv_valve_tau{};
+  std::array<double, kCorners> inv_unsprung{}, inv_valve_tau{}, inv_tyre_static{}, inv_stroke_max{};
   double inv_sprung = 0, inv_pitch_inertia = 0, inv_roll_inertia = 0;
   double sprung_h_pitch = 0, sprung_h_roll = 0;  // m_s h_p, m_s h_r (manoeuvre moments / a)
   double weight_h_pitch = 0, weight_h_roll = 0;  // m_s g h_p, m_s g h_r (gravity moments / angle)

@@ -41,7 +41,8 @@ inline RoadProfile::Sample RoadProfile::at(double x_m) const {
   const std::size_t n = z_left_m.size();
   assert(z_right_m.size() == n && dx_m > 0.0);
   if (n == 0) return {0.0, 0.0, 0.0, 0.0};
-  const double u = (x_m - x_start_m) / dx_m;
+  const double inv_dx = 1.0 / dx_m;  // one division instead of three
+  const double u = (x_m - x_start_m) * inv_dx;
   // `!(u > 0)` also catches a NaN position, which must not become an index.
   if (!(u > 0.0)) return {z_left_m.front(), z_right_m.front(), 0.0, 0.0};
   if (u >= static_cast<double>(n - 1)) return {z_left_m.back(), z_right_m.back(), 0.0, 0.0};
@@ -49,8 +50,8 @@ inline RoadProfile::Sample RoadProfile::at(double x_m) const {
   const double f = u - static_cast<double>(i);
   const double dz_left = z_left_m[i + 1] - z_left_m[i];
   const double dz_right = z_right_m[i + 1] - z_right_m[i];
-  return {z_left_m[i] + f * dz_left, z_right_m[i] + f * dz_right, dz_left / dx_m,
-          dz_right / dx_m};
+  return {z_left_m[i] + f * dz_left, z_right_m[i] + f * dz_right, dz_left * inv_dx,
+          dz_right * inv_dx};
 }
 
 inline double RoadProfile::x_end_m() const {

@@ -35,6 +35,6 @@ std::vector<RunResult> simulate_batch(const Scenario& scenario,
                                       const std::vector<Candidate>& candidates, int threads = 0);
 
 // Number of candidates that advance together in one block.
-inline constexpr int kBlockSize = 8;
+inline constexpr int kBlockSize = 16;
 
 }  // namespace hydroride

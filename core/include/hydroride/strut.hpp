@@ -254,10 +254,10 @@ inline double StrutModel::opening_for_force(double wanted_force_N, double veloci
   return flow_exponent_ == 2.0
              ? strut_law::valve_opening<true>(wanted_force_N, velocity_mps, hold, hold_velocity_mps_,
                                               other, half_rho_A2_, annulus_area_m2_, flow_exponent_,
-                                              fixed_area_m2_, check_area_m2_, valve_full_area_m2_, x_min_)
+                                              fixed_area_m2_, check_area_m2_, 1.0 / valve_full_area_m2_, x_min_)
              : strut_law::valve_opening<false>(wanted_force_N, velocity_mps, hold, hold_velocity_mps_,
                                                other, half_rho_A2_, annulus_area_m2_, flow_exponent_,
-                                               fixed_area_m2_, check_area_m2_, valve_full_area_m2_, x_min_);
+                                               fixed_area_m2_, check_area_m2_, 1.0 / valve_full_area_m2_, x_min_);
 }
 
 }  // namespace hydroride

@@ -74,12 +74,13 @@ inline double seal_friction_N(double velocity_mps, double friction_N, double fri
 // compression velocity v. `other_force_N` is the laminar and friction force at v, which the
 // orifice does not make. Near v = 0 the command holds (that rule comes first); a force that
 // is not dissipative opens the valve fully; otherwise the opening is clamped to [x_min, 1].
-// Written as selects, not branches, so a loop over candidates vectorises.
+// Written as selects, not branches, so a loop over candidates vectorises; the valve's full
+// area comes as its inverse, so the map costs one division and one root.
 template <bool kSquareLaw>
 inline double valve_opening(double wanted_force_N, double velocity_mps, double hold,
                             double hold_velocity_mps, double other_force_N, double half_rho_A2,
                             double annulus_area_m2, double flow_exponent, double fixed_area_m2,
-                            double check_area_m2, double valve_full_area_m2, double min_opening) {
+                            double check_area_m2, double inv_valve_full_area, double min_opening) {
   const double orifice = wanted_force_N - other_force_N;
   const double ratio = half_rho_A2 / std::abs(orifice);
   double root;
@@ -90,7 +91,7 @@ inline double valve_opening(double wanted_force_N, double velocity_mps, double h
   }
   const double wanted_area = annulus_area_m2 * std::abs(velocity_mps) * root;
   const double fixed_area = fixed_area_m2 + (velocity_mps > 0.0 ? check_area_m2 : 0.0);
-  const double opening = std::clamp((wanted_area - fixed_area) / valve_full_area_m2, min_opening, 1.0);
+  const double opening = std::clamp((wanted_area - fixed_area) * inv_valve_full_area, min_opening, 1.0);
   const double dissipative = orifice * velocity_mps > 0.0 ? opening : 1.0;
   return std::abs(velocity_mps) < hold_velocity_mps ? hold : dissipative;
 }
@@ -101,6 +102,28 @@ inline double onoff_opening(double body_velocity_mps, double velocity_mps, doubl
                             double hold_velocity_mps, double min_opening) {
   const double wanted = -body_velocity_mps * velocity_mps > 0.0 ? min_opening : 1.0;
   return std::abs(velocity_mps) < hold_velocity_mps ? hold : wanted;
+}
+
+// The gas pressure (isothermal) and the square-law orifice force together, with one
+// division for both: the batched kernel's common case, where divisions bound the speed.
+// Equal to gas_pressure_Pa<true> and orifice_force_N<true> up to round-off.
+struct GasAndOrifice {
+  double pressure_Pa, orifice_N;
+};
+inline GasAndOrifice gas_and_orifice(double volume_m3, double co_volume_m3, double min_free_m3,
+                                     double attraction_Pa_m6, double process_constant,
+                                     double velocity_mps, double flow_area, double annulus_area_m2,
+                                     double half_rho_A2, double relief_force_N) {
+  const double volume = std::max(volume_m3, co_volume_m3 + min_free_m3);
+  const double free_volume = volume - co_volume_m3;
+  const double volume2 = volume * volume;
+  const double gas_denominator = free_volume * volume2;
+  const double area2 = flow_area * flow_area;
+  const double inv = 1.0 / (gas_denominator * area2);
+  const double pressure = (process_constant * volume2 - attraction_Pa_m6 * free_volume) * (area2 * inv);
+  const double q = annulus_area_m2 * velocity_mps;
+  const double force = half_rho_A2 * (q * q) * (gas_denominator * inv);
+  return {pressure, std::copysign(std::min(force, relief_force_N), velocity_mps)};
 }
 
 }  // namespace hydroride::strut_law

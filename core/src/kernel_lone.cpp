@@ -1,0 +1,19 @@
+// The batched kernel for a lone candidate: a block of one, the same arithmetic.
+#include "batch_kernel.hpp"
+#include "kernels.hpp"
+
+#include <memory>
+
+namespace hydroride::detail {
+
+void run_lone_lane(const Scenario& scenario, Lane& lane, bool fast, TimeSeries* series) {
+  if (fast) {
+    auto kernel = std::make_unique<BlockKernel<1, true>>(&lane, 1);
+    kernel->run(scenario, series);
+  } else {
+    auto kernel = std::make_unique<BlockKernel<1, false>>(&lane, 1);
+    kernel->run(scenario, series);
+  }
+}
+
+}  // namespace hydroride::detail

@@ -1,0 +1,122 @@
+// The batched kernel: every candidate's metrics are bitwise identical whatever batch it is
+// in, its position, and the thread count, and equal to the plain one-candidate reference
+// loop within 1e-12 relative; odd candidates (other strut kinds, infeasible, diverging)
+// do not disturb their neighbours.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "hydroride/evaluate.hpp"
+#include "hydroride/reference_simulator.hpp"
+#include "hydroride/simulate.hpp"
+#include "sim_fixtures.hpp"
+
+using namespace hydroride;
+
+namespace {
+
+std::vector<Candidate> spread(const TruckParams& truck, int count) {
+  std::vector<Candidate> batch;
+  for (int k = 0; k < count; ++k) {
+    ControllerParams p = fixtures::controller(fixtures::kAllLaws[k % 7]);
+    p.c_sky_front_Nspm = 1.0e5 + 2.0e4 * k;
+    p.c_sky_rear_Nspm = 3.0e5 + 1.0e4 * k;
+    p.k_pitch = 0.4 + 0.05 * k;
+    batch.push_back({truck, p});
+  }
+  return batch;
+}
+
+void require_identical(const RunResult& a, const RunResult& b) {
+  REQUIRE(a.status == b.status);
+  REQUIRE(a.metrics.size() == b.metrics.size());
+  for (std::size_t m = 0; m < a.metrics.size(); ++m) {
+    INFO(a.metrics[m].first);
+    REQUIRE(a.metrics[m].second == b.metrics[m].second);  // bit for bit
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a candidate's metrics do not depend on its batch, position or thread count") {
+  const TruckParams truck = fixtures::reference_truck();
+  const Scenario scenario = fixtures::iso_scenario('C', 50 / 3.6, 3.0, 0.5, 4);
+  const auto batch = spread(truck, 2 * kBlockSize + 3);  // full blocks and a partial one
+  const auto one_thread = simulate_batch(scenario, batch, 1);
+  const auto two_threads = simulate_batch(scenario, batch, 2);
+  std::vector<Candidate> shuffled;
+  for (std::size_t k = 0; k < batch.size(); ++k) shuffled.push_back(batch[(k * 7) % batch.size()]);
+  const auto moved = simulate_batch(scenario, shuffled, 2);
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    INFO("candidate " << k);
+    const RunResult alone = simulate(scenario, batch[k]);
+    REQUIRE(alone.status == RunStatus::ok);
+    require_identical(one_thread[k], alone);
+    require_identical(two_threads[k], alone);
+  }
+  for (std::size_t k = 0; k < batch.size(); ++k) require_identical(moved[k], one_thread[(k * 7) % batch.size()]);
+}
+
+TEST_CASE("the kernel agrees with the plain reference loop within 1e-12 relative") {
+  TruckParams truck = fixtures::reference_truck();
+  truck.points = {{"cab", -1.0, 2.0, 6.0}};
+  const Scenario scenario = fixtures::iso_scenario('D', 50 / 3.6, 4.0, 1.0, 9);
+  TruckParams general = truck;  // a strut kind the vectorised path does not cover
+  general.strut_rear.gas_process = GasProcess::polytropic;
+  general.strut_front.friction_force_N = 2000.0;
+  for (const TruckParams* t : {&truck, &general}) {
+    for (const ControlLaw law : fixtures::kAllLaws) {
+      INFO(control_law_name(law) << (t == &general ? " (general struts)" : ""));
+      const Candidate candidate{*t, fixtures::controller(law)};
+      const RunResult kernel = simulate(scenario, candidate);
+      const RunResult reference = simulate_reference(scenario, candidate);
+      REQUIRE(kernel.status == RunStatus::ok);
+      REQUIRE(reference.status == RunStatus::ok);
+      REQUIRE(kernel.metrics.size() == reference.metrics.size());
+      for (std::size_t m = 0; m < kernel.metrics.size(); ++m) {
+        const double a = kernel.metrics[m].second, b = reference.metrics[m].second;
+        INFO(kernel.metrics[m].first << ": " << a << " vs " << b);
+        CHECK(std::abs(a - b) <= 1e-12 * std::max(std::abs(b), 1e-300));
+      }
+    }
+  }
+}
+
+TEST_CASE("odd candidates in a batch do not disturb their neighbours") {
+  const TruckParams truck = fixtures::reference_truck();
+  TruckParams infeasible = truck;
+  infeasible.strut_front.precharge_Pa = 9.0e6;  // tops out: static stroke below zero
+  TruckParams general = truck;
+  general.strut_front.flow_exponent = 1.8;
+  Scenario scenario = fixtures::iso_scenario('C', 50 / 3.6, 2.0, 0.0, 2);
+  const auto law = fixtures::controller(ControlLaw::compensated_skyhook);
+  std::vector<Candidate> batch = {{truck, law}, {infeasible, law}, {general, law}, {truck, law}};
+  const auto results = simulate_batch(scenario, batch, 2);
+  CHECK(results[1].status == RunStatus::infeasible);
+  CHECK_THAT(results[1].reason, Catch::Contains("strut front"));
+  require_identical(results[2], simulate(scenario, batch[2]));
+  const RunResult alone = simulate(scenario, batch[0]);
+  require_identical(results[0], alone);
+  require_identical(results[3], alone);
+}
+
+TEST_CASE("evaluate fills a candidate x scenario table with a status per cell") {
+  const TruckParams truck = fixtures::reference_truck();
+  TruckParams weak = truck;
+  weak.strut_rear.precharge_Pa = 1.0e6;  // cannot carry the loaded rear axle
+  Scenario loaded = fixtures::iso_scenario('C', 50 / 3.6, 2.0, 0.5, 3);
+  Scenario empty = loaded;
+  empty.load_case = "empty";
+  const auto law = fixtures::controller(ControlLaw::skyhook);
+  const MetricsTable table = evaluate({loaded, empty}, {{truck, law}, {weak, law}}, {2});
+  REQUIRE(table.candidates() == 2);
+  REQUIRE(table.scenarios() == 2);
+  const int heave = table.metric_index("rms_heave_acc_mps2");
+  REQUIRE(heave >= 0);
+  CHECK(table.status(0, 0) == RunStatus::ok);
+  CHECK(table.status(1, 0) == RunStatus::infeasible);
+  CHECK(table.status(1, 1) == RunStatus::ok);  // the empty truck still sits in the stroke
+  CHECK(std::isnan(table.value(1, 0, heave)));
+  CHECK(table.value(0, 0, heave) == simulate(loaded, {truck, law}).metric("rms_heave_acc_mps2"));
+  CHECK(table.metric_index("no_such_metric") == -1);
+}
