@@ -2,7 +2,11 @@
 // metrics.json, comparison.md / .csv and, on request, one time series per run.
 #include <omp.h>
 
+#include <cstdio>
+#include <fstream>
 #include <iostream>
+
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "hydroride/input_error.hpp"
@@ -18,13 +22,41 @@ struct SimulateOptions {
   std::string study;
   std::string out = "results/simulate";
   std::vector<std::string> overrides;
+  std::string design;
   bool timeseries = false;
   int record_every = 1;
   int threads = 0;
 };
 
+// A design file (optimize's best.json: {"design": {"<key>": value, ...}}) as overrides,
+// applied before the command line's own --set values.
+std::vector<std::string> design_overrides(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open the design file");
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(file + ": not valid JSON");
+  }
+  if (!json.is_object() || !json.contains("design") || !json["design"].is_object())
+    throw InputError(file + ": expected an object with a \"design\" object of key: value pairs");
+  std::vector<std::string> overrides;
+  for (const auto& [key, value] : json["design"].items()) {
+    if (!value.is_number())
+      throw InputError(file + ": design." + key + " = " + value.dump() + ": expected a number");
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", value.get<double>());
+    overrides.push_back(key + "=" + text);
+  }
+  return overrides;
+}
+
 void run_simulate(const SimulateOptions& options) {
-  const studies::Study study = studies::load_study(options.study, options.overrides);
+  std::vector<std::string> overrides;
+  if (!options.design.empty()) overrides = design_overrides(options.design);
+  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+  const studies::Study study = studies::load_study(options.study, overrides);
   if (study.controllers.empty())
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
   if (study.scenarios.empty())
@@ -74,6 +106,9 @@ void register_simulate_command(CLI::App& app) {
   cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
   cmd->add_option("--set", options->overrides,
                   "Override a study value, e.g. --set strut.front.precharge_Pa=3.1e6 (repeatable)");
+  cmd->add_option("--design", options->design,
+                  "Apply a design file (optimize's best.json) before the --set overrides")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--timeseries", options->timeseries,
                 "Also write every run's time series (body states and accelerations, strut "
                 "strokes and forces, valve openings, tyre forces)");
