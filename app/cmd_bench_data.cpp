@@ -1,0 +1,114 @@
+// `hydroride bench-data`: synthetic damper bench data from one axle's strut model (a
+// velocity sweep at several valve openings, with optional noise and gross outliers), the
+// input `hydroride fit` reads, for tests and demos.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "hydroride/input_error.hpp"
+#include "hydroride/optimize/bench_data.hpp"
+#include "hydroride/optimize/damper_fit_force.hpp"
+#include "hydroride/optimize/damper_fit_truck.hpp"
+
+namespace hydroride::app {
+
+namespace {
+
+struct BenchDataOptions {
+  std::string strut_file;
+  std::vector<std::string> overrides;
+  std::string axle;
+  optimize::BenchSweep sweep;
+  std::string out;
+};
+
+std::string format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+void check_sweep(const optimize::BenchSweep& sweep) {
+  if (sweep.openings.empty()) throw InputError("--openings: give at least one opening");
+  for (const double x : sweep.openings) {
+    if (!(x >= 0.0 && x <= 1.0)) throw InputError("--openings " + format("%g", x) + ": must be within [0, 1]");
+  }
+  if (!(sweep.velocity_max_mps > 0.0 && std::isfinite(sweep.velocity_max_mps)))
+    throw InputError("--velocity-max " + format("%g", sweep.velocity_max_mps) + ": must be > 0 m/s");
+  if (sweep.points_per_opening < 2)
+    throw InputError("--points " + std::to_string(sweep.points_per_opening) + ": must be >= 2 per opening");
+  if (!(sweep.noise_N >= 0.0 && std::isfinite(sweep.noise_N)))
+    throw InputError("--noise-N " + format("%g", sweep.noise_N) + ": must be >= 0 N");
+  if (!(sweep.outlier_fraction >= 0.0 && sweep.outlier_fraction < 1.0))
+    throw InputError("--outliers " + format("%g", sweep.outlier_fraction) + ": must be within [0, 1)");
+}
+
+void run_bench_data(const BenchDataOptions& options) {
+  check_sweep(options.sweep);
+  const optimize::TruckSource source = optimize::load_truck_source(options.strut_file, options.overrides);
+  const Axle axle = options.axle == "rear" ? Axle::rear : Axle::front;
+  const StrutParams& params = source.truck.strut(axle);
+  if (params.type != StrutType::hydropneumatic)
+    throw InputError(source.name + ": strut." + axle_name(axle) + ".type = \"linear\": bench data needs a "
+                     "hydropneumatic strut's orifice damper");
+  // The damper does not depend on the load; any load case prepares the model.
+  const StrutModel strut(params, static_strut_load_N(source.truck.load_cases.front(), axle),
+                         params.precharge_temperature_K);
+  const optimize::BenchData data = optimize::synthesize_bench_data(strut, options.sweep);
+
+  std::vector<std::string> comment{
+      "Synthetic bench data from `hydroride bench-data`: strut." + std::string(axle_name(axle)) + " of " +
+          source.name + ",",
+      format("%g", options.sweep.points_per_opening) + " velocities from -" +
+          format("%g", options.sweep.velocity_max_mps) + " to " + format("%g", options.sweep.velocity_max_mps) +
+          " m/s per opening, Gaussian noise " + format("%g", options.sweep.noise_N) + " N, outliers " +
+          format("%g", options.sweep.outlier_fraction) + ", seed " + std::to_string(options.sweep.seed) + ".",
+      "The strut's damper coefficients (the answer a fit should find):"};
+  const auto truth = optimize::coefficients_of(params);
+  for (std::size_t k = 0; k < optimize::kCoefficients; ++k)
+    comment.push_back("  " + std::string(optimize::coefficient_info(k).key) + " = " + format("%.10g", truth[k]));
+  optimize::write_bench_csv(options.out, data, comment);
+  std::cout << "Wrote " << data.size() << " bench samples (" << options.sweep.openings.size()
+            << " openings) of strut." << axle_name(axle) << " of " << source.name << " to " << options.out << "\n";
+}
+
+}  // namespace
+
+void register_bench_data_command(CLI::App& app) {
+  auto options = std::make_shared<BenchDataOptions>();
+  CLI::App* command = app.add_subcommand(
+      "bench-data",
+      "Synthetic damper bench data from one axle's strut model, as `fit` reads it:\n"
+      "velocity_m_per_s (> 0 in compression), valve_opening (x_e), force_N. At each opening\n"
+      "the velocity sweeps -v..v evenly; the force is the strut's damper force plus Gaussian\n"
+      "noise; then a share of the samples, drawn at random, gets a gross error of either\n"
+      "sign, 10-30% of the largest force. The strut's coefficients head the file as comments.");
+  command->add_option("--strut", options->strut_file,
+                      "Truck or strut file (TOML, layered over the embedded reference truck); "
+                      "default: the reference truck")
+      ->check(CLI::ExistingFile);
+  command->add_option("--set", options->overrides,
+                      "Override a strut value, e.g. strut.front.orifice_discharge_coeff=0.68 (repeatable)");
+  command->add_option("--axle", options->axle, "Which axle's strut: front or rear")
+      ->required()
+      ->check(CLI::IsMember({"front", "rear"}));
+  command->add_option("--openings", options->sweep.openings, "Valve openings x_e, comma separated, each in [0, 1]")
+      ->delimiter(',')
+      ->capture_default_str();
+  command->add_option("--velocity-max", options->sweep.velocity_max_mps, "Sweep -v..v [m/s]")->capture_default_str();
+  command->add_option("--points", options->sweep.points_per_opening, "Velocities per opening (>= 2)")
+      ->capture_default_str();
+  command->add_option("--noise-N", options->sweep.noise_N, "Standard deviation of the force noise [N]")
+      ->capture_default_str();
+  command->add_option("--outliers", options->sweep.outlier_fraction, "Share of samples with a gross error, [0, 1)")
+      ->capture_default_str();
+  command->add_option("--seed", options->sweep.seed, "Random seed")->capture_default_str();
+  command->add_option("--out", options->out, "CSV file to write")->required();
+  command->callback([options] { run_bench_data(*options); });
+}
+
+}  // namespace hydroride::app

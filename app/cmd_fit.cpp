@@ -1,0 +1,170 @@
+// `hydroride fit`: fits one axle's damper coefficients to bench data with Ceres and writes
+// the estimates with their uncertainty (fit.json), a truck file carrying the fitted strut
+// that studies use directly, and the data and curves scripts/plot_fit.py draws.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "hydroride/input_error.hpp"
+#include "hydroride/optimize/bench_data.hpp"
+#include "hydroride/optimize/damper_fit.hpp"
+#include "hydroride/optimize/damper_fit_output.hpp"
+#include "hydroride/optimize/damper_fit_truck.hpp"
+
+namespace hydroride::app {
+
+namespace {
+
+struct FitCommandOptions {
+  std::string bench;
+  std::string strut_file;
+  std::vector<std::string> overrides;
+  std::string axle;
+  std::string model = "orifice";
+  std::vector<std::string> free, fix;
+  std::string loss = "none";
+  bool skip_bad_rows = false;
+  double opening = 0.5;
+  bool single_start = false;
+  int max_iterations = 200;
+  std::string out = "results/fit";
+};
+
+std::string format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+void print_summary(const optimize::DamperFit& fit, const optimize::BenchData& data) {
+  std::cout << "coefficient, value, standard error, 95% interval\n";
+  for (const auto& c : fit.coefficients) {
+    std::cout << c.key << ", " << format("%.6g", c.value);
+    if (!c.free) {
+      std::cout << ", fixed\n";
+    } else if (!std::isfinite(c.std_error)) {
+      std::cout << ", not determined\n";
+    } else {
+      std::cout << ", " << format("%.3g", c.std_error) << ", [" << format("%.6g", c.ci95_low) << ", "
+                << format("%.6g", c.ci95_high) << "]\n";
+    }
+  }
+  std::cout << "rmse " << format("%.4g", fit.rmse_N) << " N (" << format("%.4g", fit.rmse_inliers_N)
+            << " N within 3 sigma), R^2 " << format("%.6f", fit.r2)
+            << ", max |residual| " << format("%.4g", fit.max_residual_N) << " N, residual sigma "
+            << format("%.4g", fit.residual_sigma_N) << " N; " << fit.samples_used << " samples used, "
+            << fit.samples_rejected << " rows rejected, " << fit.outliers << " beyond 3 sigma; "
+            << fit.termination << " (start " << fit.best_start + 1 << " of " << fit.starts.size() << ")\n";
+  if (data.rejected_rows > 0) std::cout << "first rejected row: " << data.first_rejection << "\n";
+  for (const auto& note : fit.notes) std::cout << "note: " << note << "\n";
+  // Warnings go to stderr: a fit with one still succeeds, but must not pass unread.
+  for (const auto& warning : fit.warnings) std::cerr << "hydroride: warning: " << warning << "\n";
+}
+
+void run_fit(const FitCommandOptions& options) {
+  if (!(options.opening >= 0.0 && options.opening <= 1.0))
+    throw InputError("--opening " + format("%g", options.opening) + ": must be within [0, 1]");
+  if (options.max_iterations < 1)
+    throw InputError("--max-iterations " + std::to_string(options.max_iterations) + ": must be >= 1");
+
+  optimize::FitOptions fit_options;
+  fit_options.model = optimize::FitModel::named(options.model);
+  for (const auto& key : options.free) fit_options.model.set_free(key, true, "--free");
+  for (const auto& key : options.fix) fit_options.model.set_free(key, false, "--fix");
+  fit_options.loss = optimize::LossSpec::parse(options.loss);
+  fit_options.multi_start = !options.single_start;
+  fit_options.max_iterations = options.max_iterations;
+
+  optimize::TruckSource source = optimize::load_truck_source(options.strut_file, options.overrides);
+  const Axle axle = options.axle == "rear" ? Axle::rear : Axle::front;
+  optimize::BenchReadOptions read;
+  read.skip_bad_rows = options.skip_bad_rows;
+  read.opening_when_absent = options.opening;
+  const optimize::BenchData data = optimize::read_bench_csv(options.bench, read);
+
+  const optimize::DamperFit fit = optimize::fit_damper(source.truck.strut(axle), data, fit_options);
+
+  const std::filesystem::path out(options.out);
+  const std::string table = std::string("strut.") + axle_name(axle);
+  optimize::write_fit_json(out / "fit.json", fit, {options.bench, source.name, axle_name(axle)});
+  TruckParams fitted_truck = source.truck;
+  (axle == Axle::front ? fitted_truck.strut_front : fitted_truck.strut_rear) = fit.fitted;
+  optimize::write_fitted_truck_toml(
+      out / "fitted_strut.toml", source.document, fitted_truck,
+      {"Written by `hydroride fit`: " + table + " of " + source.name + " with its damper fitted to " +
+           options.bench + " (model " + fit.model_name + ", loss " + fit.loss + "; see fit.json).",
+       "The whole truck, so `hydroride strut --truck` reads it and a study can include it."});
+  optimize::write_fit_samples_csv(out / "fit_samples.csv", data, fit);
+
+  double velocity_max_mps = 0.0;
+  for (const double v : data.velocity_mps) velocity_max_mps = std::max(velocity_max_mps, std::abs(v));
+  const StrutModel fitted(fit.fitted, static_strut_load_N(source.truck.load_cases.front(), axle),
+                          fit.fitted.precharge_temperature_K);
+  optimize::write_fit_curve_csv(out / "fit_curve.csv", fitted, optimize::curve_openings(data), velocity_max_mps, 401);
+
+  std::cout << table << " of " << source.name << " fitted to " << data.size() << " samples of " << options.bench
+            << " (model " << fit.model_name << ", loss " << fit.loss << ")\n";
+  print_summary(fit, data);
+  std::cout << "Wrote " << (out / "fit.json").string() << ", fitted_strut.toml, fit_samples.csv and fit_curve.csv;"
+            << " plot them with /usr/bin/python3 scripts/plot_fit.py " << out.string() << "\n";
+}
+
+}  // namespace
+
+void register_fit_command(CLI::App& app) {
+  auto options = std::make_shared<FitCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "fit",
+      "Fit one axle's damper coefficients (MODEL.md 3.2, 8) to bench data with Ceres.\n"
+      "The bench CSV has a header with velocity_m_per_s (or velocity_mm_per_s), force_N (or\n"
+      "force_kN) and optionally valve_opening (x_e, 0..1), stroke_m, temperature_K; v > 0 in\n"
+      "compression. The geometry comes from the strut file; the model says which\n"
+      "coefficients are free: orifice = orifice_discharge_coeff, check_discharge_coeff,\n"
+      "valve_discharge_coeff; full = those and flow_exponent, laminar_damping_Nspm,\n"
+      "friction_force_N, relief_pressure_Pa. Writes DIR/fit.json (value, std_error and ci95\n"
+      "of each coefficient, rmse_N, r2, max_residual_N, samples_used, samples_rejected,\n"
+      "termination, the solver's report, correlations, warnings), DIR/fitted_strut.toml (the\n"
+      "truck with the fitted strut: `strut --truck` and studies accept it), and\n"
+      "DIR/fit_samples.csv, DIR/fit_curve.csv for scripts/plot_fit.py. Coefficients the data\n"
+      "cannot determine or tell apart are named in a warning on stderr.");
+  command->add_option("bench", options->bench, "Bench CSV file")->required()->check(CLI::ExistingFile);
+  command->add_option("--strut", options->strut_file,
+                      "Truck or strut file (TOML, layered over the embedded reference truck); "
+                      "default: the reference truck")
+      ->check(CLI::ExistingFile);
+  command->add_option("--set", options->overrides,
+                      "Override a value of the strut file, e.g. strut.front.orifice_diameter_m=0.0042 "
+                      "(repeatable)");
+  command->add_option("--axle", options->axle, "Which axle's strut: front or rear")
+      ->required()
+      ->check(CLI::IsMember({"front", "rear"}));
+  command->add_option("--model", options->model, "orifice or full")->capture_default_str();
+  command->add_option("--free", options->free, "Also fit these coefficients (comma separated keys)")
+      ->delimiter(',');
+  command->add_option("--fix", options->fix,
+                      "Hold these coefficients at the strut file's values (comma separated keys)")
+      ->delimiter(',');
+  command->add_option("--loss", options->loss,
+                      "none, or a robust loss with its scale in N: huber:2000, cauchy:2000, soft_l1:2000")
+      ->capture_default_str();
+  command->add_flag("--skip-bad-rows", options->skip_bad_rows,
+                    "Leave out rows with a bad, missing or non-finite cell (counted in the report) "
+                    "instead of stopping");
+  command->add_option("--opening", options->opening,
+                      "Valve opening x_e of every sample when the CSV has no valve_opening column")
+      ->capture_default_str();
+  command->add_flag("--single-start", options->single_start,
+                    "One start from the strut file's values instead of several");
+  command->add_option("--max-iterations", options->max_iterations, "Solver iterations per start")
+      ->capture_default_str();
+  command->add_option("--out", options->out, "Output directory")->capture_default_str();
+  command->callback([options] { run_fit(*options); });
+}
+
+}  // namespace hydroride::app
