@@ -1,3 +1,5 @@
+// Pieces of the simulator shared by the batched kernel and the reference loop: lane
+// preparation, the control laws as gains, metric accumulation, drive and road inputs.
 #include "simulation_parts.hpp"
 
 #include <algorithm>
