@@ -206,22 +206,27 @@ std::vector<std::string> ordered(TableReader& tables, const std::vector<std::str
   return names;
 }
 
-// A paper figure must name a scenario and controllers the study runs.
-void check_paper_result(const PaperResult& p, const Study& study) {
-  auto has_controller = [&study](const std::string& name) {
-    for (const auto& c : study.controllers) {
-      if (c.name == name) return true;
-    }
-    return false;
+// A paper figure must name a scenario and controllers the study defines; one whose
+// scenario or controllers are not run this time (a --set selection) is left out.
+bool paper_result_runs(const PaperResult& p, const Study& study, const std::vector<std::string>& scenarios,
+                       const std::vector<std::string>& controllers) {
+  auto defined = [](const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
   };
-  bool has_scenario = false;
-  for (const auto& s : study.scenarios) has_scenario = has_scenario || s.name == p.scenario;
-  if (!has_scenario)
-    throw InputError("paper_result: scenario '" + p.scenario + "' is not run by the study");
+  if (!defined(scenarios, p.scenario))
+    throw InputError("paper_result: scenario '" + p.scenario + "' is not defined by the study");
   for (const auto* name : {&p.controller, &p.baseline}) {
-    if (!has_controller(*name))
-      throw InputError("paper_result: controller '" + *name + "' is not run by the study");
+    if (!defined(controllers, *name))
+      throw InputError("paper_result: controller '" + *name + "' is not defined by the study");
   }
+  bool runs = false;
+  for (const auto& s : study.scenarios) runs = runs || s.name == p.scenario;
+  for (const auto* name : {&p.controller, &p.baseline}) {
+    bool found = false;
+    for (const auto& c : study.controllers) found = found || c.name == *name;
+    runs = runs && found;
+  }
+  return runs;
 }
 
 }  // namespace
@@ -265,7 +270,13 @@ Study load_study(const StudyDocument& document) {
           TableReader(document, *table, "paper_result[" + std::to_string(k) + "]")));
     }
   }
-  for (const auto& p : study.paper_results) check_paper_result(p, study);
+  std::vector<PaperResult> running;
+  const auto defined_scenarios = root.has("scenario") ? root.table("scenario").keys() : std::vector<std::string>{};
+  const auto defined_controllers = root.has("controller") ? root.table("controller").keys() : std::vector<std::string>{};
+  for (const auto& p : study.paper_results) {
+    if (paper_result_runs(p, study, defined_scenarios, defined_controllers)) running.push_back(p);
+  }
+  study.paper_results = std::move(running);
   root.finish();
   return study;
 }
