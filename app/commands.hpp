@@ -9,6 +9,7 @@ void register_strut_command(CLI::App& app);
 void register_road_command(CLI::App& app);
 void register_simulate_command(CLI::App& app);
 void register_bench_command(CLI::App& app);
+void register_optimize_command(CLI::App& app);
 void register_fit_command(CLI::App& app);
 void register_bench_data_command(CLI::App& app);
 

@@ -1,0 +1,81 @@
+// `hydroride optimize`: a design study (NLopt searches over the [design] variables of a
+// study file), recorded as it goes in DIR/evaluations.csv and summarised at the end in
+// DIR/best.json, DIR/summary.md and DIR/convergence.svg. Killed, it continues with
+// --resume. The study-file sections it reads are described in
+// optimize/include/hydroride/optimize/optimize_spec.hpp.
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "hydroride/optimize/optimize_report.hpp"
+#include "hydroride/optimize/optimize_run.hpp"
+#include "hydroride/optimize/optimize_spec.hpp"
+#include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/studies/study.hpp"
+
+namespace hydroride::app {
+
+namespace {
+
+struct OptimizeOptions {
+  std::string study;
+  std::string out;  // empty: results/optimize/<study name>
+  std::vector<std::string> overrides;
+  bool resume = false;
+  int threads = 0;
+};
+
+void run_optimize(const OptimizeOptions& options) {
+  const studies::StudyDocument document = studies::study_document(options.study, options.overrides);
+  studies::Study study = studies::load_study(document);
+  if (study.name.empty()) study.name = std::filesystem::path(options.study).stem().string();
+  const optimize::OptimizeSpec spec = optimize::read_optimize_spec(document, study);
+  const std::filesystem::path out = options.out.empty() ? std::filesystem::path("results/optimize") / study.name
+                                                        : std::filesystem::path(options.out);
+  optimize::RunOptions run_options;
+  run_options.out = out;
+  run_options.resume = options.resume;
+  run_options.threads = options.threads;
+  run_options.progress = optimize::ProgressLine::stderr_is_terminal();
+  const optimize::OptimizeRun run = optimize::run_optimization(document, study, spec, run_options);
+  optimize::write_optimize_outputs(out, study, spec, run);
+
+  const auto& best = run.evaluations[run.best];
+  std::printf("Best design of %s: objective %.6g (reference %s = %.6g), %s\n", spec.controller.c_str(),
+              best.score.objective, spec.objective.reference.c_str(), run.reference_objective,
+              best.score.feasible ? "feasible" : ("NOT feasible: " + optimize::infeasibility(spec, best)).c_str());
+  for (std::size_t i = 0; i < spec.variables.size(); ++i)
+    std::printf("  %s = %.6g\n", spec.variables[i].name.c_str(), best.values[i]);
+  std::printf("%zu evaluations (%d this session), %.1f s this session.\n", run.evaluations.size(),
+              run.session_evaluations, run.session_time_s);
+  std::printf("Wrote %s: evaluations.csv, best.json, summary.md, convergence.svg.\n", out.string().c_str());
+  if (!best.score.feasible) std::fprintf(stderr, "hydroride: warning: no feasible design was found\n");
+}
+
+}  // namespace
+
+void register_optimize_command(CLI::App& app) {
+  auto options = std::make_shared<OptimizeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "optimize",
+      "Search the design space of a study for its best design.\n"
+      "The study's [design.<name>] tables name the variables (any numeric key of the truck,\n"
+      "its struts or the designed controller, with bounds and scale), [objective] the\n"
+      "weighted metrics normalised by a reference design, [[constraint]] the limits, and\n"
+      "[optimize] the controller, scenarios, NLopt algorithms and budget (see\n"
+      "studies/tune_gains.toml). Writes DIR/evaluations.csv as it goes (one row per\n"
+      "evaluation), then DIR/best.json (apply it with simulate --design), DIR/summary.md\n"
+      "and DIR/convergence.svg. The result depends only on the study, not on --threads.");
+  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out, "Output directory (default: results/optimize/<study name>)");
+  cmd->add_flag("--resume", options->resume,
+                "Continue the run recorded in DIR/evaluations.csv: the searches are replayed against the "
+                "recorded evaluations, so none is redone or lost and the result is the uninterrupted run's");
+  cmd->add_option("--set", options->overrides,
+                  "Override a study value, e.g. --set optimize.max_evaluations=50 (repeatable)");
+  cmd->add_option("--threads", options->threads, "Threads evaluating the designs (0: all cores)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->callback([options] { run_optimize(*options); });
+}
+
+}  // namespace hydroride::app

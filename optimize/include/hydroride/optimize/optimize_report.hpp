@@ -1,0 +1,39 @@
+// The results of a design study for people and for the next command:
+//   best.json       {"design": {"<key>": value, ...}, ...}: every key the best design
+//                   sets (a tie lists each of its keys), so `hydroride simulate <study>
+//                   --design DIR/best.json` can apply it as --set key=value; then its
+//                   objective, constraints, metrics and where it was found. Nothing in it
+//                   depends on the machine, the thread count or interruptions.
+//   summary.md      the best design against the reference, the passive truck and the
+//                   start, per scenario, improvements in percent beside the paper's
+//   convergence.svg the best feasible objective so far against evaluations, per search
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "hydroride/optimize/optimize_run.hpp"
+#include "hydroride/optimize/optimize_spec.hpp"
+#include "hydroride/studies/study.hpp"
+
+namespace hydroride::optimize {
+
+void write_best_json(const std::filesystem::path& file, const studies::Study& study, const OptimizeSpec& spec,
+                     const OptimizeRun& run);
+std::string summary_markdown(const studies::Study& study, const OptimizeSpec& spec, const OptimizeRun& run);
+void write_summary_markdown(const std::filesystem::path& file, const studies::Study& study,
+                            const OptimizeSpec& spec, const OptimizeRun& run);
+void write_convergence_svg(const std::filesystem::path& file, const OptimizeRun& run);
+
+// Writes all three into `dir`.
+void write_optimize_outputs(const std::filesystem::path& dir, const studies::Study& study,
+                            const OptimizeSpec& spec, const OptimizeRun& run);
+
+// Why a point is not feasible: the run's reason, or the constraints it violates.
+std::string infeasibility(const OptimizeSpec& spec, const LoggedEvaluation& row);
+
+// True for the metrics where lower is better, so an improvement in percent means
+// something (not min_stroke_use, energy_dissipated_J nor bumpstop_hits).
+bool lower_is_better(const std::string& metric);
+
+}  // namespace hydroride::optimize

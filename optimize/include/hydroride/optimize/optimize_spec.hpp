@@ -1,0 +1,141 @@
+// What a design study asks of the optimiser: the sections of a study file that
+// load_study leaves alone (`design`, `objective`, `constraint`, `optimize`), read and
+// checked here, once, where they enter (every error names the file, key and value).
+//
+//   [design.<name>]                 one design variable; <name> is [A-Za-z0-9_]+
+//   key = "strut.front.precharge_Pa"          the value it sets, or
+//   keys = ["strut.front.orifice_diameter_m",  several values tied to one variable
+//           "strut.rear.orifice_diameter_m"]
+//   lower = 0.002                   bounds, physical units, lower < upper; each bound is
+//   upper = 0.008                   checked by the study loader as if the file set the key to it
+//   scale = "linear"                or "log" (lower > 0): searched evenly in log(value)
+//   start = 0.004                   optional; default: the study's value of the first key
+//
+//   [objective]                     minimised: sum_k weight_k * term_k, where term_k is
+//   terms = [                       metric_k / metric_k(reference), aggregated over its
+//     { metric = "rms_heave_acc_mps2", weight = 1.0 },       scenarios
+//     { metric = "rms_roll_acc_radps2", weight = 1.0, scenarios = ["class_c_50kmh"],
+//       aggregate = "worst" },
+//   ]
+//   aggregate = "mean"              default aggregation of the terms: "mean" or "worst"
+//   reference = "passive"           a controller of the study, on the study's truck; the
+//                                   reference design scores sum_k weight_k
+//
+//   [[constraint]]                  every one must hold on each of its scenarios
+//   metric = "max_stroke_use"
+//   op = "<="                       "<=", ">=" or "=="
+//   value = 0.95
+//   relative = false                true: value is a ratio to the reference's metric
+//   scenarios = ["class_c_50kmh"]   optional; default: every evaluated scenario
+//   name = "stroke"                 optional; default "<metric>_le|ge|eq"
+//
+//   [optimize]
+//   controller = "compensated_skyhook"   the controller of the study being designed
+//   scenarios = ["class_c_50kmh", ...]   evaluated at every point (default: the study's)
+//   algorithms = ["GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "GN_MLSL_LDS"]
+//   local = "LN_BOBYQA"             polish of each search's best, and MLSL's local
+//                                   search; "none" for no polish
+//   searches = 4                    searches per algorithm that depends on a seed or a
+//                                   start (DIRECT and MLSL_LDS run once); all run at
+//                                   once, their points evaluated together in batches
+//   seed = 1                        search j uses seed + j; the first search of each
+//                                   algorithm starts at the start design, the others at
+//                                   seeded random points
+//   max_evaluations = 400           per search, global phase (NLopt evaluations)
+//   local_evaluations = 100         per search, polish phase
+//   max_time_s = 0                  whole run (all sessions), wall clock; 0: no limit.
+//                                   A time limit makes the result depend on the machine.
+//   xtol_rel = 0, ftol_rel = 0      NLopt tolerances of the global phase (0: off)
+//   local_xtol_rel = 1e-4           tolerance of the polish and of MLSL's local searches
+//   local_step = 0.1                initial step of local searches, unit-cube coordinates
+//                                   (<= 0.5)
+//   population = 0                  CRS2, ISRES, ESCH, MLSL population (0: NLopt's default)
+//   auglag_rounds = 1               with constraints, algorithms that cannot take them run
+//                                   inside AUGLAG; a global one gets 1/rounds of the budget
+//                                   per AUGLAG round (AUGLAG ends once a round's result is
+//                                   feasible), a local one runs each round to its tolerance
+//   failure_objective = 0           objective of a point that does not run (0: 10 x the
+//                                   reference's objective); it also scores +1 on every
+//                                   constraint, so the optimiser sees it as infeasible
+//
+// Every load case of the truck must stand (static stroke inside the free stroke), or
+// the point is infeasible without being simulated. The best design is the feasible one
+// of lowest objective (or, with none feasible, the least violating one).
+//
+// The optimiser works in the unit cube: coordinate u in [0, 1] per variable, mapped to
+// the bounds linearly or geometrically (DesignSpace), so NLopt sees a well-scaled box.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hydroride/design_space.hpp"
+#include "hydroride/studies/study.hpp"
+#include "hydroride/studies/study_document.hpp"
+
+namespace hydroride::optimize {
+
+enum class Aggregate { mean, worst };
+enum class ConstraintOp { less_equal, greater_equal, equal };
+
+const char* aggregate_name(Aggregate aggregate);
+const char* constraint_op_text(ConstraintOp op);  // "<=", ">=", "=="
+
+struct ObjectiveTerm {
+  std::string metric;
+  double weight = 1.0;
+  std::vector<int> scenarios;  // indices into OptimizeSpec::scenarios' order
+  Aggregate aggregate = Aggregate::mean;
+};
+
+struct Objective {
+  std::vector<ObjectiveTerm> terms;
+  std::string reference = "passive";  // controller name
+};
+
+struct Constraint {
+  std::string name;
+  std::string metric;
+  ConstraintOp op = ConstraintOp::less_equal;
+  double value = 0.0;
+  bool relative = false;
+  std::vector<int> scenarios;  // indices into OptimizeSpec::scenarios' order
+};
+
+struct SearchSettings {
+  std::vector<std::string> algorithms;
+  std::string local = "LN_BOBYQA";  // "none": no polish
+  int searches = 1;
+  std::uint64_t seed = 1;
+  int max_evaluations = 200;
+  int local_evaluations = 50;
+  double max_time_s = 0.0;
+  double xtol_rel = 0.0;
+  double ftol_rel = 0.0;
+  double local_xtol_rel = 1e-4;
+  double local_step = 0.1;
+  int population = 0;
+  int auglag_rounds = 1;
+  double failure_objective = 0.0;  // 0: 10 x the reference objective
+};
+
+struct OptimizeSpec {
+  std::string controller;                 // name of the controller designed
+  std::vector<DesignVariable> variables;  // sorted by name (the [design] tables' order)
+  std::vector<double> start;              // physical start value per variable, in bounds
+  std::vector<int> scenarios;             // indices into Study::scenarios, evaluated per point
+  Objective objective;
+  std::vector<Constraint> constraints;
+  SearchSettings settings;
+};
+
+// Reads and checks the design, objective, constraint and optimize sections of
+// `document` against the loaded `study`. Throws InputError with one line naming the
+// file, the key, the value and what was expected.
+OptimizeSpec read_optimize_spec(const studies::StudyDocument& document, const studies::Study& study);
+
+// The candidate the design starts from: the study's truck with the designed controller.
+Candidate base_candidate(const studies::Study& study, const OptimizeSpec& spec);
+
+}  // namespace hydroride::optimize

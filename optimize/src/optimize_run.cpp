@@ -1,0 +1,225 @@
+// The run driver: reference designs, concurrent searches fed by the broker, the
+// evaluation log and its replay on resume, progress, and the assembled result.
+#include "hydroride/optimize/optimize_run.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "evaluation_broker.hpp"
+#include "hydroride/input_error.hpp"
+#include "hydroride/optimize/design_problem.hpp"
+#include "run_context.hpp"
+
+namespace hydroride::optimize {
+
+namespace {
+
+using detail::RunContext;
+using detail::SearchPoints;
+
+struct ReferenceDesign {
+  std::string phase;
+  Candidate candidate;
+  std::vector<double> values;  // NaN for designs outside the design space
+};
+
+// The reference, the passive truck (unless it is the reference) and the start design.
+std::vector<ReferenceDesign> reference_designs(const studies::Study& study, const OptimizeSpec& spec,
+                                               const DesignProblem& problem) {
+  const std::vector<double> none(spec.variables.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<ReferenceDesign> designs;
+  designs.push_back({"reference", problem.study_candidate(spec.objective.reference), none});
+  const ControllerParams* passive = nullptr;
+  for (const auto& c : study.controllers) {
+    if (c.name == "passive") passive = &c;
+  }
+  for (const auto& c : study.controllers) {
+    if (!passive && c.law == ControlLaw::passive) passive = &c;
+  }
+  if (passive && passive->name != spec.objective.reference)
+    designs.push_back({"passive", problem.study_candidate(passive->name), none});
+  designs.push_back({"start", problem.candidate(spec.start), spec.start});
+  return designs;
+}
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (const unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ull;
+  return hash;
+}
+
+void write_run_json(const std::filesystem::path& file, const std::string& fingerprint, const std::string& study) {
+  nlohmann::ordered_json run = {{"study", study}, {"fingerprint", fingerprint}};
+  std::ofstream out(file);
+  if (!out) throw InputError(file.string() + ": cannot write the file");
+  out << run.dump(2) << "\n";
+}
+
+void check_run_json(const std::filesystem::path& file, const std::string& fingerprint) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": missing, so the run in this directory cannot be resumed");
+  nlohmann::json run;
+  try {
+    in >> run;
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(file.string() + ": not valid JSON, so the run cannot be resumed");
+  }
+  if (run.value("fingerprint", std::string()) != fingerprint)
+    throw InputError(file.string() + ": the run in this directory was made from another study (or other --set "
+                     "values): resume with the same study, or start a new run in another --out");
+}
+
+}  // namespace
+
+std::string study_fingerprint(const studies::StudyDocument& document) {
+  std::ostringstream text;
+  text << "hydroride optimize 1\n" << document.root();
+  char hex[20];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(text.str())));
+  return hex;
+}
+
+OptimizeRun run_optimization(const studies::StudyDocument& document, const studies::Study& study,
+                             const OptimizeSpec& spec, const RunOptions& options) {
+  const DesignProblem problem(study, spec);
+  std::vector<std::string> variable_names, constraint_names;
+  for (const auto& v : spec.variables) variable_names.push_back(v.name);
+  for (const auto& c : spec.constraints) constraint_names.push_back(c.name);
+  std::filesystem::create_directories(options.out);
+  EvaluationLog log(options.out / "evaluations.csv", variable_names, problem.scenario_names(),
+                    problem.metric_names(), constraint_names);
+  const std::string fingerprint = study_fingerprint(document);
+  std::vector<LoggedEvaluation> recorded;
+  if (options.resume) {
+    check_run_json(options.out / "run.json", fingerprint);
+    recorded = log.resume();
+  } else {
+    if (std::filesystem::exists(log.file()))
+      throw InputError(log.file().string() + ": exists: pass --resume to continue that run, or remove it (or choose "
+                       "another --out) to start a new one");
+    write_run_json(options.out / "run.json", fingerprint, study.name);
+    log.create();
+  }
+  double time_offset = 0.0;
+  std::map<int, std::deque<LoggedEvaluation>> replay;
+  for (auto& row : recorded) {
+    time_offset = std::max(time_offset, row.time_s);
+    replay[row.search].push_back(std::move(row));
+  }
+
+  const auto plan = plan_searches(spec.settings, problem.unit_of_values(spec.start));
+  long budget = 0;
+  const bool polish = spec.settings.local != "none";
+  for (std::size_t k = 0; k < plan.size(); ++k)
+    budget += spec.settings.max_evaluations + (polish ? spec.settings.local_evaluations : 0);
+  RunContext run(log, spec.settings, time_offset, options.progress, budget);
+
+  // The reference designs: search -1, evaluated together (those not yet recorded).
+  const auto designs = reference_designs(study, spec, problem);
+  std::vector<LoggedEvaluation> reference_rows(designs.size());
+  std::vector<Candidate> missing;
+  std::vector<int> missing_index;
+  auto& recorded_refs = replay[-1];
+  if (recorded_refs.size() > designs.size())
+    throw InputError(log.file().string() + ": its reference designs are not this study's");
+  for (std::size_t k = 0; k < designs.size(); ++k) {
+    LoggedEvaluation& row = reference_rows[k];
+    row.search = -1;
+    row.eval = static_cast<int>(k);
+    row.phase = designs[k].phase;
+    row.values = designs[k].values;
+    if (k < recorded_refs.size()) {
+      if (recorded_refs[k].phase != row.phase)
+        throw InputError(log.file().string() + ": its reference designs are not this study's");
+      row.result = recorded_refs[k].result;
+      row.time_s = recorded_refs[k].time_s;
+    } else {
+      missing.push_back(designs[k].candidate);
+      missing_index.push_back(static_cast<int>(k));
+    }
+  }
+  if (!missing.empty()) {
+    auto results = problem.evaluate(missing, options.threads);
+    for (std::size_t m = 0; m < missing.size(); ++m) {
+      reference_rows[missing_index[m]].result = std::move(results[m]);
+      reference_rows[missing_index[m]].time_s = run.now_s();
+    }
+  }
+  const Scorer scorer(spec, problem.metric_names(), problem.scenario_names(), reference_rows.front().result);
+  for (std::size_t k = 0; k < reference_rows.size(); ++k) {
+    reference_rows[k].score = scorer.score(reference_rows[k].result);
+    const bool was_recorded = k < recorded_refs.size();
+    run.record(reference_rows[k], was_recorded);
+  }
+
+  // The searches, each in its own thread; this thread serves their evaluations.
+  detail::EvaluationBroker broker(problem, options.threads, static_cast<int>(plan.size()));
+  std::vector<SearchReport> reports(plan.size());
+  std::vector<std::unique_ptr<SearchPoints>> points;
+  for (const auto& spec_k : plan)
+    points.push_back(std::make_unique<SearchPoints>(spec_k.id, problem, scorer, broker, run,
+                                                    std::move(replay[spec_k.id])));
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    threads.emplace_back([&, k] {
+      try {
+        reports[k].spec = plan[k];
+        reports[k].outcome = run_search(plan[k], spec.settings, static_cast<int>(spec.constraints.size()), *points[k]);
+      } catch (...) {
+        run.fail(std::current_exception());
+      }
+      broker.leave();
+    });
+  }
+  broker.serve([&run](int) { run.draw_progress(false); });
+  for (auto& t : threads) t.join();
+  run.draw_progress(true);
+  run.end_progress();
+  if (run.error()) std::rethrow_exception(run.error());
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    if (points[k]->unreplayed() > 0)
+      throw InputError(log.file().string() + ": search " + std::to_string(plan[k].id) + " finished with " +
+                       std::to_string(points[k]->unreplayed()) +
+                       " recorded evaluations left over: the run does not replay identically");
+  }
+
+  OptimizeRun result;
+  result.session_time_s = run.session_s();
+  result.total_time_s = run.now_s();
+  result.session_evaluations = run.session_evaluations();
+  result.evaluations = run.take_rows();
+  result.replayed_evaluations = static_cast<int>(result.evaluations.size()) - result.session_evaluations;
+  std::stable_sort(result.evaluations.begin(), result.evaluations.end(),
+                   [](const LoggedEvaluation& a, const LoggedEvaluation& b) {
+                     return a.search != b.search ? a.search < b.search : a.eval < b.eval;
+                   });
+  for (std::size_t i = 0; i < result.evaluations.size(); ++i) {
+    const auto& row = result.evaluations[i];
+    const int index = static_cast<int>(i);
+    if (row.search < 0) {
+      if (row.phase == "reference") result.reference = index;
+      if (row.phase == "passive") result.passive = index;
+      if (row.phase == "start") result.start = index;
+      continue;
+    }
+    if (result.best < 0 || better(row.score, result.evaluations[result.best].score)) result.best = index;
+    ++reports[row.search].evaluations;
+  }
+  if (result.passive < 0 && problem.study_candidate(spec.objective.reference).controller.law == ControlLaw::passive)
+    result.passive = result.reference;
+  result.searches = std::move(reports);
+  result.reference_objective = scorer.reference_objective();
+  result.failure_objective = scorer.failure_objective();
+  return result;
+}
+
+}  // namespace hydroride::optimize

@@ -1,0 +1,249 @@
+// `hydroride optimize` end to end: a run SIGKILLed twice mid-way and resumed ends with
+// the uninterrupted run's best.json and an evaluations.csv with no duplicate and no gap,
+// and `simulate --design best.json` reproduces its metrics; bad studies are one line on
+// stderr and exit code 2; no progress line into a pipe.
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "hydroride/optimize/evaluation_log.hpp"
+#include "sim_fixtures.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kDir = fs::temp_directory_path() / "hydroride_test_optimize_cli";
+
+const char* kStudy = R"(
+[study]
+controllers = ["passive", "compensated_skyhook"]
+[controller.passive]
+[controller.compensated_skyhook]
+[scenario.short_c]
+road_class = "C"
+speed_kmh = 50
+duration_s = 4.0
+warmup_s = 1.0
+[scenario.short_c_empty]
+road_class = "C"
+speed_kmh = 50
+duration_s = 3.0
+warmup_s = 1.0
+load_case = "empty"
+[design.c_sky_front]
+key = "controller.compensated_skyhook.c_sky_front_Nspm"
+lower = 1.0e5
+upper = 3.0e6
+scale = "log"
+[design.c_sky_rear]
+key = "controller.compensated_skyhook.c_sky_rear_Nspm"
+lower = 1.0e5
+upper = 3.0e6
+scale = "log"
+[design.k_roll]
+key = "controller.compensated_skyhook.k_roll"
+lower = 0.0
+upper = 3.0
+[objective]
+terms = [{ metric = "rms_heave_acc_mps2" }, { metric = "rms_roll_acc_radps2" }]
+[[constraint]]
+metric = "bumpstop_hits"
+op = "=="
+value = 0
+[optimize]
+controller = "compensated_skyhook"
+algorithms = ["GN_DIRECT_L", "GN_ISRES", "GN_CRS2_LM", "GN_ESCH"]
+searches = 3
+max_evaluations = 120
+local_evaluations = 40
+)";
+
+std::string write_study(const std::string& name, const std::string& text) {
+  fs::create_directories(kDir);
+  const auto path = kDir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string with(const std::string& replace, const std::string& by) {
+  std::string text = kStudy;
+  const auto at = text.find(replace);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, replace.size(), by);
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::size_t line_count(const fs::path& file) {
+  const std::string text = read_text(file);
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Starts `hydroride optimize <study> --out <out> [--resume]` with its output discarded.
+pid_t start_optimize(const std::string& study, const fs::path& out, bool resume) {
+  std::vector<std::string> args = {HYDRORIDE_BINARY, "optimize", study, "--out", out.string(), "--threads", "2"};
+  if (resume) args.push_back("--resume");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Runs until evaluations.csv holds at least `lines` lines, then SIGKILLs the run.
+// Returns false if the run ended by itself first.
+bool kill_after(pid_t pid, const fs::path& csv, std::size_t lines) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    if (fs::exists(csv) && line_count(csv) >= lines) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
+// (search, eval) of every row, and the rows without their time column, sorted.
+struct Rows {
+  std::vector<std::pair<int, int>> keys;
+  std::vector<std::string> content;
+};
+
+Rows read_rows(const fs::path& csv) {
+  Rows rows;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const auto fields = hydroride::optimize::split_csv_line(line);
+    rows.keys.emplace_back(std::stoi(fields[0]), std::stoi(fields[1]));
+    rows.content.push_back(line.substr(0, line.rfind(',')));
+  }
+  std::sort(rows.content.begin(), rows.content.end());
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("a run killed twice and resumed ends as the uninterrupted run, without duplicates or gaps") {
+  const std::string study = write_study("kill.toml", kStudy);
+  const fs::path whole = kDir / "whole", killed = kDir / "killed";
+  fs::remove_all(whole);
+  fs::remove_all(killed);
+  int code = -1;
+  const std::string output = fixtures::run_command("optimize " + study + " --out " + whole.string(), code);
+  INFO(output);
+  REQUIRE(code == 0);
+  const std::size_t total = line_count(whole / "evaluations.csv");
+  REQUIRE(total > 300);
+
+  REQUIRE(kill_after(start_optimize(study, killed, false), killed / "evaluations.csv", 40));
+  const std::size_t after_first = line_count(killed / "evaluations.csv");
+  CHECK(after_first < total);
+  // The second kill lands well into the searches, past the first session's rows.
+  REQUIRE(kill_after(start_optimize(study, killed, true), killed / "evaluations.csv",
+                     std::max(after_first + 60, total * 3 / 5)));
+  CHECK(line_count(killed / "evaluations.csv") < total);
+  CHECK_FALSE(fs::exists(killed / "best.json"));
+  const std::string resumed = fixtures::run_command("optimize " + study + " --out " + killed.string() + " --resume", code);
+  INFO(resumed);
+  REQUIRE(code == 0);
+
+  CHECK(read_text(killed / "best.json") == read_text(whole / "best.json"));
+  const Rows a = read_rows(whole / "evaluations.csv"), b = read_rows(killed / "evaluations.csv");
+  CHECK(b.content == a.content);
+  std::map<int, std::vector<int>> evals;
+  for (const auto& [search, eval] : b.keys) evals[search].push_back(eval);
+  for (auto& [search, list] : evals) {
+    INFO("search " << search);
+    std::sort(list.begin(), list.end());
+    for (std::size_t k = 0; k < list.size(); ++k) CHECK(list[k] == static_cast<int>(k));
+  }
+  CHECK(b.keys.size() == a.keys.size());
+
+  // best.json is a design simulate applies: the same metrics, bit for bit.
+  const std::string simulated = fixtures::run_command(
+      "simulate " + study + " --design " + (killed / "best.json").string() + " --out " + (kDir / "sim").string(), code);
+  INFO(simulated);
+  REQUIRE(code == 0);
+  const auto best = nlohmann::json::parse(read_text(killed / "best.json"));
+  const auto metrics = nlohmann::json::parse(read_text(kDir / "sim" / "metrics.json"));
+  for (const auto& [scenario, values] : best.at("metrics").items()) {
+    for (const auto& [metric, value] : values.items()) {
+      INFO(scenario << " " << metric);
+      CHECK(metrics.at(scenario).at("compensated_skyhook").at(metric).get<double>() == value.get<double>());
+    }
+  }
+}
+
+TEST_CASE("bad optimisation studies are one line on stderr and exit code 2") {
+  struct Case { std::string study, expected; };
+  const Case cases[] = {
+      {with("controller.compensated_skyhook.k_roll", "controller.compensated_skyhook.k_rol"),
+       "design.k_roll.key = \"controller.compensated_skyhook.k_rol\": 'controller.compensated_skyhook.k_rol' is not "
+       "a numeric key"},
+      {with("lower = 0.0\nupper = 3.0", "lower = 3.0\nupper = 0.0"), "design.k_roll.upper = 0: must exceed lower"},
+      {with("\"GN_ESCH\"", "\"GN_ESCHH\""), "'GN_ESCHH': NLopt has no algorithm of that name"},
+      {with("metric = \"bumpstop_hits\"", "metric = \"bump_hits\""),
+       "constraint[0].metric = \"bump_hits\": not a metric"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.expected);
+    fs::remove_all(kDir / "bad");
+    int code = -1;
+    const std::string output =
+        fixtures::run_command("optimize " + write_study("bad.toml", c.study) + " --out " + (kDir / "bad").string(), code);
+    CHECK(code == 2);
+    CHECK_THAT(output, Catch::StartsWith("hydroride: error: ") && Catch::Contains(c.expected));
+    CHECK(std::count(output.begin(), output.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(kDir / "bad" / "evaluations.csv"));
+  }
+  int code = -1;
+  fs::remove_all(kDir / "nothing");
+  const std::string output = fixtures::run_command(
+      "optimize " + write_study("good.toml", kStudy) + " --out " + (kDir / "nothing").string() + " --resume", code);
+  CHECK(code == 2);
+  CHECK_THAT(output, Catch::Contains("cannot be resumed"));
+}
+
+TEST_CASE("into a pipe there is no progress line, only the result") {
+  const std::string study = write_study("small.toml", with("searches = 3", "searches = 1"));
+  fs::remove_all(kDir / "small");
+  int code = -1;
+  const std::string output = fixtures::run_command("optimize " + study + " --out " + (kDir / "small").string(), code);
+  REQUIRE(code == 0);
+  CHECK(output.find('\r') == std::string::npos);
+  CHECK(output.find("ETA") == std::string::npos);
+  CHECK_THAT(output, Catch::StartsWith("Best design of compensated_skyhook"));
+  for (const char* file : {"evaluations.csv", "best.json", "summary.md", "convergence.svg", "run.json"})
+    CHECK(fs::exists(kDir / "small" / file));
+}
