@@ -25,7 +25,7 @@ void run_width(const Scenario& scenario, Lane* lanes, int count, bool fast) {
 // it does not pay for sixteen lanes; the arithmetic per lane is the same at every width.
 void run_block_lanes(const Scenario& scenario, Lane* lanes, int count, bool fast) {
   if (count <= 1) {
-    run_width<1>(scenario, lanes, count, fast);
+    run_lone_lane(scenario, *lanes, fast, nullptr);  // scalar code, tuned in its own file
   } else if (count <= 4) {
     run_width<4>(scenario, lanes, count, fast);
   } else {
