@@ -1,0 +1,27 @@
+// Every study file shipped under studies/ reads and validates, so a change to a loader
+// cannot leave a shipped study broken until someone runs it.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "hydroride/optimize/optimize_spec.hpp"
+#include "hydroride/studies/study.hpp"
+
+using namespace hydroride;
+
+TEST_CASE("the shipped studies read and validate") {
+  const auto dir = std::filesystem::path(HYDRORIDE_SOURCE_DIR) / "studies";
+  for (const char* name : {"paper", "tune_gains", "size_orifices", "precharge", "full_design"}) {
+    INFO(name);
+    const auto document = studies::study_document(dir / (std::string(name) + ".toml"), {});
+    const studies::Study study = studies::load_study(document);
+    CHECK(!study.scenarios.empty());
+    CHECK(!study.controllers.empty());
+    if (std::string(name) != "paper") {
+      const auto spec = optimize::read_optimize_spec(document, study);
+      CHECK(spec.variables.size() >= 2);
+      CHECK(spec.controller == "compensated_skyhook");
+      CHECK(spec.start.size() == spec.variables.size());
+    }
+  }
+}
