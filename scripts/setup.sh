@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libceres-dev catch2 libcli11-dev
-          libtomlplusplus-dev nlohmann-json3-dev python3-matplotlib python3-numpy)
+          libtomlplusplus-dev nlohmann-json3-dev libpagmo-dev python3-matplotlib python3-numpy)
 
 missing=()
 for package in "${packages[@]}"; do
