@@ -10,6 +10,7 @@ void register_road_command(CLI::App& app);
 void register_simulate_command(CLI::App& app);
 void register_bench_command(CLI::App& app);
 void register_optimize_command(CLI::App& app);
+void register_pareto_command(CLI::App& app);
 void register_fit_command(CLI::App& app);
 void register_bench_data_command(CLI::App& app);
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   hydroride::app::register_road_command(app);
   hydroride::app::register_simulate_command(app);
   hydroride::app::register_optimize_command(app);
+  hydroride::app::register_pareto_command(app);
   hydroride::app::register_fit_command(app);
   hydroride::app::register_bench_data_command(app);
   hydroride::app::register_bench_command(app);

@@ -76,8 +76,15 @@ std::vector<std::string> split_csv_line(std::string_view line) {
 EvaluationLog::EvaluationLog(std::filesystem::path file, std::vector<std::string> variables,
                              std::vector<std::string> scenarios, std::vector<std::string> metrics,
                              std::vector<std::string> constraints)
+    : EvaluationLog(std::move(file), std::move(variables), {"objective"}, std::move(scenarios), std::move(metrics),
+                    std::move(constraints)) {}
+
+EvaluationLog::EvaluationLog(std::filesystem::path file, std::vector<std::string> variables,
+                             std::vector<std::string> objective_columns, std::vector<std::string> scenarios,
+                             std::vector<std::string> metrics, std::vector<std::string> constraints)
     : file_(std::move(file)),
       variables_(std::move(variables)),
+      objective_columns_(std::move(objective_columns)),
       scenarios_(std::move(scenarios)),
       metrics_(std::move(metrics)),
       constraints_(std::move(constraints)) {}
@@ -89,7 +96,8 @@ EvaluationLog::~EvaluationLog() {
 std::string EvaluationLog::header() const {
   std::string h = "search,eval,phase,algorithm";
   for (const auto& v : variables_) h += "," + v;
-  h += ",objective,feasible";
+  for (const auto& o : objective_columns_) h += "," + o;
+  h += ",feasible";
   for (const auto& c : constraints_) h += ",constraint." + c;
   h += ",status,reason";
   for (const auto& s : scenarios_) {
@@ -109,7 +117,11 @@ std::string EvaluationLog::format(const LoggedEvaluation& row) const {
   add(row.phase);
   add(row.algorithm);
   for (const double v : row.values) add(number(v));
-  add(number(row.score.objective));
+  if (row.objectives.empty()) {
+    add(number(row.score.objective));
+  } else {
+    for (const double f : row.objectives) add(number(f));
+  }
   add(row.score.feasible ? "1" : "0");
   for (const double g : row.score.constraints) add(number(g));
   add(run_status_name(row.result.status));
@@ -123,7 +135,7 @@ std::string EvaluationLog::format(const LoggedEvaluation& row) const {
 
 LoggedEvaluation EvaluationLog::parse(std::string_view line, std::size_t line_number) const {
   const auto fields = split_csv_line(line);
-  const std::size_t expected = 4 + variables_.size() + 2 + constraints_.size() + 2 +
+  const std::size_t expected = 4 + variables_.size() + objective_columns_.size() + 1 + constraints_.size() + 2 +
                                scenarios_.size() * metrics_.size() + 1;
   const std::string where = file_.string() + ": line " + std::to_string(line_number);
   if (fields.size() != expected)
@@ -153,7 +165,7 @@ LoggedEvaluation EvaluationLog::parse(std::string_view line, std::size_t line_nu
   row.phase = fields[at++];
   row.algorithm = fields[at++];
   for (std::size_t v = 0; v < variables_.size(); ++v) row.values.push_back(next_number(true));
-  at += 2 + constraints_.size();  // objective, feasible and constraints: recomputed
+  at += objective_columns_.size() + 1 + constraints_.size();  // objectives, feasible, constraints: recomputed
   bool known = false;
   row.result.status = parse_status(fields[at++], known);
   if (!known) throw InputError(where + ": status \"" + fields[at - 1] + "\" is not ok, infeasible or diverged");

@@ -3,21 +3,16 @@
 #include "hydroride/optimize/optimize_run.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <deque>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
-#include "evaluation_broker.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/design_problem.hpp"
 #include "run_context.hpp"
+#include "run_directory.hpp"
 
 namespace hydroride::optimize {
 
@@ -51,41 +46,10 @@ std::vector<ReferenceDesign> reference_designs(const studies::Study& study, cons
   return designs;
 }
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  for (const unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ull;
-  return hash;
-}
-
-void write_run_json(const std::filesystem::path& file, const std::string& fingerprint, const std::string& study) {
-  nlohmann::ordered_json run = {{"study", study}, {"fingerprint", fingerprint}};
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot write the file");
-  out << run.dump(2) << "\n";
-}
-
-void check_run_json(const std::filesystem::path& file, const std::string& fingerprint) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": missing, so the run in this directory cannot be resumed");
-  nlohmann::json run;
-  try {
-    in >> run;
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(file.string() + ": not valid JSON, so the run cannot be resumed");
-  }
-  if (run.value("fingerprint", std::string()) != fingerprint)
-    throw InputError(file.string() + ": the run in this directory was made from another study (or other --set "
-                     "values): resume with the same study, or start a new run in another --out");
-}
-
 }  // namespace
 
 std::string study_fingerprint(const studies::StudyDocument& document) {
-  std::ostringstream text;
-  text << "hydroride optimize 1\n" << document.root();
-  char hex[20];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(text.str())));
-  return hex;
+  return detail::document_fingerprint("optimize", document);
 }
 
 OptimizeRun run_optimization(const studies::StudyDocument& document, const studies::Study& study,
@@ -94,21 +58,10 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   std::vector<std::string> variable_names, constraint_names;
   for (const auto& v : spec.variables) variable_names.push_back(v.name);
   for (const auto& c : spec.constraints) constraint_names.push_back(c.name);
-  std::filesystem::create_directories(options.out);
   EvaluationLog log(options.out / "evaluations.csv", variable_names, problem.scenario_names(),
                     problem.metric_names(), constraint_names);
-  const std::string fingerprint = study_fingerprint(document);
-  std::vector<LoggedEvaluation> recorded;
-  if (options.resume) {
-    check_run_json(options.out / "run.json", fingerprint);
-    recorded = log.resume();
-  } else {
-    if (std::filesystem::exists(log.file()))
-      throw InputError(log.file().string() + ": exists: pass --resume to continue that run, or remove it (or choose "
-                       "another --out) to start a new one");
-    write_run_json(options.out / "run.json", fingerprint, study.name);
-    log.create();
-  }
+  std::vector<LoggedEvaluation> recorded =
+      detail::open_run_directory(options.out, log, study_fingerprint(document), study.name, options.resume);
   double time_offset = 0.0;
   std::map<int, std::deque<LoggedEvaluation>> replay;
   for (auto& row : recorded) {
@@ -162,7 +115,22 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   }
 
   // The searches, each in its own thread; this thread serves their evaluations.
-  detail::EvaluationBroker broker(problem, options.threads, static_cast<int>(plan.size()));
+  // A batch's rows are recorded in search order, so evaluations.csv is the same file on
+  // every run of the study.
+  detail::RowBroker broker(
+      [&](std::vector<LoggedEvaluation>& rows) {
+        std::vector<Candidate> candidates;
+        for (const auto& row : rows) candidates.push_back(problem.candidate(row.values));
+        auto results = problem.evaluate(candidates, options.threads);
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+          rows[k].result = std::move(results[k]);
+          rows[k].time_s = run.now_s();
+          rows[k].score = scorer.score(rows[k].result);
+          run.record(rows[k], false);
+        }
+        return rows;
+      },
+      static_cast<int>(plan.size()));
   std::vector<SearchReport> reports(plan.size());
   std::vector<std::unique_ptr<SearchPoints>> points;
   for (const auto& spec_k : plan)

@@ -1,7 +1,7 @@
 // The run's shared state and each search's source of points (internal to
 // optimize_run.cpp): RunContext holds what every search thread shares, SearchPoints
 // answers one search's points from memory, from the replay of an earlier session, or
-// through the broker, and records every new evaluation.
+// through the broker, whose batches record every new evaluation in search order.
 #pragma once
 
 #include <atomic>
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "evaluation_broker.hpp"
+#include "batch_broker.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/evaluation_log.hpp"
 #include "hydroride/optimize/progress_line.hpp"
@@ -98,12 +98,16 @@ class RunContext {
   int best_search_ = -1;
 };
 
+// A search's new row goes to the broker with its values set and comes back evaluated,
+// scored and recorded.
+using RowBroker = BatchBroker<LoggedEvaluation, LoggedEvaluation>;
+
 // The points of one search: a point seen before in this search is answered from memory
 // (NLopt asks for the objective and the constraints separately, AUGLAG restarts revisit
 // points), a recorded one from the replay queue, any other by the broker.
 class SearchPoints final : public PointSource {
  public:
-  SearchPoints(int search, const DesignProblem& problem, const Scorer& scorer, EvaluationBroker& broker,
+  SearchPoints(int search, const DesignProblem& problem, const Scorer& scorer, RowBroker& broker,
                RunContext& run, std::deque<LoggedEvaluation> replay)
       : search_(search), problem_(problem), scorer_(scorer), broker_(broker), run_(run), replay_(std::move(replay)) {}
 
@@ -128,12 +132,11 @@ class SearchPoints final : public PointSource {
       row.result = recorded.result;
       row.time_s = recorded.time_s;
       replay_.pop_front();
+      row.score = scorer_.score(row.result);
+      run_.record(row, true);
     } else {
-      row.result = broker_.evaluate(problem_.candidate(row.values));
-      row.time_s = run_.now_s();
+      row = broker_.submit(std::move(row), search_);
     }
-    row.score = scorer_.score(row.result);
-    run_.record(row, replayed);
     memo_.emplace(unit, row.score);
     return row.score;
   }
@@ -147,7 +150,7 @@ class SearchPoints final : public PointSource {
   int search_;
   const DesignProblem& problem_;
   const Scorer& scorer_;
-  EvaluationBroker& broker_;
+  RowBroker& broker_;
   RunContext& run_;
   std::deque<LoggedEvaluation> replay_;
   std::map<std::vector<double>, Score> memo_;

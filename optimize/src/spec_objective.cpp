@@ -28,42 +28,22 @@ Aggregate read_aggregate(TableReader& table, Aggregate fallback) {
   return text == "worst" ? Aggregate::worst : Aggregate::mean;
 }
 
-// The tables of an array of tables (`[[name]]` or `name = [{...}, ...]`), each read as
-// "<path>[k]" so messages say which one.
-template <typename Read>
-void for_each_table(const StudyDocument& document, TableReader& parent, std::string_view key,
-                    Read read) {
-  parent.skip(key);
-  const auto* node = parent.node(key);
-  if (!node) return;
-  const auto* array = node->as_array();
-  if (!array) parent.fail(key, "expected an array of tables");
-  for (std::size_t k = 0; k < array->size(); ++k) {
-    const auto* table = array->get(k)->as_table();
-    if (!table) parent.fail(key, "expected an array of tables");
-    read(TableReader(document, *table, parent.key_path(key) + "[" + std::to_string(k) + "]"));
-  }
-}
-
 }  // namespace
 
-Objective read_objective(const StudyDocument& document, const studies::Study& study,
-                         const std::vector<std::string>& evaluated, const std::vector<std::string>& metrics) {
-  TableReader root = TableReader::root(document);
-  auto table = root.optional_table("objective");
-  if (!table) throw InputError(document.name() + ": the study has no [objective] table");
+Objective read_objective_table(const StudyDocument& document, TableReader& table, const studies::Study& study,
+                               const std::vector<std::string>& evaluated, const std::vector<std::string>& metrics) {
   Objective objective;
-  const Aggregate aggregate = read_aggregate(*table, Aggregate::mean);
-  objective.reference = table->string_or("reference", "passive");
+  const Aggregate aggregate = read_aggregate(table, Aggregate::mean);
+  objective.reference = table.string_or("reference", "passive");
   bool known = false;
   std::string names;
   for (const auto& c : study.controllers) {
     known = known || c.name == objective.reference;
     names += (names.empty() ? "" : ", ") + c.name;
   }
-  if (!known) table->fail("reference", "the study runs no controller of that name (it runs: " + names + ")");
-  if (!table->has("terms")) table->fail("terms", "missing (a list of {metric, weight} is required)");
-  for_each_table(document, *table, "terms", [&](TableReader term_table) {
+  if (!known) table.fail("reference", "the study runs no controller of that name (it runs: " + names + ")");
+  if (!table.has("terms")) table.fail("terms", "missing (a list of {metric, weight} is required)");
+  for_each_table(document, table, "terms", [&](TableReader term_table) {
     ObjectiveTerm term;
     term.metric = read_metric(term_table, metrics);
     term.weight = term_table.positive_or("weight", 1.0);
@@ -72,7 +52,16 @@ Objective read_objective(const StudyDocument& document, const studies::Study& st
     term_table.finish();
     objective.terms.push_back(std::move(term));
   });
-  if (objective.terms.empty()) table->fail("terms", "must hold at least one term");
+  if (objective.terms.empty()) table.fail("terms", "must hold at least one term");
+  return objective;
+}
+
+Objective read_objective(const StudyDocument& document, const studies::Study& study,
+                         const std::vector<std::string>& evaluated, const std::vector<std::string>& metrics) {
+  TableReader root = TableReader::root(document);
+  auto table = root.optional_table("objective");
+  if (!table) throw InputError(document.name() + ": the study has no [objective] table");
+  Objective objective = read_objective_table(document, *table, study, evaluated, metrics);
   table->finish();
   return objective;
 }

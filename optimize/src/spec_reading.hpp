@@ -24,6 +24,28 @@ bool is_plain_name(std::string_view name);
 // %.17g: the shortest text that reads back as the same double.
 std::string exact_number(double value);
 
+// The tables of an array of tables (`[[name]]` or `name = [{...}, ...]`), each read as
+// "<path>[k]" so messages say which one.
+template <typename Read>
+void for_each_table(const studies::StudyDocument& document, studies::TableReader& parent, std::string_view key,
+                    Read read) {
+  parent.skip(key);
+  const auto* node = parent.node(key);
+  if (!node) return;
+  const auto* array = node->as_array();
+  if (!array) parent.fail(key, "expected an array of tables");
+  for (std::size_t k = 0; k < array->size(); ++k) {
+    const auto* table = array->get(k)->as_table();
+    if (!table) parent.fail(key, "expected an array of tables");
+    read(studies::TableReader(document, *table, parent.key_path(key) + "[" + std::to_string(k) + "]"));
+  }
+}
+
+// Terms, aggregate and reference of one objective table (the caller finishes it).
+Objective read_objective_table(const studies::StudyDocument& document, studies::TableReader& table,
+                               const studies::Study& study, const std::vector<std::string>& evaluated,
+                               const std::vector<std::string>& metrics);
+
 // Readers of the sections, in the order read_optimize_spec calls them.
 std::vector<DesignVariable> read_design(const studies::StudyDocument& document, const Candidate& base,
                                         std::vector<double>& start);

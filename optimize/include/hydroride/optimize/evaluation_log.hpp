@@ -4,8 +4,8 @@
 // seed asks for the same points in the same order, and takes them from here.
 //
 // Columns: search, eval (index within the search), phase (reference, passive, start,
-// global, local), algorithm, one column per design variable (physical value), objective,
-// feasible, constraint.<name> (normalised, <= 0 holds), status, reason, then
+// global, local), algorithm, one column per design variable (physical value), objective
+// (or, for a front, one obj_<name> column per objective), feasible, constraint.<name> (normalised, <= 0 holds), status, reason, then
 // <scenario>.<metric> for every evaluated scenario and metric, and time_s (seconds since
 // the run first started). Numbers are written with 17 significant digits, so a value
 // read back is the value written, bit for bit. Search -1 holds the reference designs.
@@ -28,6 +28,7 @@ struct LoggedEvaluation {
   std::string phase;
   std::string algorithm;
   std::vector<double> values;  // physical, per variable; NaN for a reference design
+  std::vector<double> objectives;  // a front's objectives; empty: the one score.objective
   PointResult result;
   Score score;                 // recomputed from `result` when read back
   double time_s = 0.0;
@@ -38,6 +39,10 @@ class EvaluationLog {
   EvaluationLog(std::filesystem::path file, std::vector<std::string> variables,
                 std::vector<std::string> scenarios, std::vector<std::string> metrics,
                 std::vector<std::string> constraints);
+  // A log with several objective columns (a front's obj_<name>) in place of `objective`.
+  EvaluationLog(std::filesystem::path file, std::vector<std::string> variables,
+                std::vector<std::string> objective_columns, std::vector<std::string> scenarios,
+                std::vector<std::string> metrics, std::vector<std::string> constraints);
   ~EvaluationLog();
   EvaluationLog(const EvaluationLog&) = delete;
   EvaluationLog& operator=(const EvaluationLog&) = delete;
@@ -59,7 +64,7 @@ class EvaluationLog {
 
  private:
   std::filesystem::path file_;
-  std::vector<std::string> variables_, scenarios_, metrics_, constraints_;
+  std::vector<std::string> variables_, objective_columns_, scenarios_, metrics_, constraints_;
   int fd_ = -1;
   std::mutex mutex_;
 };
