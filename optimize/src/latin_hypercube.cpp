@@ -28,8 +28,12 @@ double uniform_unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 
 }  // namespace
 
 Eigen::MatrixXd latin_hypercube(int dimension, int count, std::uint64_t seed) {
-  if (dimension < 1) throw std::invalid_argument("latin_hypercube: dimension = " + std::to_string(dimension) + ": must be >= 1");
-  if (count < 1) throw std::invalid_argument("latin_hypercube: count = " + std::to_string(count) + ": must be >= 1");
+  if (dimension < 1) {
+    throw std::invalid_argument("latin_hypercube: dimension = " + std::to_string(dimension) + ": must be >= 1");
+  }
+  if (count < 1) {
+    throw std::invalid_argument("latin_hypercube: count = " + std::to_string(count) + ": must be >= 1");
+  }
   std::mt19937_64 rng(seed);
   Eigen::MatrixXd points(dimension, count);
   std::vector<int> stratum(static_cast<std::size_t>(count));

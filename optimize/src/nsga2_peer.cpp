@@ -124,7 +124,8 @@ void check(const Nsga2Settings& s, int dimension, int objectives) {
 
 bool nsga2_available() { return true; }
 
-Nsga2Result run_nsga2(const Nsga2Settings& settings, int dimension, int objectives, const BatchObjectives& evaluate) {
+Nsga2Result run_nsga2(const Nsga2Settings& settings, int dimension, int objectives,
+                      const BatchObjectives& evaluate) {
   check(settings, dimension, objectives);
   if (!evaluate) throw std::invalid_argument("nsga2: no batch evaluator");
 
@@ -139,7 +140,9 @@ Nsga2Result run_nsga2(const Nsga2Settings& settings, int dimension, int objectiv
   const int missing = settings.population - static_cast<int>(initial.size());
   if (missing > 0) {
     const Eigen::MatrixXd design = latin_hypercube(dimension, missing, settings.seed);
-    for (int c = 0; c < missing; ++c) initial.emplace_back(design.col(c).data(), design.col(c).data() + dimension);
+    for (int c = 0; c < missing; ++c) {
+      initial.emplace_back(design.col(c).data(), design.col(c).data() + dimension);
+    }
   }
   const pagmo::problem problem{UnitCubeProblem{&recorder}};
   pagmo::population population{problem, 0u, settings.seed};

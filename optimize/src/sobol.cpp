@@ -41,7 +41,9 @@ Directions directions(int dimension) {
   return v;
 }
 
-Eigen::MatrixXd generate(int dimension, int count, std::uint64_t first_index, const std::vector<std::uint64_t>& shift) {
+// shift: one digit string per dimension, XORed into every coordinate (0: the plain sequence).
+Eigen::MatrixXd generate(int dimension, int count, std::uint64_t first_index,
+                         const std::vector<std::uint64_t>& shift) {
   if (dimension < 1 || dimension > sobol_max_dimension()) {
     throw std::invalid_argument("sobol: dimension = " + std::to_string(dimension) + ": must be in 1 .. " +
                                 std::to_string(sobol_max_dimension()));
@@ -72,17 +74,19 @@ Eigen::MatrixXd generate(int dimension, int count, std::uint64_t first_index, co
   return points;
 }
 
+std::size_t dimension_count(int dimension) { return static_cast<std::size_t>(std::max(dimension, 0)); }
+
 }  // namespace
 
 int sobol_max_dimension() { return detail::kSobolTableRows + 1; }
 
 Eigen::MatrixXd sobol_points(int dimension, int count, std::uint64_t first_index) {
-  return generate(dimension, count, first_index, std::vector<std::uint64_t>(static_cast<std::size_t>(std::max(dimension, 0)), 0));
+  return generate(dimension, count, first_index, std::vector<std::uint64_t>(dimension_count(dimension), 0));
 }
 
 Eigen::MatrixXd shifted_sobol_points(int dimension, int count, std::uint64_t seed, std::uint64_t first_index) {
   std::mt19937_64 rng(seed);
-  std::vector<std::uint64_t> shift(static_cast<std::size_t>(std::max(dimension, 0)));
+  std::vector<std::uint64_t> shift(dimension_count(dimension));
   for (auto& s : shift) s = rng() >> (64 - kBits);
   return generate(dimension, count, first_index, shift);
 }
