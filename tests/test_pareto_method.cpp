@@ -175,6 +175,6 @@ TEST_CASE("Bad method settings are refused with a reason") {
   s.objectives = 1;
   CHECK_THROWS_WITH(run_pareto_method(s, problem), Catch::Contains("2 or 3 objectives"));
   s.objectives = 2;
-  s.epsilon_algorithm = "GN_DIRECT_L";
-  CHECK_THROWS_WITH(run_pareto_method(s, problem), Catch::Contains("local algorithm"));
+  s.epsilon_algorithm = "GN_MLSL_LDS";
+  CHECK_THROWS_WITH(run_pareto_method(s, problem), Catch::Contains("needs a local optimiser"));
 }

@@ -186,7 +186,7 @@ TEST_CASE("Bad Pareto studies are refused with one line naming the key") {
   CHECK_THAT(beaten, Contains("reference_point") && Contains("passive scores 1"));
   CHECK_THAT(refused({"pareto.reference_point=[1.5]"}), Contains("expected 2 numbers"));
   CHECK_THAT(refused({"pareto.peer.population=10"}), Contains("multiple of 4"));
-  CHECK_THAT(refused({"pareto.epsilon.algorithm=\"GN_DIRECT_L\""}), Contains("local algorithm"));
+  CHECK_THAT(refused({"pareto.epsilon.algorithm=\"GN_MLSL_LDS\""}), Contains("needs a local optimiser"));
   for (const std::string& message : {one, unknown, beaten}) CHECK(message.find('\n') == std::string::npos);
 
   // Through the command: one line on stderr, exit code 2, nothing written.

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "hydroride/optimize/optimize_spec.hpp"
+#include "hydroride/optimize/pareto_spec.hpp"
 #include "hydroride/studies/study.hpp"
 
 using namespace hydroride;
@@ -24,4 +25,15 @@ TEST_CASE("the shipped studies read and validate") {
       CHECK(spec.start.size() == spec.variables.size());
     }
   }
+}
+
+TEST_CASE("the shipped Pareto study reads and validates") {
+  const auto file = std::filesystem::path(HYDRORIDE_SOURCE_DIR) / "studies" / "pareto_ride_attitude.toml";
+  const auto document = studies::study_document(file, {});
+  const studies::Study study = studies::load_study(document);
+  const auto spec = optimize::read_pareto_spec(document, study);
+  CHECK(spec.objectives.size() == 2);
+  CHECK(spec.design.variables.size() == 10);
+  CHECK(spec.markers == std::vector<std::string>{"passive", "skyhook", "compensated_skyhook"});
+  CHECK(spec.peer.enabled);
 }

@@ -154,8 +154,8 @@ std::vector<double> best_start(const Subproblem& subproblem, const std::vector<E
 
 // Runs the subproblems at once, each in its own thread, their points batched; appends
 // every evaluation to `points`.
-void run_stage(std::vector<Subproblem>& stage, const ParetoMethodSettings& settings, BatchObjectiveSource& source,
-               std::vector<EvaluatedPoint>& points) {
+void run_stage(std::vector<Subproblem>& stage, int evaluations, const ParetoMethodSettings& settings,
+               BatchObjectiveSource& source, std::vector<EvaluatedPoint>& points) {
   if (stage.empty()) return;
   std::vector<std::vector<double>> starts;
   for (const auto& sub : stage) starts.push_back(best_start(sub, points, settings.dimension));
@@ -168,7 +168,7 @@ void run_stage(std::vector<Subproblem>& stage, const ParetoMethodSettings& setti
       static_cast<int>(stage.size()));
   SearchSettings search_settings;
   search_settings.local = "none";
-  search_settings.max_evaluations = settings.subproblem_evaluations;
+  search_settings.max_evaluations = evaluations;
   search_settings.xtol_rel = settings.xtol_rel;
   search_settings.local_step = settings.local_step;
   std::vector<std::unique_ptr<SubproblemPoints>> sources;
@@ -234,7 +234,7 @@ void check_settings(const ParetoMethodSettings& s) {
     std::string why;
     const auto info = find_algorithm(*name, why);
     if (!info) throw std::invalid_argument(*name + ": " + why);
-    if (info->global) throw std::invalid_argument(*name + ": a subproblem needs a local algorithm (LN_...)");
+    if (info->needs_local) throw std::invalid_argument(*name + ": not offered for subproblems (it needs a local optimiser)");
   }
 }
 
@@ -298,7 +298,8 @@ ParetoMethodResult run_pareto_method(const ParetoMethodSettings& settings, Batch
       sub.report.parameters = w;
       weighted.push_back(std::move(sub));
     }
-    run_stage(weighted, settings, source, points);
+    run_stage(weighted, settings.weighted_evaluations > 0 ? settings.weighted_evaluations : settings.subproblem_evaluations,
+              settings, source, points);
   }
 
   // Each sweep starts from the archive the one before left, with the bounds spread over
@@ -325,7 +326,7 @@ ParetoMethodResult run_pareto_method(const ParetoMethodSettings& settings, Batch
       sub.report.parameters = sub.bounds;
       stage.push_back(std::move(sub));
     }
-    run_stage(stage, settings, source, points);
+    run_stage(stage, settings.subproblem_evaluations, settings, source, points);
     for (auto& sub : stage) epsilon.push_back(std::move(sub));
   }
 

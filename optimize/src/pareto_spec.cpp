@@ -35,7 +35,7 @@ std::string local_algorithm(TableReader& table, std::string_view key, const std:
   std::string why;
   const auto info = find_algorithm(name, why);
   if (!info) table.fail(key, "'" + name + "': " + why);
-  if (info->global) table.fail(key, "a subproblem is a local search: name a local algorithm (LN_...)");
+  if (info->needs_local) table.fail(key, "not offered for subproblems (it needs a local optimiser of its own)");
   return name;
 }
 
@@ -181,6 +181,7 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   if (weighted) {
     method.weight_divisions = static_cast<int>(weighted->integer_or("divisions", method.weight_divisions, 1, 200));
     method.weighted_algorithm = local_algorithm(*weighted, "algorithm", method.weighted_algorithm);
+    method.weighted_evaluations = static_cast<int>(weighted->integer_or("evaluations", 0, 0, 1000000));
     weighted->finish();
   }
   if (!methods.count("weighted")) method.weight_divisions = 0;

@@ -80,6 +80,7 @@ struct ParetoMethodSettings {
   int epsilon_objective = 0;     // the objective the sweep minimises
   std::string epsilon_algorithm = "LN_BOBYQA";
   int subproblem_evaluations = 100;
+  int weighted_evaluations = 0;  // per weighted subproblem; 0: subproblem_evaluations
   double local_step = 0.1;       // initial step of the local searches, unit-cube coordinates
   double xtol_rel = 1e-4;
   double failure_objective = 1e4;  // scalarised objective of a point that did not run
