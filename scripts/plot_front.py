@@ -63,7 +63,7 @@ def main():
     fig, ax = plt.subplots(figsize=(8, 6))
     ran = [r for r in evaluations if r["status"] == "ok" and r["search"] != "-1"]
     faded = objectives(ran)
-    ax.scatter([p[0] for p in faded], [p[1] for p in faded], s=4, color="0.8", label="every evaluated design")
+    ax.scatter([p[0] for p in faded], [p[1] for p in faded], s=4, color="0.8", label="every evaluated design, feasible or not")
     peer_rows = [r for r in evaluations if r["phase"] == "peer" and r["feasible"] == "1"]
     if peer_rows:
         peer = non_dominated(objectives(peer_rows))
