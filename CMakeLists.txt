@@ -12,6 +12,7 @@ endif()
 option(HYDRORIDE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(HYDRORIDE_NATIVE "Tune the code for the CPU it is built on (-march=native)" ON)
 option(HYDRORIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HYDRORIDE_MPI "Spread batches over MPI ranks under mpirun / srun (needs an MPI library)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -20,6 +21,10 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+if(HYDRORIDE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(HYDRORIDE_FIND_MPI "find_dependency(MPI COMPONENTS CXX)")
+endif()
 
 # Warnings and floating-point rules shared by every target of the project.
 add_library(hydroride_build_flags INTERFACE)
@@ -49,6 +54,7 @@ endif()
 set(HYDRORIDE_REFERENCE_TRUCK "${CMAKE_CURRENT_SOURCE_DIR}/studies/reference_truck.toml")
 
 add_subdirectory(core)
+add_subdirectory(cluster)
 add_subdirectory(studies)
 add_subdirectory(optimize)
 add_subdirectory(app)
@@ -60,12 +66,12 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS hydroride_core hydroride_studies hydroride_optimize hydroride_build_flags hydroride
+install(TARGETS hydroride_core hydroride_cluster hydroride_studies hydroride_optimize hydroride_build_flags hydroride
   EXPORT hydrorideTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY core/include/ studies/include/ optimize/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ cluster/include/ studies/include/ optimize/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT hydrorideTargets NAMESPACE hydroride::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydroride)
 configure_package_config_file(cmake/hydrorideConfig.cmake.in

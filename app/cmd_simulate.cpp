@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/simulate.hpp"
 #include "hydroride/studies/report.hpp"
@@ -80,8 +81,8 @@ void run_simulate(const SimulateOptions& options) {
           options.record_every);
     }
   } else {
-    for (std::size_t s = 0; s < study.scenarios.size(); ++s)
-      results[s] = simulate_batch(study.scenarios[s], candidates, options.threads);
+    // Through the cell executor: spread over the ranks under mpirun, the same numbers.
+    results = cluster::evaluate_grid(study.scenarios, candidates, options.threads);
   }
   studies::write_metrics_json(out / "metrics.json", study, results);
   studies::write_comparison_csv(out / "comparison.csv", study, results);

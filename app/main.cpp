@@ -5,9 +5,12 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "hydroride/cluster/launch.hpp"
 #include "hydroride/input_error.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command_line(int argc, char** argv) {
   CLI::App app{
       "hydroride: simulate, tune and fit the semi-active hydro-pneumatic suspension of a\n"
       "mining truck (7-DOF truck, van der Waals struts, ISO 8608 roads, skyhook control).\n"
@@ -34,3 +37,8 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace
+
+// Under mpirun the command runs on rank 0 and the other ranks serve its evaluations.
+int main(int argc, char** argv) { return hydroride::cluster::run_main(argc, argv, run_command_line); }

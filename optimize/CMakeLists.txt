@@ -11,5 +11,5 @@ if(TARGET NLopt::nlopt)
 else()
   set(HYDRORIDE_NLOPT NLopt::nlopt_cxx)
 endif()
-target_link_libraries(hydroride_optimize PUBLIC hydroride_core hydroride_studies
+target_link_libraries(hydroride_optimize PUBLIC hydroride_core hydroride_cluster hydroride_studies
   ${HYDRORIDE_NLOPT} Ceres::ceres)

@@ -1,13 +1,11 @@
 // Points of the design space to candidates, and batches of candidates to PointResults
-// through core::evaluate, cell by cell over threads.
+// through the cell executor (threads, or MPI ranks).
 #include "hydroride/optimize/design_problem.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
-#include <exception>
 #include <limits>
 
+#include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/strut.hpp"
@@ -77,49 +75,28 @@ std::vector<PointResult> DesignProblem::evaluate(const std::vector<Candidate>& c
     }
   }
 
-  // Cells of (scenario, block of runnable candidates); each cell writes only its own
-  // candidates' entries for its scenario.
-  // A block costs about the same however few of its lanes are used, so cells are as
-  // full as they can be while still giving every thread one.
-  const int team = threads > 0 ? threads : omp_get_max_threads();
-  const int n = static_cast<int>(runnable.size());
-  const int wanted = std::min(n, (team + scenario_count - 1) / std::max(1, scenario_count));
-  const int blocks = std::max((n + kBlockSize - 1) / kBlockSize, wanted);
-  const int chunk = blocks > 0 ? (n + blocks - 1) / blocks : 1;
-  struct Cell { int scenario, first, size; };
-  std::vector<Cell> cells;
-  for (int s = 0; s < scenario_count; ++s) {
-    for (int first = 0; first < n; first += chunk) cells.push_back({s, first, std::min(chunk, n - first)});
-  }
+  // The runnable candidates on every scenario, cell by cell wherever the executor runs
+  // them (this process's threads, or the ranks of an MPI job): no number depends on that.
+  std::vector<Candidate> batch;
+  batch.reserve(runnable.size());
+  for (const int c : runnable) batch.push_back(candidates[c]);
+  const cluster::RunGrid grid = cluster::evaluate_grid(scenarios_, batch, threads);
   std::vector<RunStatus> status(static_cast<std::size_t>(count) * scenario_count, RunStatus::ok);
   std::vector<std::string> reason(status.size());
-  std::vector<std::exception_ptr> errors(cells.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(team)
-  for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
-    // An exception must not leave an OpenMP region: keep it for after the loop.
-    try {
-      const Cell& cell = cells[k];
-      std::vector<Candidate> block;
-      block.reserve(cell.size);
-      for (int m = 0; m < cell.size; ++m) block.push_back(candidates[runnable[cell.first + m]]);
-      const MetricsTable table = hydroride::evaluate({scenarios_[cell.scenario]}, block, {1});
-      for (int m = 0; m < cell.size; ++m) {
-        const int c = runnable[cell.first + m];
-        const std::size_t at = static_cast<std::size_t>(c) * scenario_count + cell.scenario;
-        status[at] = table.status(m, 0);
-        reason[at] = table.reason(m, 0);
-        if (status[at] != RunStatus::ok) continue;
-        for (std::size_t i = 0; i < metric_names_.size(); ++i) {
-          const int column = table.metric_index(metric_names_[i]);
-          if (column >= 0) results[c].metrics[cell.scenario][i] = table.value(m, 0, column);
+  for (int s = 0; s < scenario_count; ++s) {
+    for (std::size_t m = 0; m < runnable.size(); ++m) {
+      const RunResult& run = grid[s][m];
+      const int c = runnable[m];
+      const std::size_t at = static_cast<std::size_t>(c) * scenario_count + s;
+      status[at] = run.status;
+      reason[at] = run.reason;
+      if (run.status != RunStatus::ok) continue;
+      for (std::size_t i = 0; i < metric_names_.size(); ++i) {
+        for (const auto& [name, value] : run.metrics) {
+          if (name == metric_names_[i]) results[c].metrics[s][i] = value;
         }
       }
-    } catch (...) {
-      errors[k] = std::current_exception();
     }
-  }
-  for (const auto& error : errors) {
-    if (error) std::rethrow_exception(error);
   }
   for (const int c : runnable) {
     for (int s = 0; s < scenario_count; ++s) {

@@ -1,9 +1,9 @@
 // The design problem as the optimiser sees it: a point of the design space becomes a
 // candidate, and a batch of candidates becomes one PointResult each, every candidate
 // run on every evaluated scenario. Evaluation is split into (scenario, block of
-// candidates) cells spread over threads, each cell one core::evaluate call with one
-// thread: the core's numbers do not depend on the batch or the thread count, so neither
-// do these.
+// candidates) cells run by the cell executor (hydroride/cluster/cell_executor.hpp: this
+// process's threads, or the ranks of an MPI job): the core's numbers do not depend on
+// the batch, the thread count or the rank, so neither do these.
 #pragma once
 
 #include <string>

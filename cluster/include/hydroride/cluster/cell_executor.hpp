@@ -1,0 +1,62 @@
+// Where batches of runs are evaluated. A batch (every candidate on every scenario) is cut
+// into cells, (scenario, consecutive candidates), and a CellExecutor runs the cells: the
+// local one spreads them over this process's threads; under mpirun with more than one
+// rank the launcher installs one that hands them out to the ranks. Each cell is one
+// simulate_batch call, whose numbers do not depend on the batch, block or thread they run
+// in, so the results are the same bit for bit whichever executor ran them, and where.
+//
+// Callers write evaluate_grid(...) and get the cluster when there is one, with no change.
+#pragma once
+
+#include <vector>
+
+#include "hydroride/metrics.hpp"
+#include "hydroride/scenario.hpp"
+#include "hydroride/simulate.hpp"
+
+namespace hydroride::cluster {
+
+// grid[s][c]: candidate c on scenario s.
+using RunGrid = std::vector<std::vector<RunResult>>;
+
+// `count` consecutive candidates from `first`, on one scenario.
+struct Cell {
+  int scenario, first, count;
+};
+
+// Candidates per block-sized cell for `slots` threads: up to kBlockSize (a block costs
+// about the same however few of its lanes are used), fewer when that leaves threads idle.
+int block_cell_size(int scenarios, int candidates, int slots);
+// The cells of `candidates` on each of `scenarios`, at most `cell_size` candidates each,
+// scenario by scenario.
+std::vector<Cell> plan_cells(int scenarios, int candidates, int cell_size);
+
+class CellExecutor {
+ public:
+  virtual ~CellExecutor() = default;
+  // Every candidate on every scenario with `threads` threads per process (<= 0: all
+  // cores). Throws what a run threw (the cluster's: naming the rank).
+  virtual RunGrid run(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
+                      int threads) = 0;
+};
+
+// This process's threads, one per cell.
+class LocalExecutor final : public CellExecutor {
+ public:
+  RunGrid run(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
+              int threads) override;
+};
+
+// The executor in use: the local one unless another is installed.
+CellExecutor& current_executor();
+// Installs `executor` for the calls that follow (nullptr: the local one again). The
+// cluster launcher's business; the executor must outlive its installation.
+void install_executor(CellExecutor* executor);
+
+// current_executor().run(...): every candidate on every scenario, wherever it runs.
+inline RunGrid evaluate_grid(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
+                             int threads) {
+  return current_executor().run(scenarios, candidates, threads);
+}
+
+}  // namespace hydroride::cluster
