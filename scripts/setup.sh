@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs every Debian package hydroride needs to build, test, run and plot.
 # Idempotent and quiet when everything is already there.
+# Usage: scripts/setup.sh [--mpi]   (--mpi: also Open MPI, for the HYDRORIDE_MPI build)
 set -euo pipefail
 
 packages=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libceres-dev catch2 libcli11-dev
           libtomlplusplus-dev nlohmann-json3-dev libpagmo-dev python3-matplotlib python3-numpy)
+[ "${1:-}" = "--mpi" ] && packages+=(libopenmpi-dev openmpi-bin)
 
 missing=()
 for package in "${packages[@]}"; do

@@ -1,0 +1,217 @@
+#include "mpi_executor.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+
+#include "hydroride/cluster/codec.hpp"
+#include "hydroride/input_error.hpp"
+#include "messages.hpp"
+
+namespace hydroride::cluster::mpi {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_between(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+}  // namespace
+
+MpiExecutor::MpiExecutor(std::vector<int> rank_threads)
+    : rank_threads_(std::move(rank_threads)), sent_(rank_threads_.size()), stats_(rank_threads_.size()) {}
+
+const MpiExecutor::CachedScenario& MpiExecutor::cached(const Scenario& scenario) {
+  ByteWriter head;
+  encode_without_road(head, scenario);
+  const auto& bytes = head.bytes();
+  std::pair<const void*, std::string> key{scenario.road.get(), std::string(bytes.begin(), bytes.end())};
+  if (const auto found = scenarios_.find(key); found != scenarios_.end()) return found->second;
+  ByteWriter whole;
+  whole.u64(scenarios_.size());
+  encode(whole, scenario);
+  CachedScenario entry{scenarios_.size(), scenario.road, whole.take()};
+  return scenarios_.emplace(std::move(key), std::move(entry)).first->second;
+}
+
+RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
+                         int threads) {
+  std::lock_guard lock(batch_mutex_);
+  const auto start = Clock::now();
+  const int ranks = static_cast<int>(rank_threads_.size());
+  const int scenario_count = static_cast<int>(scenarios.size());
+  const int n = static_cast<int>(candidates.size());
+  RunGrid grid(scenarios.size(), std::vector<RunResult>(candidates.size()));
+  if (scenario_count == 0 || n == 0) return grid;
+
+  // Block-sized pieces for every thread of the job, grouped so that a cell fills a
+  // rank's threads while each rank still gets about three cells, for the balance.
+  const auto threads_of = [&](int rank) { return threads > 0 ? threads : rank_threads_[rank]; };
+  int slots = 0;
+  for (int r = 0; r < ranks; ++r) slots += threads_of(r);
+  const int piece = block_cell_size(scenario_count, n, slots);
+  const int pieces = scenario_count * ((n + piece - 1) / piece);
+  const int group = std::clamp(pieces / (3 * ranks), 1, std::max(1, threads_of(ranks > 1 ? 1 : 0)));
+  const std::vector<Cell> cells = plan_cells(scenario_count, n, piece * group);
+  std::vector<const CachedScenario*> scenario_of(scenarios.size());
+  for (int s = 0; s < scenario_count; ++s) scenario_of[s] = &cached(scenarios[s]);
+
+  std::atomic<int> next{0};
+  std::atomic<bool> failed{false};
+  const auto take = [&]() -> int {
+    if (failed.load()) return -1;
+    const int k = next++;
+    return k < static_cast<int>(cells.size()) ? k : -1;
+  };
+  std::vector<Clock::time_point> sent_at(cells.size());
+  int outstanding = 0;
+  const auto give = [&](int rank) {
+    const int k = take();
+    if (k < 0) return;
+    const auto t0 = Clock::now();
+    const Cell& cell = cells[k];
+    const CachedScenario& scenario = *scenario_of[cell.scenario];
+    if (sent_[rank].insert(scenario.id).second) {
+      send(scenario.bytes, rank, kScenarioTag);
+      ++scenarios_sent_;
+      scenario_bytes_ += static_cast<double>(scenario.bytes.size());
+      scenario_send_s_ += seconds_between(t0, Clock::now());
+    }
+    const auto cell_start = Clock::now();
+    ByteWriter out;
+    out.u64(static_cast<std::uint64_t>(k));
+    out.u64(scenario.id);
+    out.i32(threads);
+    out.u64(static_cast<std::uint64_t>(cell.count));
+    for (int m = 0; m < cell.count; ++m) encode(out, candidates[cell.first + m]);
+    send(out.bytes(), rank, kCellTag);
+    cell_bytes_out_ += static_cast<double>(out.bytes().size());
+    sent_at[k] = t0;
+    ++outstanding;
+    dispatch_s_ += seconds_between(cell_start, Clock::now());
+  };
+
+  // A message that cannot be sent or read ends the batch like a failed cell: the
+  // cells out are still waited for, so the local thread is joined and no rank hangs.
+  std::exception_ptr dispatch_error;
+  const auto give_safely = [&](int rank) {
+    try {
+      give(rank);
+    } catch (...) {
+      if (!dispatch_error) dispatch_error = std::current_exception();
+      failed = true;
+    }
+  };
+
+  // The workers first, so they start at once; then rank 0's own share, on a thread.
+  for (int r = 1; r < ranks; ++r) give_safely(r);
+  std::exception_ptr local_error;
+  std::thread local([&] {
+    for (int k; (k = take()) >= 0;) {
+      try {
+        const auto t0 = Clock::now();
+        const Cell& cell = cells[k];
+        const std::vector<Candidate> block(candidates.begin() + cell.first,
+                                           candidates.begin() + cell.first + cell.count);
+        auto results = simulate_batch(scenarios[cell.scenario], block, threads);
+        std::move(results.begin(), results.end(), grid[cell.scenario].begin() + cell.first);
+        ++stats_[0].cells;
+        stats_[0].busy_s += seconds_between(t0, Clock::now());
+      } catch (...) {
+        local_error = std::current_exception();
+        failed = true;
+      }
+    }
+  });
+
+  // Each result goes to its cell's place; its rank gets the next cell. After a failure
+  // no cell is handed out, and the ones out are waited for, so no rank is left mid-cell.
+  std::string remote_error;
+  int remote_outcome = kRan;
+  while (outstanding > 0) {
+    const Message message = receive(MPI_ANY_SOURCE, kResultTag);
+    const auto t0 = Clock::now();
+    --outstanding;
+    try {
+      ByteReader in(message.bytes);
+      const auto k = static_cast<std::size_t>(in.u64());
+      const int outcome = in.i32();
+      const double busy_s = in.f64();
+      RankStats& stats = stats_[message.source];
+      ++stats.cells;
+      stats.busy_s += busy_s;
+      ++remote_cells_;
+      result_bytes_back_ += static_cast<double>(message.bytes.size());
+      round_trip_overhead_s_ += seconds_between(sent_at.at(k), t0) - busy_s;
+      const Cell& cell = cells.at(k);
+      if (outcome == kRan) {
+        for (int m = 0; m < cell.count; ++m) grid[cell.scenario][cell.first + m] = decode_run_result(in);
+      } else {
+        if (remote_error.empty()) {
+          remote_error = "rank " + std::to_string(message.source) + ": " + in.str() +
+                       " (the evaluations recorded so far are kept for --resume)";
+          remote_outcome = outcome;
+        }
+        failed = true;
+      }
+    } catch (...) {
+      if (!dispatch_error) dispatch_error = std::current_exception();
+      failed = true;
+    }
+    dispatch_s_ += seconds_between(t0, Clock::now());
+    give_safely(message.source);
+  }
+  local.join();
+  ++batches_;
+  batch_wall_s_ += seconds_between(start, Clock::now());
+  if (local_error) std::rethrow_exception(local_error);
+  if (dispatch_error) std::rethrow_exception(dispatch_error);
+  if (remote_outcome == kInputError) throw InputError(remote_error);
+  if (!remote_error.empty()) throw std::runtime_error(remote_error);
+  return grid;
+}
+
+void MpiExecutor::stop(int exit_code) {
+  std::lock_guard lock(batch_mutex_);
+  ByteWriter out;
+  out.i32(exit_code);
+  for (int r = 1; r < static_cast<int>(rank_threads_.size()); ++r) send(out.bytes(), r, kStopTag);
+}
+
+std::string MpiExecutor::report() const {
+  if (batches_ == 0) return "";
+  std::string text;
+  char line[256];
+  std::snprintf(line, sizeof line, "hydroride: cluster: %zu ranks, %ld batches, %.3f s in batches\n",
+                rank_threads_.size(), batches_, batch_wall_s_);
+  text += line;
+  for (std::size_t r = 0; r < stats_.size(); ++r) {
+    std::snprintf(line, sizeof line, "hydroride: cluster: rank %zu: %ld cells, busy %.3f s (%.0f%%)\n", r,
+                  stats_[r].cells, stats_[r].busy_s,
+                  batch_wall_s_ > 0.0 ? 100.0 * stats_[r].busy_s / batch_wall_s_ : 0.0);
+    text += line;
+  }
+  if (remote_cells_ > 0) {
+    const double cells = static_cast<double>(remote_cells_);
+    std::snprintf(line, sizeof line,
+                  "hydroride: cluster: per remote cell: %.0f bytes out, %.0f bytes back, rank 0 busy %.6f s "
+                  "sending and receiving, round trip beyond the computation %.6f s\n",
+                  cell_bytes_out_ / cells, result_bytes_back_ / cells, dispatch_s_ / cells,
+                  round_trip_overhead_s_ / cells);
+    text += line;
+    std::snprintf(line, sizeof line, "hydroride: cluster: scenarios: %ld sent, %.0f bytes, %.6f s\n", scenarios_sent_,
+                  scenario_bytes_, scenario_send_s_);
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace hydroride::cluster::mpi

@@ -1,0 +1,56 @@
+// Rank 0's executor: hands the cells of a batch out one at a time to whichever rank is
+// idle (rank 0 computes too, on a thread of its own, while this thread does the
+// messaging), and puts each result in its fixed place in the grid, so the grid does not
+// depend on which rank ran what, or when. Keeps per-rank busy time, cell counts and the
+// cost of the messages for the report at the end.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hydroride/cluster/cell_executor.hpp"
+
+namespace hydroride::cluster::mpi {
+
+class MpiExecutor final : public CellExecutor {
+ public:
+  // `rank_threads[r]`: the threads rank r runs when told to use all its cores.
+  explicit MpiExecutor(std::vector<int> rank_threads);
+
+  RunGrid run(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
+              int threads) override;
+
+  // Tells every worker to exit with `exit_code`. Called once, at the end of the command.
+  void stop(int exit_code);
+  // Per-rank busy time and cells, and the cost of the messages; empty when no batch ran.
+  std::string report() const;
+
+ private:
+  struct CachedScenario {
+    std::uint64_t id;
+    std::shared_ptr<const RoadProfile> road;  // held, so no other road takes its address
+    std::vector<char> bytes;                  // the whole scenario, encoded once
+  };
+  struct RankStats {
+    long cells = 0;
+    double busy_s = 0.0;
+  };
+  const CachedScenario& cached(const Scenario& scenario);
+
+  std::vector<int> rank_threads_;
+  std::mutex batch_mutex_;  // one batch at a time: MPI is called from one thread at a time
+  std::map<std::pair<const void*, std::string>, CachedScenario> scenarios_;
+  std::vector<std::set<std::uint64_t>> sent_;  // scenarios each rank holds
+  std::vector<RankStats> stats_;
+  long batches_ = 0, remote_cells_ = 0, scenarios_sent_ = 0;
+  double batch_wall_s_ = 0.0, dispatch_s_ = 0.0, round_trip_overhead_s_ = 0.0;
+  double cell_bytes_out_ = 0.0, result_bytes_back_ = 0.0, scenario_bytes_ = 0.0, scenario_send_s_ = 0.0;
+};
+
+}  // namespace hydroride::cluster::mpi
