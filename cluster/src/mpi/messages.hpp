@@ -8,6 +8,9 @@
 // arrives before it.
 #pragma once
 
+#include <mpi.h>
+
+#include <list>
 #include <optional>
 #include <vector>
 
@@ -24,11 +27,35 @@ struct Message {
 };
 
 void send(const std::vector<char>& bytes, int rank, int tag);
+
+// Sends that return at once and complete while the sender goes on (a cell queued behind
+// the one a worker is running, a scenario on its way): each buffer is kept until MPI is
+// done with it.
+class Outbox {
+ public:
+  Outbox() = default;
+  Outbox(const Outbox&) = delete;
+  Outbox& operator=(const Outbox&) = delete;
+  ~Outbox() { drain(); }
+  void post(std::vector<char> bytes, int rank, int tag);
+  // Lets MPI move the sends on and frees the buffers of those that completed.
+  void progress();
+  // Waits for every send.
+  void drain();
+
+ private:
+  struct Pending {
+    std::vector<char> bytes;
+    MPI_Request request = MPI_REQUEST_NULL;
+  };
+  std::list<Pending> pending_;  // a list: MPI holds the addresses of the request and the bytes
+};
 // A message from `source` with `tag` (MPI_ANY_SOURCE, MPI_ANY_TAG allowed) if one is
 // waiting.
 std::optional<Message> try_receive(int source, int tag);
-// Waits for one. Polls and sleeps between polls (20 us growing to 2 ms) rather than
-// blocking in MPI, whose wait spins a core that the ranks' own threads need.
-Message receive(int source, int tag);
+// Waits for one. Polls and sleeps between polls (20 us growing to 0.5 ms) rather than
+// blocking in MPI, whose wait spins a core that the ranks' own threads need; `outbox`
+// (if any) is moved on between polls.
+Message receive(int source, int tag, Outbox* outbox = nullptr);
 
 }  // namespace hydroride::cluster::mpi

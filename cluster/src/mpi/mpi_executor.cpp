@@ -71,7 +71,13 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
     const int k = next++;
     return k < static_cast<int>(cells.size()) ? k : -1;
   };
+  // A worker holds up to kCellsAhead cells: while it runs one, the next is on its way,
+  // so it does not wait a round trip between cells.
+  constexpr int kCellsAhead = 2;
+  Outbox outbox;
+  std::vector<int> held(rank_threads_.size(), 0);
   std::vector<Clock::time_point> sent_at(cells.size());
+  std::vector<char> sent_to_idle(cells.size(), 0);  // the round trips that measure latency
   int outstanding = 0;
   const auto give = [&](int rank) {
     const int k = take();
@@ -80,7 +86,7 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
     const Cell& cell = cells[k];
     const CachedScenario& scenario = *scenario_of[cell.scenario];
     if (sent_[rank].insert(scenario.id).second) {
-      send(scenario.bytes, rank, kScenarioTag);
+      outbox.post(scenario.bytes, rank, kScenarioTag);
       ++scenarios_sent_;
       scenario_bytes_ += static_cast<double>(scenario.bytes.size());
       scenario_send_s_ += seconds_between(t0, Clock::now());
@@ -92,9 +98,11 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
     out.i32(threads);
     out.u64(static_cast<std::uint64_t>(cell.count));
     for (int m = 0; m < cell.count; ++m) encode(out, candidates[cell.first + m]);
-    send(out.bytes(), rank, kCellTag);
     cell_bytes_out_ += static_cast<double>(out.bytes().size());
+    outbox.post(out.take(), rank, kCellTag);
     sent_at[k] = t0;
+    sent_to_idle[k] = held[rank] == 0;
+    ++held[rank];
     ++outstanding;
     dispatch_s_ += seconds_between(cell_start, Clock::now());
   };
@@ -112,7 +120,9 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
   };
 
   // The workers first, so they start at once; then rank 0's own share, on a thread.
-  for (int r = 1; r < ranks; ++r) give_safely(r);
+  for (int ahead = 0; ahead < kCellsAhead; ++ahead) {
+    for (int r = 1; r < ranks; ++r) give_safely(r);
+  }
   std::exception_ptr local_error;
   std::thread local([&] {
     for (int k; (k = take()) >= 0;) {
@@ -137,9 +147,10 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
   std::string remote_error;
   int remote_outcome = kRan;
   while (outstanding > 0) {
-    const Message message = receive(MPI_ANY_SOURCE, kResultTag);
+    const Message message = receive(MPI_ANY_SOURCE, kResultTag, &outbox);
     const auto t0 = Clock::now();
     --outstanding;
+    --held[message.source];
     try {
       ByteReader in(message.bytes);
       const auto k = static_cast<std::size_t>(in.u64());
@@ -150,7 +161,10 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
       stats.busy_s += busy_s;
       ++remote_cells_;
       result_bytes_back_ += static_cast<double>(message.bytes.size());
-      round_trip_overhead_s_ += seconds_between(sent_at.at(k), t0) - busy_s;
+      if (sent_to_idle.at(k)) {
+        ++idle_round_trips_;
+        round_trip_overhead_s_ += seconds_between(sent_at[k], t0) - busy_s;
+      }
       const Cell& cell = cells.at(k);
       if (outcome == kRan) {
         for (int m = 0; m < cell.count; ++m) grid[cell.scenario][cell.first + m] = decode_run_result(in);
@@ -170,6 +184,7 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
     give_safely(message.source);
   }
   local.join();
+  outbox.drain();
   ++batches_;
   batch_wall_s_ += seconds_between(start, Clock::now());
   if (local_error) std::rethrow_exception(local_error);
@@ -203,9 +218,9 @@ std::string MpiExecutor::report() const {
     const double cells = static_cast<double>(remote_cells_);
     std::snprintf(line, sizeof line,
                   "hydroride: cluster: per remote cell: %.0f bytes out, %.0f bytes back, rank 0 busy %.6f s "
-                  "sending and receiving, round trip beyond the computation %.6f s\n",
+                  "sending and receiving, round trip to an idle rank beyond the computation %.6f s\n",
                   cell_bytes_out_ / cells, result_bytes_back_ / cells, dispatch_s_ / cells,
-                  round_trip_overhead_s_ / cells);
+                  idle_round_trips_ > 0 ? round_trip_overhead_s_ / static_cast<double>(idle_round_trips_) : 0.0);
     text += line;
     std::snprintf(line, sizeof line, "hydroride: cluster: scenarios: %ld sent, %.0f bytes, %.6f s\n", scenarios_sent_,
                   scenario_bytes_, scenario_send_s_);

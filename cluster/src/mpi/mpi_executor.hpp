@@ -1,8 +1,9 @@
-// Rank 0's executor: hands the cells of a batch out one at a time to whichever rank is
-// idle (rank 0 computes too, on a thread of its own, while this thread does the
-// messaging), and puts each result in its fixed place in the grid, so the grid does not
-// depend on which rank ran what, or when. Keeps per-rank busy time, cell counts and the
-// cost of the messages for the report at the end.
+// Rank 0's executor: hands the cells of a batch out one at a time to whichever rank has
+// room for one (each worker holds the cell it runs and the next; rank 0 computes too, on
+// a thread of its own, while this thread does the messaging), and puts each result in
+// its fixed place in the grid, so the grid does not depend on which rank ran what, or
+// when. Keeps per-rank busy time, cell counts and the cost of the messages for the
+// report at the end.
 #pragma once
 
 #include <cstdint>
@@ -48,7 +49,7 @@ class MpiExecutor final : public CellExecutor {
   std::map<std::pair<const void*, std::string>, CachedScenario> scenarios_;
   std::vector<std::set<std::uint64_t>> sent_;  // scenarios each rank holds
   std::vector<RankStats> stats_;
-  long batches_ = 0, remote_cells_ = 0, scenarios_sent_ = 0;
+  long batches_ = 0, remote_cells_ = 0, idle_round_trips_ = 0, scenarios_sent_ = 0;
   double batch_wall_s_ = 0.0, dispatch_s_ = 0.0, round_trip_overhead_s_ = 0.0;
   double cell_bytes_out_ = 0.0, result_bytes_back_ = 0.0, scenario_bytes_ = 0.0, scenario_send_s_ = 0.0;
 };
