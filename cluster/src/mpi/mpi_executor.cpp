@@ -71,9 +71,10 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
     const int k = next++;
     return k < static_cast<int>(cells.size()) ? k : -1;
   };
-  // A worker holds up to kCellsAhead cells: while it runs one, the next is on its way,
-  // so it does not wait a round trip between cells.
-  constexpr int kCellsAhead = 2;
+  // A worker holds a second cell while it runs one, so it does not wait a round trip
+  // between cells; only while more cells are left than ranks, so a small batch still
+  // goes one cell to each rank (rank 0's thread included).
+  const auto plenty_left = [&] { return static_cast<int>(cells.size()) - next.load() > ranks; };
   Outbox outbox;
   std::vector<int> held(rank_threads_.size(), 0);
   std::vector<Clock::time_point> sent_at(cells.size());
@@ -120,9 +121,8 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
   };
 
   // The workers first, so they start at once; then rank 0's own share, on a thread.
-  for (int ahead = 0; ahead < kCellsAhead; ++ahead) {
-    for (int r = 1; r < ranks; ++r) give_safely(r);
-  }
+  for (int r = 1; r < ranks; ++r) give_safely(r);
+  for (int r = 1; r < ranks && plenty_left(); ++r) give_safely(r);
   std::exception_ptr local_error;
   std::thread local([&] {
     for (int k; (k = take()) >= 0;) {
@@ -181,7 +181,7 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
       failed = true;
     }
     dispatch_s_ += seconds_between(t0, Clock::now());
-    give_safely(message.source);
+    if (held[message.source] == 0 || plenty_left()) give_safely(message.source);
   }
   local.join();
   outbox.drain();
