@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Strong scaling of the MPI build on this machine: one fixed screen (`simulate` of 128
-# controller designs on 16 road seeds, class C, 50 km/h, 20 s each: 2048 runs) alone and
+# controller designs on 16 road seeds, class C, 50 km/h, 40 s each: 2048 runs) alone and
 # under mpirun, at 1 and 2 ranks x 1 and 2 OpenMP threads; median wall time of REPEATS
-# runs, the per-rank busy time and the messages' cost (bytes and seconds per cell) from
+# runs (and the fastest), the per-rank busy time and the messages' cost (bytes and seconds per cell) from
 # the cluster report. Every configuration's files must equal the one-process run's.
 # Writes results/bench/mpi_scaling.json. Run it on a quiet machine.
 # Usage: scripts/bench_mpi.sh [REPEATS]
@@ -28,37 +28,58 @@ for k in range(1, 128):
               f'k_pitch = {0.5 + u[2]:.6g}', f'k_roll = {0.5 + u[3]:.6g}']
 for seed in range(1, 17):
     lines += [f'[scenario.seed_{seed:02d}]', 'road = "iso8608"', 'road_class = "C"', f'seed = {seed}',
-              'speed_kmh = 50.0', 'duration_s = 20.0', 'warmup_s = 2.0']
+              'speed_kmh = 50.0', 'duration_s = 40.0', 'warmup_s = 5.0']
 open(sys.argv[1], 'w').write('\n'.join(lines) + '\n')
 PY
 
-run() {  # run <ranks> <threads> <out>: prints the wall time (s); the log is <out>.log
-  local ranks=$1 threads=$2 out=$3 start end
+run() {  # run <ranks> <threads> <out>: prints "wall_s cpu_s"; the log is <out>.log
+  local ranks=$1 threads=$2 out=$3
   local command=("$hydroride" simulate "$work/screen.toml" --out "$out" --threads "$threads")
   [ "$ranks" -gt 1 ] && command=(mpirun --oversubscribe --bind-to none -np "$ranks" "${command[@]}")
-  start=$(date +%s.%N)
-  "${command[@]}" >"$out.log" 2>&1 || { cat "$out.log" >&2; exit 1; }
-  end=$(date +%s.%N)
-  echo "$end - $start" | bc -l
+  # CPU time of the whole job: mpirun waits for its ranks, so theirs is counted.
+  /usr/bin/time -f "%e %U %S" -o "$out.time" "${command[@]}" >"$out.log" 2>&1 || { cat "$out.log" >&2; exit 1; }
+  read -r wall user sys <"$out.time"
+  echo "$wall $(echo "$user + $sys" | bc -l)"
 }
 
-results=()
-for config in "1 1" "1 2" "2 1" "2 2"; do
-  read -r ranks threads <<<"$config"
-  times=()
-  for r in $(seq "$repeats"); do
-    out="$work/r${ranks}_t${threads}_$r"
-    times+=("$(run "$ranks" "$threads" "$out")")
-    diff -r "$work/r1_t1_1" "$out" -x '*.log' >/dev/null ||
-      { echo "bench_mpi: ranks $ranks threads $threads: files differ from the one-process run" >&2; exit 1; }
-  done
-  echo "bench_mpi: $ranks rank(s) x $threads thread(s): ${times[*]} s" >&2
-  results+=("$ranks $threads ${times[*]} | $out.log")
+# The fixed cost of a job: mpirun starting two ranks that do nothing but print the help.
+startup=()
+for r in $(seq "$repeats"); do
+  /usr/bin/time -f "%e" -o "$work/startup.time" \
+    mpirun --oversubscribe --bind-to none -np 2 "$hydroride" --help >/dev/null 2>&1
+  startup+=("$(cat "$work/startup.time")")
 done
 
-/usr/bin/python3 - "$repeats" "results/bench/mpi_scaling.json" "${results[@]}" <<'PY'
+# The configurations take turns, repeat by repeat, so a change in the machine's other
+# load falls on all of them alike.
+configs=("1 1" "1 2" "2 1" "2 2")
+declare -A walls cpus
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+for r in $(seq "$repeats"); do
+  for config in "${configs[@]}"; do
+    read -r ranks threads <<<"$config"
+    out="$work/r${ranks}_t${threads}_$r"
+    read -r wall cpu <<<"$(run "$ranks" "$threads" "$out")"
+    walls[$config]+="$wall "
+    cpus[$config]+="$cpu "
+    diff -r "$work/r1_t1_1" "$out" -x '*.log' -x '*.time' >/dev/null ||
+      { echo "bench_mpi: ranks $ranks threads $threads: files differ from the one-process run" >&2; exit 1; }
+  done
+done
+load_after=$(cut -d' ' -f1-3 /proc/loadavg)
+results=()
+for config in "${configs[@]}"; do
+  read -r ranks threads <<<"$config"
+  echo "bench_mpi: $ranks rank(s) x $threads thread(s): ${walls[$config]}s" >&2
+  results+=("$ranks $threads ${walls[$config]}| ${cpus[$config]}| $work/r${ranks}_t${threads}_$repeats.log")
+done
+
+/usr/bin/python3 - "$repeats" "results/bench/mpi_scaling.json" "${startup[*]}" "$load_before" "$load_after" \
+  "${results[@]}" <<'PY'
 import json, os, re, statistics, sys
-repeats, target, rows = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
+repeats, target, startup, load_before, load_after, rows = (int(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4],
+                                                           sys.argv[5], sys.argv[6:])
+startup = [float(t) for t in startup.split()]
 def report(log):
     text = open(log).read()
     out = {}
@@ -69,33 +90,40 @@ def report(log):
     out['ranks'] = [{'rank': int(r), 'cells': int(c), 'busy_s': float(b)}
                     for r, c, b in re.findall(r'rank (\d+): (\d+) cells, busy ([\d.]+) s', text)]
     m = re.search(r'per remote cell: (\d+) bytes out, (\d+) bytes back, rank 0 busy ([\d.]+) s sending and '
-                  r'receiving, round trip beyond the computation ([\d.]+) s', text)
+                  r'receiving, round trip to an idle rank beyond the computation ([\d.]+) s', text)
     out['per_remote_cell'] = {'bytes_out': int(m.group(1)), 'bytes_back': int(m.group(2)),
-                              'rank0_messaging_s': float(m.group(3)), 'round_trip_overhead_s': float(m.group(4))}
+                              'rank0_messaging_s': float(m.group(3)),
+                              'idle_round_trip_beyond_computation_s': float(m.group(4))}
     m = re.search(r'scenarios: (\d+) sent, (\d+) bytes, ([\d.]+) s', text)
     out['scenarios'] = {'sent': int(m.group(1)), 'bytes': int(m.group(2)), 'seconds': float(m.group(3))}
     return out
 configs = []
 for row in rows:
-    head, log = row.split(' | ')
+    head, cpu, log = [part.strip() for part in row.split('|')]
     ranks, threads, *times = head.split()
     times = [float(t) for t in times]
+    cpu = [float(t) for t in cpu.split()]
     entry = {'ranks': int(ranks), 'threads_per_rank': int(threads), 'wall_s': times,
-             'median_wall_s': statistics.median(times)}
+             'median_wall_s': statistics.median(times), 'min_wall_s': min(times), 'cpu_s': cpu,
+             'median_cpu_s': statistics.median(cpu)}
     cluster = report(log)
     if cluster:
         entry['cluster_report_last_run'] = cluster
     configs.append(entry)
-base = configs[0]['median_wall_s']
+base, base_min = configs[0]['median_wall_s'], configs[0]['min_wall_s']
 for c in configs:
     c['speedup'] = base / c['median_wall_s']
     c['efficiency'] = c['speedup'] / (c['ranks'] * c['threads_per_rank'])
-cpu = next((l.split(':', 1)[1].strip() for l in open('/proc/cpuinfo') if l.startswith('model name')), 'unknown')
+    c['speedup_of_min'] = base_min / c['min_wall_s']
+cpu_model = next((l.split(':', 1)[1].strip() for l in open('/proc/cpuinfo') if l.startswith('model name')), 'unknown')
 result = {
-    'workload': 'simulate: 128 controller designs x 16 seeds of class C at 50 km/h, 20 s each (2048 runs), '
-                '--threads per rank; wall time of the whole command (start-up, roads, files included)',
+    'workload': 'simulate: 128 controller designs x 16 seeds of class C at 50 km/h, 40 s each (2048 runs), '
+                '--threads per rank; wall and CPU time of the whole command (start-up, roads, files included)',
     'repeats': repeats,
-    'machine': {'cores': os.cpu_count(), 'cpu_model': cpu,
+    'mpirun_startup_s': {'wall_s': startup, 'median_s': statistics.median(startup),
+                         'what': 'mpirun -np 2 hydroride --help: the fixed cost of a 2-rank job'},
+    'machine': {'cores': os.cpu_count(), 'cpu_model': cpu_model,
+                'load_average_before': load_before, 'load_average_after': load_after,
                 'note': 'shared with other builds while measured; MPI over shared memory on one host'},
     'configurations': configs,
 }
