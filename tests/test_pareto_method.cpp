@@ -80,6 +80,9 @@ ParetoMethodSettings settings_for(int dimension) {
   s.epsilon_bounds = 48;
   s.subproblem_evaluations = 150;
   s.xtol_rel = 1e-6;
+  // One sweep, and the anchors already reach both ends of these fronts: every bound goes
+  // to filling in between.
+  s.epsilon_reach = 0.0;
   return s;
 }
 

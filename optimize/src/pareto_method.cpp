@@ -320,7 +320,10 @@ ParetoMethodResult run_pareto_method(const ParetoMethodSettings& settings, Batch
       int rest = cell;
       for (int i = 0; i < settings.objectives; ++i) {
         if (i == sub.minimised) continue;
-        sub.bounds[i] = (rest % J + 0.5) / J;  // cell centres of the front's span
+        // Cell centres of the front's span, stretched below its best end so that every
+        // sweep also pushes that end further instead of only filling in between.
+        const double reach = settings.epsilon_reach;
+        sub.bounds[i] = -reach + (1.0 + reach) * (rest % J + 0.5) / J;
         rest /= J;
       }
       sub.report.parameters = sub.bounds;

@@ -190,6 +190,7 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   if (epsilon) {
     method.epsilon_bounds = static_cast<int>(epsilon->integer_or("bounds", method.epsilon_bounds, 1, 1000));
     method.epsilon_sweeps = static_cast<int>(epsilon->integer_or("sweeps", method.epsilon_sweeps, 1, 100));
+    method.epsilon_reach = epsilon->in_range_or("reach", 0.0, 2.0, method.epsilon_reach);
     method.epsilon_algorithm = local_algorithm(*epsilon, "algorithm", method.epsilon_algorithm);
     if (epsilon->has("minimise")) {
       const std::string name = epsilon->string("minimise");

@@ -16,6 +16,7 @@ endfunction()
 
 hydroride_mpi_same_outputs(simulate ${HYDRORIDE_TINY_STUDY})
 hydroride_mpi_same_outputs(optimize ${HYDRORIDE_TINY_STUDY})
+hydroride_mpi_same_outputs(pareto ${HYDRORIDE_TINY_STUDY})
 
 foreach(np 2 3)
   add_test(NAME mpi_bad_study_np${np} COMMAND ${HYDRORIDE_MPI_TESTS}/bad_study.sh $<TARGET_FILE:hydroride> ${np})

@@ -10,15 +10,15 @@
 //    rho = 0.01 (the augmentation keeps the anchors off weakly dominated points).
 // 3. Epsilon constraints: minimise objective a subject to n_b <= eps_b for the others
 //    (each bound a steep quadratic penalty 1000 max(0, n_b - eps_b)^2, smooth for the
-//    local search),
-//    over a grid of bounds spanning the front found so far (the anchors included), so
-//    the non-convex parts a weighted sum cannot reach are swept too; repeated for
-//    `epsilon_sweeps` sweeps, each from the archive the one before left.
+//    local search), over a grid of bounds spanning the front found so far and reaching
+//    `epsilon_reach` of its span beyond its best end, so that a sweep fills in the front,
+//    non-convex parts included, and pushes its end; `epsilon_sweeps` sweeps, each from
+//    the archive the one before left.
 // Each subproblem is a local NLopt search from the archived point that best suits it,
 // with the study's constraints as penalties (1000 max(0, g + 0.001)^2 per normalised
-// constraint value g); the subproblems of a stage run at once,
-// their points evaluated together in batches. The front is the archive: every feasible
-// evaluated point that no other feasible evaluated point dominates.
+// constraint value g); the subproblems of a stage run at once, their points evaluated
+// together in batches. The front is the archive: every feasible evaluated point that no
+// other feasible evaluated point dominates.
 //
 // Search ids: 0 is the screen (eval = index in the design), 1, 2, ... the subproblems
 // in plan order (weighted, then epsilon). A run is a function of the settings and the
@@ -77,6 +77,7 @@ struct ParetoMethodSettings {
   std::string weighted_algorithm = "LN_BOBYQA";
   int epsilon_bounds = 8;        // per bounded objective; 0: no epsilon sweep
   int epsilon_sweeps = 1;        // sweeps, each from the archive the one before left
+  double epsilon_reach = 0.3;    // the bounds span [-reach, 1] of the front's normalised range
   int epsilon_objective = 0;     // the objective the sweep minimises
   std::string epsilon_algorithm = "LN_BOBYQA";
   int subproblem_evaluations = 100;

@@ -26,7 +26,8 @@
 //
 //   [pareto.screen]  sampler = "sobol" | "latin_hypercube", points = 256
 //   [pareto.weighted] divisions = 6, algorithm = "LN_BOBYQA"
-//   [pareto.epsilon] bounds = 12, sweeps = 1, minimise = "ride", algorithm = "LN_BOBYQA"
+//   [pareto.epsilon] bounds = 12, sweeps = 1, reach = 0.3, minimise = "ride",
+//                    algorithm = "LN_BOBYQA"
 //   [pareto.local]   evaluations = 80 (per subproblem), step = 0.1, xtol_rel = 1e-4
 //   The subproblems' algorithms are NLopt's local derivative-free ones (LN_...); they see
 //   the constraints and the epsilon bounds as penalties (pareto_method.hpp).
