@@ -25,8 +25,11 @@ find_package(CLI11 REQUIRED)
 add_library(hydroride_build_flags INTERFACE)
 target_compile_options(hydroride_build_flags INTERFACE
   -Wall -Wextra -Wpedantic
-  # No fused multiply-add contraction: a candidate's arithmetic must not depend on
-  # whether the compiler vectorised the loop it sits in (bitwise determinism).
+  # No fused multiply-add contraction by the compiler: a candidate's arithmetic must not
+  # depend on whether the compiler vectorised the loop it sits in (bitwise determinism).
+  # The kernel fuses where it says so, with explicit std::fma calls: fma is correctly
+  # rounded, so those give the same bits scalar or at any vector width (vfmadd with
+  # -march=native, libm's fma elsewhere; each build's results are self-consistent).
   -ffp-contract=off
   # sqrt never sets errno, so a loop over candidates that takes square roots has no
   # branch to a library call and vectorises (the values are the same IEEE roots).

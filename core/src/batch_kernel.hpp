@@ -9,11 +9,13 @@
 // (the same formulas, lane by lane), in blocks of its own.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
 #include "hydroride/constants.hpp"
+#include "hydroride/strut_law.hpp"
 #include "simulation_parts.hpp"
 
 namespace hydroride::detail {
@@ -36,10 +38,11 @@ struct BlockArrays {
   // Body and corners.
   CornerLanes x, y, inv_unsprung, tyre_k, tyre_c, tyre_static, strut_static, inv_tau;
   Lanes inv_sprung, inv_pitch, inv_roll, sprung_h_pitch, sprung_h_roll, weight_h_pitch, weight_h_roll;
-  // Strut coefficients (fast kind).
-  CornerLanes s_static, s_max, piston_area, volume0, co_volume, min_free, attraction, gas_k;
-  CornerLanes annulus, half_rho_A2, fixed_area, check_area, valve_area, inv_valve_area, min_opening,
-      relief, laminar;
+  // Strut coefficients (fast kind), premultiplied as strut_law::gas_and_orifice() takes them.
+  CornerLanes s_static, s_max, piston_area, volume0, co_volume, lock_volume, gas_A1, attraction_A1,
+      atmosphere_A1;
+  CornerLanes annulus, half_rho_A2, orifice_coeff, fixed_area, check_area, compression_area,
+      valve_area, inv_valve_area, min_opening, relief, laminar;
   CornerLanes inv_tyre_static, inv_s_max;
   CornerLanes stop_k, stop_c, hold_velocity;
   // Control gains (see ControlGains); the mode as a number so a select can use it.
@@ -112,13 +115,16 @@ class BlockKernel {
         a_.piston_area[i][l] = k.piston_area_m2;
         a_.volume0[i][l] = k.volume0_m3;
         a_.co_volume[i][l] = k.co_volume_m3;
-        a_.min_free[i][l] = k.min_free_volume_m3;
-        a_.attraction[i][l] = k.attraction_Pa_m6;
-        a_.gas_k[i][l] = k.gas_constant_K;
+        a_.lock_volume[i][l] = k.co_volume_m3 + k.min_free_volume_m3;
+        a_.gas_A1[i][l] = k.gas_constant_K * k.piston_area_m2;
+        a_.attraction_A1[i][l] = k.attraction_Pa_m6 * k.piston_area_m2;
+        a_.atmosphere_A1[i][l] = kAtmosphere_Pa * k.piston_area_m2;
         a_.annulus[i][l] = k.annulus_area_m2;
         a_.half_rho_A2[i][l] = k.half_rho_A2;
+        a_.orifice_coeff[i][l] = k.half_rho_A2 * k.annulus_area_m2 * k.annulus_area_m2;
         a_.fixed_area[i][l] = k.fixed_area_m2;
         a_.check_area[i][l] = k.check_area_m2;
+        a_.compression_area[i][l] = k.fixed_area_m2 + k.check_area_m2;
         a_.valve_area[i][l] = k.valve_full_area_m2;
         a_.inv_valve_area[i][l] = 1.0 / k.valve_full_area_m2;
         a_.inv_tyre_static[i][l] = c.inv_tyre_static[i];
@@ -169,6 +175,28 @@ class BlockKernel {
   template <bool kKeepForces>
   void rate(const BlockState<W>& __restrict s, const BlockRoad<W>& __restrict road, const Drive& d,
             BlockRate<W>& __restrict r, BlockForces<W>& __restrict f) const;
+  // The rest of an RK4 step at W > 1: one pass over the lanes per stage, the four corners,
+  // the stage's rate, the RK4 sum and the next stage's state together. Stage 2 reads k1,
+  // stage 4 writes the step's end state into state_; `sum` gets the end state's sum.
+  template <int kStage>
+  void fused_stage(const BlockState<W>& __restrict s, const BlockRoad<W>& __restrict road,
+                   const Drive& d, const BlockRate<W>& __restrict k1, BlockRate<W>& __restrict acc,
+                   double h_next, double dt, BlockState<W>& __restrict next, double* __restrict sum);
+  // The same stages at W = 1 (the corners vectorise), through the same lane arithmetic.
+  void corner_stages(const BlockRoad<W>* roads, const Drive* d, const BlockRate<W>& k1,
+                     double dt, double* sum);
+  // One corner of one lane at a stage: the strut and tyre forces and the wheel's
+  // acceleration (the arithmetic every path shares).
+  struct Corner {
+    double stroke, velocity, spring, damper, tyre, strut_dev, wheel_acc;
+  };
+  [[gnu::always_inline]] inline Corner corner(int i, int l, double q0, double q1, double q2, double qd0,
+                                       double qd1, double qd2, double zu, double zud, double xe,
+                                       double road_height, double road_rate) const;
+  // The body's accelerations of lane l from its four strut force deviations.
+  [[gnu::always_inline]] inline void body_acc(int l, const double (&dev)[kCorners], double q1, double q2,
+                                       const Drive& d, double& heave, double& pitch,
+                                       double& roll) const;
   static void add_scaled(const BlockState<W>& s, const BlockRate<W>& r, double h, BlockState<W>& out);
   // True when some lane's strut has driven its gas to the co-volume (the strut locked).
   bool any_locked(const BlockForces<W>& f) const {
@@ -234,72 +262,180 @@ void BlockKernel<W, kFast>::road_inputs(const RoadProfile& road, const Drive& d,
   }
 }
 
+// The arithmetic of one lane, shared by every loop shape. Products that feed a sum are
+// fused with std::fma (correctly rounded: the same bits scalar or in any vector width).
+template <int W, bool kFast>
+typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
+    int i, int l, double q0, double q1, double q2, double qd0, double qd1, double qd2, double zu,
+    double zud, double xe, double road_height, double road_rate) const {
+  const double zs = std::fma(a_.y[i][l], q2, std::fma(-a_.x[i][l], q1, q0));
+  const double zsd = std::fma(a_.y[i][l], qd2, std::fma(-a_.x[i][l], qd1, qd0));
+  Corner c;
+  c.stroke = a_.s_static[i][l] + (zu - zs);
+  c.velocity = zud - zsd;
+  const double v = c.velocity;
+  if constexpr (kFast) {
+    const double volume = std::fma(-a_.piston_area[i][l], c.stroke, a_.volume0[i][l]);
+    const double opening = std::clamp(xe, a_.min_opening[i][l], 1.0);
+    const double area =
+        std::fma(a_.valve_area[i][l], opening, v > 0.0 ? a_.compression_area[i][l] : a_.fixed_area[i][l]);
+    const auto gas = strut_law::gas_and_orifice(volume, a_.lock_volume[i][l], a_.co_volume[i][l],
+                                                a_.gas_A1[i][l], a_.attraction_A1[i][l],
+                                                a_.atmosphere_A1[i][l], v, area, a_.orifice_coeff[i][l],
+                                                a_.relief[i][l]);
+    c.spring = gas.gas_N + strut_law::stop_force_fused_N(c.stroke, v, a_.s_max[i][l], a_.stop_k[i][l],
+                                                         a_.stop_c[i][l]);
+    c.damper = std::fma(a_.laminar[i][l], v, gas.orifice_N);
+  } else {
+    const StrutModel& strut = model_[l]->strut[i];
+    c.spring = strut.spring_force_N(c.stroke) + strut.stop_force_N(c.stroke, v);
+    c.damper = strut.damper_force_N(v, xe);
+  }
+  c.strut_dev = (c.spring + c.damper) - a_.strut_static[i][l];
+  c.tyre = std::max(0.0, std::fma(a_.tyre_c[i][l], road_rate - zud,
+                                  std::fma(a_.tyre_k[i][l], road_height - zu, a_.tyre_static[i][l])));
+  c.wheel_acc = ((c.tyre - a_.tyre_static[i][l]) - c.strut_dev) * a_.inv_unsprung[i][l];
+  return c;
+}
+
+template <int W, bool kFast>
+void BlockKernel<W, kFast>::body_acc(int l, const double (&dev)[kCorners], double q1, double q2,
+                                     const Drive& d, double& heave, double& pitch, double& roll) const {
+  const double sum_f = (dev[0] + dev[1]) + (dev[2] + dev[3]);
+  const double sum_xf = std::fma(a_.x[3][l], dev[3], std::fma(a_.x[2][l], dev[2],
+                                 std::fma(a_.x[1][l], dev[1], a_.x[0][l] * dev[0])));
+  // Unfused, so equal left and right forces cancel exactly (no roll on a symmetric road).
+  const double sum_yf = (a_.y[0][l] * dev[0] + a_.y[1][l] * dev[1]) + (a_.y[2][l] * dev[2] + a_.y[3][l] * dev[3]);
+  const double pitch_moment =
+      std::fma(a_.weight_h_pitch[l], q1, std::fma(-a_.sprung_h_pitch[l], d.ax_mps2, -sum_xf));
+  const double roll_moment =
+      std::fma(a_.weight_h_roll[l], q2, std::fma(a_.sprung_h_roll[l], d.ay_mps2, sum_yf));
+  heave = sum_f * a_.inv_sprung[l];
+  pitch = pitch_moment * a_.inv_pitch[l];
+  roll = roll_moment * a_.inv_roll[l];
+}
+
+// The stage arithmetic of RK4, element by element (every loop shape uses these).
+inline double stage_value(double base, double rate, double h) { return std::fma(h, rate, base); }
+// k1 + 2 k2, then + 2 k3: the running RK4 sum.
+inline double rk4_sum(double sum, double rate) { return std::fma(2.0, rate, sum); }
+inline double rk4_end(double base, double sum, double k4, double dt) {
+  return std::fma(dt / 6, sum + k4, base);
+}
+
 template <int W, bool kFast>
 template <bool kKeepForces>
 void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockRoad<W>& __restrict road,
                                  const Drive& d, BlockRate<W>& __restrict r,
                                  BlockForces<W>& __restrict f) const {
-  double sum_f[W], sum_xf[W], sum_yf[W];
-  for (int l = 0; l < W; ++l) sum_f[l] = sum_xf[l] = sum_yf[l] = 0.0;
+  double dev[W][kCorners];
   for (int i = 0; i < kCorners; ++i) {
-    double stroke[W], velocity[W], spring[W], damper[W];
     for (int l = 0; l < W; ++l) {
-      const double zs = s.q[0][l] - a_.x[i][l] * s.q[1][l] + a_.y[i][l] * s.q[2][l];
-      const double zsd = s.qd[0][l] - a_.x[i][l] * s.qd[1][l] + a_.y[i][l] * s.qd[2][l];
-      stroke[l] = a_.s_static[i][l] + (s.q[3 + i][l] - zs);
-      velocity[l] = s.qd[3 + i][l] - zsd;
-    }
-    if constexpr (kFast) {
-      for (int l = 0; l < W; ++l) {
-        const double volume = a_.volume0[i][l] - a_.piston_area[i][l] * stroke[l];
-        const double area = strut_law::flow_area_m2(velocity[l], s.xe[i][l], a_.min_opening[i][l],
-                                                    a_.fixed_area[i][l], a_.check_area[i][l],
-                                                    a_.valve_area[i][l]);
-        const auto gas = strut_law::gas_and_orifice(volume, a_.co_volume[i][l], a_.min_free[i][l],
-                                                    a_.attraction[i][l], a_.gas_k[i][l], velocity[l],
-                                                    area, a_.annulus[i][l], a_.half_rho_A2[i][l],
-                                                    a_.relief[i][l]);
-        spring[l] = (gas.pressure_Pa - kAtmosphere_Pa) * a_.piston_area[i][l] +
-                    strut_law::stop_force_N(stroke[l], velocity[l], a_.s_max[i][l], a_.stop_k[i][l],
-                                            a_.stop_c[i][l]);
-        damper[l] = gas.orifice_N + a_.laminar[i][l] * velocity[l];
-      }
-    } else {
-      for (int l = 0; l < W; ++l) {
-        const StrutModel& strut = model_[l]->strut[i];
-        spring[l] = strut.spring_force_N(stroke[l]) + strut.stop_force_N(stroke[l], velocity[l]);
-        damper[l] = strut.damper_force_N(velocity[l], s.xe[i][l]);
-      }
-    }
-    for (int l = 0; l < W; ++l) {
-      const double strut_dev = spring[l] + damper[l] - a_.strut_static[i][l];
-      const double zu = s.q[3 + i][l], zud = s.qd[3 + i][l];
-      const double tyre = std::max(0.0, a_.tyre_static[i][l] + a_.tyre_k[i][l] * (road.height[i][l] - zu) +
-                                            a_.tyre_c[i][l] * (road.rate[i][l] - zud));
-      r.qdd[3 + i][l] = ((tyre - a_.tyre_static[i][l]) - strut_dev) * a_.inv_unsprung[i][l];
+      const Corner c = corner(i, l, s.q[0][l], s.q[1][l], s.q[2][l], s.qd[0][l], s.qd[1][l], s.qd[2][l],
+                              s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
+                              road.rate[i][l]);
+      r.qdd[3 + i][l] = c.wheel_acc;
       r.xed[i][l] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
-      sum_f[l] += strut_dev;
-      sum_xf[l] += a_.x[i][l] * strut_dev;
-      sum_yf[l] += a_.y[i][l] * strut_dev;
+      dev[l][i] = c.strut_dev;
       if constexpr (kKeepForces) {
-        f.stroke[i][l] = stroke[l];
-        f.velocity[i][l] = velocity[l];
-        f.spring_dev[i][l] = spring[l] - a_.strut_static[i][l];
-        f.damper[i][l] = damper[l];
-        f.tyre[i][l] = tyre;
-        f.strut[i][l] = spring[l] + damper[l];
+        f.stroke[i][l] = c.stroke;
+        f.velocity[i][l] = c.velocity;
+        f.spring_dev[i][l] = c.spring - a_.strut_static[i][l];
+        f.damper[i][l] = c.damper;
+        f.tyre[i][l] = c.tyre;
+        f.strut[i][l] = c.spring + c.damper;
       }
     }
   }
-  for (int l = 0; l < W; ++l) {
-    const double pitch_moment = -sum_xf[l] - a_.sprung_h_pitch[l] * d.ax_mps2 + a_.weight_h_pitch[l] * s.q[1][l];
-    const double roll_moment = sum_yf[l] + a_.sprung_h_roll[l] * d.ay_mps2 + a_.weight_h_roll[l] * s.q[2][l];
-    r.qdd[0][l] = sum_f[l] * a_.inv_sprung[l];
-    r.qdd[1][l] = pitch_moment * a_.inv_pitch[l];
-    r.qdd[2][l] = roll_moment * a_.inv_roll[l];
-  }
+  for (int l = 0; l < W; ++l) body_acc(l, dev[l], s.q[1][l], s.q[2][l], d, r.qdd[0][l], r.qdd[1][l], r.qdd[2][l]);
   for (int k = 0; k < kDof; ++k) {
     for (int l = 0; l < W; ++l) r.qd[k][l] = s.qd[k][l];
+  }
+}
+
+template <int W, bool kFast>
+template <int kStage>
+void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
+                                        const BlockRoad<W>& __restrict road, const Drive& d,
+                                        const BlockRate<W>& __restrict k1, BlockRate<W>& __restrict acc,
+                                        double h_next, double dt, BlockState<W>& __restrict next,
+                                        double* __restrict sum) {
+  for (int l = 0; l < W; ++l) {
+    double dev[kCorners], qdd[kDof], xed[kCorners];
+#pragma GCC unroll 4
+    for (int i = 0; i < kCorners; ++i) {
+      const Corner c = corner(i, l, s.q[0][l], s.q[1][l], s.q[2][l], s.qd[0][l], s.qd[1][l], s.qd[2][l],
+                              s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
+                              road.rate[i][l]);
+      qdd[3 + i] = c.wheel_acc;
+      xed[i] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
+      dev[i] = c.strut_dev;
+    }
+    body_acc(l, dev, s.q[1][l], s.q[2][l], d, qdd[0], qdd[1], qdd[2]);
+    if constexpr (kStage == 2 || kStage == 3) {
+#pragma GCC unroll 7
+      for (int k = 0; k < kDof; ++k) {
+        const double qd = s.qd[k][l];
+        acc.qd[k][l] = rk4_sum(kStage == 2 ? k1.qd[k][l] : acc.qd[k][l], qd);
+        acc.qdd[k][l] = rk4_sum(kStage == 2 ? k1.qdd[k][l] : acc.qdd[k][l], qdd[k]);
+        next.q[k][l] = stage_value(state_.q[k][l], qd, h_next);
+        next.qd[k][l] = stage_value(state_.qd[k][l], qdd[k], h_next);
+      }
+  #pragma GCC unroll 4
+    for (int i = 0; i < kCorners; ++i) {
+        acc.xed[i][l] = rk4_sum(kStage == 2 ? k1.xed[i][l] : acc.xed[i][l], xed[i]);
+        next.xe[i][l] = stage_value(state_.xe[i][l], xed[i], h_next);
+      }
+    } else {
+      double total = 0.0;
+#pragma GCC unroll 7
+      for (int k = 0; k < kDof; ++k) {
+        const double q = rk4_end(state_.q[k][l], acc.qd[k][l], s.qd[k][l], dt);
+        const double qd = rk4_end(state_.qd[k][l], acc.qdd[k][l], qdd[k], dt);
+        state_.q[k][l] = q;
+        state_.qd[k][l] = qd;
+        total += q + qd;
+      }
+#pragma GCC unroll 4
+      for (int i = 0; i < kCorners; ++i) state_.xe[i][l] = rk4_end(state_.xe[i][l], acc.xed[i][l], xed[i], dt);
+      sum[l] = total;
+    }
+  }
+}
+
+template <int W, bool kFast>
+void BlockKernel<W, kFast>::corner_stages(const BlockRoad<W>* roads, const Drive* d,
+                                          const BlockRate<W>& k1, double dt, double* sum) {
+  BlockState<W> stage;
+  BlockRate<W> k, acc;
+  BlockForces<W> unused;
+  add_scaled(state_, k1, dt / 2, stage);
+  for (int n = 2; n <= 4; ++n) {
+    rate<false>(stage, roads[n - 1], d[n - 1], k, unused);
+    if (n < 4) {
+      const BlockRate<W>& prev = n == 2 ? k1 : acc;
+      for (int j = 0; j < kDof; ++j) {
+        for (int l = 0; l < W; ++l) {
+          acc.qd[j][l] = rk4_sum(prev.qd[j][l], k.qd[j][l]);
+          acc.qdd[j][l] = rk4_sum(prev.qdd[j][l], k.qdd[j][l]);
+        }
+      }
+      for (int i = 0; i < kCorners; ++i) {
+        for (int l = 0; l < W; ++l) acc.xed[i][l] = rk4_sum(prev.xed[i][l], k.xed[i][l]);
+      }
+      add_scaled(state_, k, n == 2 ? dt / 2 : dt, stage);
+    }
+  }
+  for (int l = 0; l < W; ++l) sum[l] = 0.0;
+  for (int j = 0; j < kDof; ++j) {
+    for (int l = 0; l < W; ++l) {
+      state_.q[j][l] = rk4_end(state_.q[j][l], acc.qd[j][l], k.qd[j][l], dt);
+      state_.qd[j][l] = rk4_end(state_.qd[j][l], acc.qdd[j][l], k.qdd[j][l], dt);
+      sum[l] += state_.q[j][l] + state_.qd[j][l];
+    }
+  }
+  for (int i = 0; i < kCorners; ++i) {
+    for (int l = 0; l < W; ++l) state_.xe[i][l] = rk4_end(state_.xe[i][l], acc.xed[i][l], k.xed[i][l], dt);
   }
 }
 
@@ -308,12 +444,12 @@ void BlockKernel<W, kFast>::add_scaled(const BlockState<W>& s, const BlockRate<W
                                        BlockState<W>& out) {
   for (int k = 0; k < kDof; ++k) {
     for (int l = 0; l < W; ++l) {
-      out.q[k][l] = s.q[k][l] + h * r.qd[k][l];
-      out.qd[k][l] = s.qd[k][l] + h * r.qdd[k][l];
+      out.q[k][l] = stage_value(s.q[k][l], r.qd[k][l], h);
+      out.qd[k][l] = stage_value(s.qd[k][l], r.qdd[k][l], h);
     }
   }
   for (int i = 0; i < kCorners; ++i) {
-    for (int l = 0; l < W; ++l) out.xe[i][l] = s.xe[i][l] + h * r.xed[i][l];
+    for (int l = 0; l < W; ++l) out.xe[i][l] = stage_value(s.xe[i][l], r.xed[i][l], h);
   }
 }
 
@@ -323,22 +459,29 @@ void BlockKernel<W, kFast>::control_lanes(const BlockForces<W>& f, const Drive& 
   for (int l = 0; l < W; ++l) {
     double spring_pitch = 0, spring_roll = 0;
     for (int i = 0; i < kCorners; ++i) {
-      spring_pitch -= a_.x[i][l] * f.spring_dev[i][l];
-      spring_roll += a_.y[i][l] * f.spring_dev[i][l];
+      spring_pitch = std::fma(-a_.x[i][l], f.spring_dev[i][l], spring_pitch);
+      spring_roll += a_.y[i][l] * f.spring_dev[i][l];  // unfused: left and right cancel exactly
     }
-    net_pitch[l] = -a_.sprung_h_pitch[l] * d.ax_mps2 + a_.weight_h_pitch[l] * state_.q[1][l] + spring_pitch;
-    net_roll[l] = a_.sprung_h_roll[l] * d.ay_mps2 + a_.weight_h_roll[l] * state_.q[2][l] + spring_roll;
+    net_pitch[l] = std::fma(a_.weight_h_pitch[l], state_.q[1][l],
+                            std::fma(-a_.sprung_h_pitch[l], d.ax_mps2, spring_pitch));
+    net_roll[l] = std::fma(a_.weight_h_roll[l], state_.q[2][l],
+                           std::fma(a_.sprung_h_roll[l], d.ay_mps2, spring_roll));
   }
   const BlockState<W>& s = state_;
   for (int i = 0; i < kCorners; ++i) {
     for (int l = 0; l < W; ++l) {
-      const double zsd = s.qd[0][l] - a_.x[i][l] * s.qd[1][l] + a_.y[i][l] * s.qd[2][l];
+      const double zsd = std::fma(a_.y[i][l], s.qd[2][l], std::fma(-a_.x[i][l], s.qd[1][l], s.qd[0][l]));
       const double v = f.velocity[i][l];
       const double hold = x_cmd_[i][l];
-      const double wanted = wanted_force_N(a_.k_body[i][l], a_.k_wheel[i][l], a_.k_heave[i][l],
-                                           a_.k_pitch[i][l], a_.k_roll[i][l], a_.k_net_pitch[i][l],
-                                           a_.k_net_roll[i][l], zsd, s.qd[3 + i][l], s.qd[0][l],
-                                           s.qd[1][l], s.qd[2][l], net_pitch[l], net_roll[l]);
+      // wanted_force_N() with its products fused.
+      const double wanted = std::fma(
+          a_.k_net_roll[i][l], net_roll[l],
+          std::fma(a_.k_net_pitch[i][l], net_pitch[l],
+                   std::fma(a_.k_roll[i][l], s.qd[2][l],
+                            std::fma(a_.k_pitch[i][l], s.qd[1][l],
+                                     std::fma(a_.k_heave[i][l], s.qd[0][l],
+                                              std::fma(a_.k_wheel[i][l], s.qd[3 + i][l],
+                                                       a_.k_body[i][l] * zsd))))));
       // StrutModel's other force for these struts: laminar, plus the absent friction (0.0).
       const double other = a_.laminar[i][l] * v + 0.0;
       const double continuous = strut_law::valve_opening<true>(
@@ -362,9 +505,9 @@ void BlockKernel<W, kFast>::accumulate_lanes(const BlockRate<W>& k1, const Block
     double x = k1.qdd[0][l];
     for (int k = 0; k < 4; ++k) {
       const Biquad& q = wk.sections[k];
-      const double y = q.b0 * x + m.wk_state[2 * k][l];
-      m.wk_state[2 * k][l] = q.b1 * x - q.a1 * y + m.wk_state[2 * k + 1][l];
-      m.wk_state[2 * k + 1][l] = q.b2 * x - q.a2 * y;
+      const double y = std::fma(q.b0, x, m.wk_state[2 * k][l]);
+      m.wk_state[2 * k][l] = std::fma(q.b1, x, std::fma(-q.a1, y, m.wk_state[2 * k + 1][l]));
+      m.wk_state[2 * k + 1][l] = std::fma(q.b2, x, -(q.a2 * y));
       x = y;
     }
     m.weighted[l] = x;
@@ -384,13 +527,13 @@ void BlockKernel<W, kFast>::accumulate_lanes(const BlockRate<W>& k1, const Block
     for (int l = 0; l < W; ++l) {
       const double s = f.stroke[i][l];
       const double travel = s - a_.s_static[i][l];
-      m.sum_travel2[i][l] += travel * travel;
+      m.sum_travel2[i][l] = std::fma(travel, travel, m.sum_travel2[i][l]);
       const double ratio = (f.tyre[i][l] - a_.tyre_static[i][l]) * a_.inv_tyre_static[i][l];
-      m.sum_tyre2[i][l] += ratio * ratio;
+      m.sum_tyre2[i][l] = std::fma(ratio, ratio, m.sum_tyre2[i][l]);
       const double use = s * a_.inv_s_max[i][l];
       m.max_use[l] = std::max(m.max_use[l], use);
       m.min_use[l] = std::min(m.min_use[l], use);
-      m.energy[l] += f.damper[i][l] * f.velocity[i][l] * dt;
+      m.energy[l] = std::fma(f.damper[i][l] * f.velocity[i][l], dt, m.energy[l]);
       any_lift[l] = f.tyre[i][l] <= 0.0 ? 1.0 : any_lift[l];
     }
   }
@@ -399,14 +542,14 @@ void BlockKernel<W, kFast>::accumulate_lanes(const BlockRate<W>& k1, const Block
     const double heave = k1.qdd[0][l], pitch = k1.qdd[1][l], roll = k1.qdd[2][l];
     const double w = m.weighted[l];
     m.lift[l] += any_lift[l];
-    m.sum_heave2[l] += heave * heave;
-    m.sum_pitch2[l] += pitch * pitch;
-    m.sum_roll2[l] += roll * roll;
+    m.sum_heave2[l] = std::fma(heave, heave, m.sum_heave2[l]);
+    m.sum_pitch2[l] = std::fma(pitch, pitch, m.sum_pitch2[l]);
+    m.sum_roll2[l] = std::fma(roll, roll, m.sum_roll2[l]);
     m.peak_heave[l] = std::max(m.peak_heave[l], std::abs(heave));
     m.peak_pitch[l] = std::max(m.peak_pitch[l], std::abs(pitch));
     m.peak_roll[l] = std::max(m.peak_roll[l], std::abs(roll));
-    m.sum_wk2[l] += w * w;
-    m.sum_wk4_dt[l] += w * w * w * w * dt;
+    m.sum_wk2[l] = std::fma(w, w, m.sum_wk2[l]);
+    m.sum_wk4_dt[l] = std::fma(w * w * w * w, dt, m.sum_wk4_dt[l]);
   }
 }
 
@@ -444,9 +587,9 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
   int running = 0;
   for (int l = 0; l < count_; ++l) running += lanes_[l].running ? 1 : 0;
   BlockRoad<W> roads[4];
-  BlockRate<W> k1, k2, k3, k4;
+  BlockRate<W> k1, acc;
   BlockForces<W> forces;
-  BlockState<W> stage;
+  BlockState<W> stage, stage2;
   for (long n = 0; n < steps && running > 0; ++n) {
     const double t = n * dt;
     const auto d = rk4_drive(scenario, t, dt, x, u);
@@ -491,24 +634,14 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
         accumulate_points(lanes_[l], {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, wk, in_window);
     }
     if (series) record(*series, t, d[0], k1, forces, roads[0]);
-    add_scaled(state_, k1, dt / 2, stage);
-    rate<false>(stage, roads[1], d[1], k2, forces);
-    add_scaled(state_, k2, dt / 2, stage);
-    rate<false>(stage, roads[2], d[2], k3, forces);
-    add_scaled(state_, k3, dt, stage);
-    rate<false>(stage, roads[3], d[3], k4, forces);
     double sum[W];
-    for (int l = 0; l < W; ++l) sum[l] = 0.0;
-    for (int k = 0; k < kDof; ++k) {
-      for (int l = 0; l < W; ++l) {
-        state_.q[k][l] += dt / 6 * (k1.qd[k][l] + 2 * k2.qd[k][l] + 2 * k3.qd[k][l] + k4.qd[k][l]);
-        state_.qd[k][l] += dt / 6 * (k1.qdd[k][l] + 2 * k2.qdd[k][l] + 2 * k3.qdd[k][l] + k4.qdd[k][l]);
-        sum[l] += state_.q[k][l] + state_.qd[k][l];
-      }
-    }
-    for (int i = 0; i < kCorners; ++i) {
-      for (int l = 0; l < W; ++l)
-        state_.xe[i][l] += dt / 6 * (k1.xed[i][l] + 2 * k2.xed[i][l] + 2 * k3.xed[i][l] + k4.xed[i][l]);
+    if constexpr (W == 1) {
+      corner_stages(roads, d.data(), k1, dt, sum);
+    } else {
+      add_scaled(state_, k1, dt / 2, stage);
+      fused_stage<2>(stage, roads[1], d[1], k1, acc, dt / 2, dt, stage2, sum);
+      fused_stage<3>(stage2, roads[2], d[2], k1, acc, dt, dt, stage, sum);
+      fused_stage<4>(stage, roads[3], d[3], k1, acc, 0.0, dt, stage2, sum);
     }
     double finite = 0.0;  // sum * 0 is 0 for finite sums and NaN otherwise
     for (int l = 0; l < W; ++l) finite += sum[l] * 0.0;

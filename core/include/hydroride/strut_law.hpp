@@ -104,26 +104,39 @@ inline double onoff_opening(double body_velocity_mps, double velocity_mps, doubl
   return std::abs(velocity_mps) < hold_velocity_mps ? hold : wanted;
 }
 
-// The gas pressure (isothermal) and the square-law orifice force together, with one
-// division for both: the batched kernel's common case, where divisions bound the speed.
-// Equal to gas_pressure_Pa<true> and orifice_force_N<true> up to round-off.
+// The gas force (isothermal, less the atmosphere's push) and the square-law orifice force
+// together, with one division for both: the batched kernel's common case, where divisions
+// bound the speed. The coefficients come premultiplied (lock volume n b + V_min, K A1,
+// a n^2 A1, P_atm A1, (rho A2 / 2) A2^2) and the products are fused (std::fma, correctly
+// rounded, so every vector width gives the same bits). Equal to
+// (gas_pressure_Pa<true> - P_atm) A1 and orifice_force_N<true> up to round-off.
 struct GasAndOrifice {
-  double pressure_Pa, orifice_N;
+  double gas_N, orifice_N;
 };
-inline GasAndOrifice gas_and_orifice(double volume_m3, double co_volume_m3, double min_free_m3,
-                                     double attraction_Pa_m6, double process_constant,
-                                     double velocity_mps, double flow_area, double annulus_area_m2,
-                                     double half_rho_A2, double relief_force_N) {
-  const double volume = std::max(volume_m3, co_volume_m3 + min_free_m3);
+inline GasAndOrifice gas_and_orifice(double volume_m3, double lock_volume_m3, double co_volume_m3,
+                                     double gas_constant_A1, double attraction_A1,
+                                     double atmosphere_A1, double velocity_mps, double flow_area,
+                                     double orifice_coefficient, double relief_force_N) {
+  const double volume = std::max(volume_m3, lock_volume_m3);
   const double free_volume = volume - co_volume_m3;
   const double volume2 = volume * volume;
   const double gas_denominator = free_volume * volume2;
   const double area2 = flow_area * flow_area;
   const double inv = 1.0 / (gas_denominator * area2);
-  const double pressure = (process_constant * volume2 - attraction_Pa_m6 * free_volume) * (area2 * inv);
-  const double q = annulus_area_m2 * velocity_mps;
-  const double force = half_rho_A2 * (q * q) * (gas_denominator * inv);
-  return {pressure, std::copysign(std::min(force, relief_force_N), velocity_mps)};
+  const double gas = std::fma(std::fma(gas_constant_A1, volume2, -(attraction_A1 * free_volume)),
+                              area2 * inv, -atmosphere_A1);
+  const double force = orifice_coefficient * (velocity_mps * velocity_mps) * (gas_denominator * inv);
+  return {gas, std::copysign(std::min(force, relief_force_N), velocity_mps)};
+}
+
+// stop_force_N() with its products fused and one select for the two stops (they never
+// act together).
+inline double stop_force_fused_N(double stroke_m, double velocity_mps, double stroke_max_m,
+                                 double stiffness_Npm, double damping_Nspm) {
+  const double cv = damping_Nspm * velocity_mps;
+  const double bump = std::max(0.0, std::fma(stiffness_Npm, stroke_m - stroke_max_m, cv));
+  const double rebound = std::min(0.0, std::fma(stiffness_Npm, stroke_m, cv));
+  return stroke_m > stroke_max_m ? bump : stroke_m < 0.0 ? rebound : 0.0;
 }
 
 }  // namespace hydroride::strut_law
