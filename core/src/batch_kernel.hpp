@@ -276,9 +276,9 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
   const double v = c.velocity;
   if constexpr (kFast) {
     const double volume = std::fma(-a_.piston_area[i][l], c.stroke, a_.volume0[i][l]);
-    const double opening = std::clamp(xe, a_.min_opening[i][l], 1.0);
-    const double area =
-        std::fma(a_.valve_area[i][l], opening, v > 0.0 ? a_.compression_area[i][l] : a_.fixed_area[i][l]);
+    const double opening = std::min(std::max(xe, a_.min_opening[i][l]), 1.0);  // std::clamp's values
+    const double fixed = a_.fixed_area[i][l], compression = a_.compression_area[i][l];
+    const double area = std::fma(a_.valve_area[i][l], opening, v > 0.0 ? compression : fixed);
     const auto gas = strut_law::gas_and_orifice(volume, a_.lock_volume[i][l], a_.co_volume[i][l],
                                                 a_.gas_A1[i][l], a_.attraction_A1[i][l],
                                                 a_.atmosphere_A1[i][l], v, area, a_.orifice_coeff[i][l],

@@ -46,7 +46,7 @@ inline double stop_force_N(double stroke_m, double velocity_mps, double stroke_m
 // and the proportional valve at its opening, clamped to [x_min, 1] (all K S products).
 inline double flow_area_m2(double velocity_mps, double opening, double min_opening,
                            double fixed_area_m2, double check_area_m2, double valve_full_area_m2) {
-  const double x = std::clamp(opening, min_opening, 1.0);
+  const double x = std::min(std::max(opening, min_opening), 1.0);  // std::clamp's values
   return fixed_area_m2 + (velocity_mps > 0.0 ? check_area_m2 : 0.0) + valve_full_area_m2 * x;
 }
 
@@ -91,7 +91,8 @@ inline double valve_opening(double wanted_force_N, double velocity_mps, double h
   }
   const double wanted_area = annulus_area_m2 * std::abs(velocity_mps) * root;
   const double fixed_area = fixed_area_m2 + (velocity_mps > 0.0 ? check_area_m2 : 0.0);
-  const double opening = std::clamp((wanted_area - fixed_area) * inv_valve_full_area, min_opening, 1.0);
+  // std::clamp's values, as a max and a min (two vector operations, not four).
+  const double opening = std::min(std::max((wanted_area - fixed_area) * inv_valve_full_area, min_opening), 1.0);
   const double dissipative = orifice * velocity_mps > 0.0 ? opening : 1.0;
   return std::abs(velocity_mps) < hold_velocity_mps ? hold : dissipative;
 }
@@ -129,14 +130,14 @@ inline GasAndOrifice gas_and_orifice(double volume_m3, double lock_volume_m3, do
   return {gas, std::copysign(std::min(force, relief_force_N), velocity_mps)};
 }
 
-// stop_force_N() with its products fused and one select for the two stops (they never
-// act together).
+// stop_force_N() with its product fused, in few vector operations: the penetration e is
+// s - s_max beyond s_max, s below 0 and 0 in between; the stop's force k e + c v counts
+// only when it has the penetration's sign (a stop pushes out, never pulls in).
 inline double stop_force_fused_N(double stroke_m, double velocity_mps, double stroke_max_m,
                                  double stiffness_Npm, double damping_Nspm) {
-  const double cv = damping_Nspm * velocity_mps;
-  const double bump = std::max(0.0, std::fma(stiffness_Npm, stroke_m - stroke_max_m, cv));
-  const double rebound = std::min(0.0, std::fma(stiffness_Npm, stroke_m, cv));
-  return stroke_m > stroke_max_m ? bump : stroke_m < 0.0 ? rebound : 0.0;
+  const double penetration = stroke_m - std::min(std::max(stroke_m, 0.0), stroke_max_m);
+  const double force = std::fma(stiffness_Npm, penetration, damping_Nspm * velocity_mps);
+  return force * penetration > 0.0 ? force : 0.0;
 }
 
 }  // namespace hydroride::strut_law
