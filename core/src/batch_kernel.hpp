@@ -40,7 +40,7 @@ struct BlockArrays {
   Lanes inv_sprung, inv_pitch, inv_roll, sprung_h_pitch, sprung_h_roll, weight_h_pitch, weight_h_roll;
   // Strut coefficients (fast kind), premultiplied as strut_law::gas_and_orifice() takes them.
   CornerLanes s_static, s_max, piston_area, volume0, co_volume, lock_volume, gas_A1, attraction_A1,
-      atmosphere_A1;
+      gas_offset;
   CornerLanes annulus, half_rho_A2, orifice_coeff, fixed_area, check_area, compression_area,
       valve_area, inv_valve_area, min_opening, relief, laminar;
   CornerLanes inv_tyre_static, inv_s_max;
@@ -101,7 +101,7 @@ class BlockKernel {
       const LaneConfig& c = lane.config;
       model_[l] = &c;
       for (int i = 0; i < kCorners; ++i) {
-        a_.x[i][l] = c.x[i];
+        a_.x[i][l] = c.x[i & ~1];  // the axle's x (both its corners have it; see axle_point())
         a_.y[i][l] = c.y[i];
         a_.inv_unsprung[i][l] = c.inv_unsprung[i];
         a_.tyre_k[i][l] = c.tyre_k[i];
@@ -118,7 +118,8 @@ class BlockKernel {
         a_.lock_volume[i][l] = k.co_volume_m3 + k.min_free_volume_m3;
         a_.gas_A1[i][l] = k.gas_constant_K * k.piston_area_m2;
         a_.attraction_A1[i][l] = k.attraction_Pa_m6 * k.piston_area_m2;
-        a_.atmosphere_A1[i][l] = kAtmosphere_Pa * k.piston_area_m2;
+        // The atmosphere's push and the static force, taken off the gas force in one go.
+        a_.gas_offset[i][l] = kAtmosphere_Pa * k.piston_area_m2 + c.strut_static_N[i];
         a_.annulus[i][l] = k.annulus_area_m2;
         a_.half_rho_A2[i][l] = k.half_rho_A2;
         a_.orifice_coeff[i][l] = k.half_rho_A2 * k.annulus_area_m2 * k.annulus_area_m2;
@@ -187,12 +188,19 @@ class BlockKernel {
                      double dt, double* sum);
   // One corner of one lane at a stage: the strut and tyre forces and the wheel's
   // acceleration (the arithmetic every path shares).
+  // Forces as deviations from the static ones (spring, tyre, strut). `axle_q`, `axle_qd`:
+  // the body's heave and its rate at the corner's axle (axle_point()), shared by its two
+  // corners.
   struct Corner {
-    double stroke, velocity, spring, damper, tyre, strut_dev, wheel_acc;
+    double stroke, velocity, spring_dev, damper, tyre_dev, strut_dev, wheel_acc;
   };
-  [[gnu::always_inline]] inline Corner corner(int i, int l, double q0, double q1, double q2, double qd0,
-                                       double qd1, double qd2, double zu, double zud, double xe,
-                                       double road_height, double road_rate) const;
+  [[gnu::always_inline]] inline Corner corner(int i, int l, double axle_q, double axle_qd, double q2,
+                                              double qd2, double zu, double zud, double xe,
+                                              double road_height, double road_rate) const;
+  // z - x theta at the axle of corner i (both corners of an axle sit at the same x).
+  [[gnu::always_inline]] inline double axle_point(int i, int l, double z, double theta) const {
+    return std::fma(-a_.x[i][l], theta, z);
+  }
   // The body's accelerations of lane l from its four strut force deviations.
   [[gnu::always_inline]] inline void body_acc(int l, const double (&dev)[kCorners], double q1, double q2,
                                        const Drive& d, double& heave, double& pitch,
@@ -266,10 +274,10 @@ void BlockKernel<W, kFast>::road_inputs(const RoadProfile& road, const Drive& d,
 // fused with std::fma (correctly rounded: the same bits scalar or in any vector width).
 template <int W, bool kFast>
 typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
-    int i, int l, double q0, double q1, double q2, double qd0, double qd1, double qd2, double zu,
-    double zud, double xe, double road_height, double road_rate) const {
-  const double zs = std::fma(a_.y[i][l], q2, std::fma(-a_.x[i][l], q1, q0));
-  const double zsd = std::fma(a_.y[i][l], qd2, std::fma(-a_.x[i][l], qd1, qd0));
+    int i, int l, double axle_q, double axle_qd, double q2, double qd2, double zu, double zud,
+    double xe, double road_height, double road_rate) const {
+  const double zs = std::fma(a_.y[i][l], q2, axle_q);
+  const double zsd = std::fma(a_.y[i][l], qd2, axle_qd);
   Corner c;
   c.stroke = a_.s_static[i][l] + (zu - zs);
   c.velocity = zud - zsd;
@@ -281,20 +289,21 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
     const double area = std::fma(a_.valve_area[i][l], opening, v > 0.0 ? compression : fixed);
     const auto gas = strut_law::gas_and_orifice(volume, a_.lock_volume[i][l], a_.co_volume[i][l],
                                                 a_.gas_A1[i][l], a_.attraction_A1[i][l],
-                                                a_.atmosphere_A1[i][l], v, area, a_.orifice_coeff[i][l],
+                                                a_.gas_offset[i][l], v, area, a_.orifice_coeff[i][l],
                                                 a_.relief[i][l]);
-    c.spring = gas.gas_N + strut_law::stop_force_fused_N(c.stroke, v, a_.s_max[i][l], a_.stop_k[i][l],
-                                                         a_.stop_c[i][l]);
+    c.spring_dev = gas.gas_N + strut_law::stop_force_fused_N(c.stroke, v, a_.s_max[i][l],
+                                                             a_.stop_k[i][l], a_.stop_c[i][l]);
     c.damper = std::fma(a_.laminar[i][l], v, gas.orifice_N);
   } else {
     const StrutModel& strut = model_[l]->strut[i];
-    c.spring = strut.spring_force_N(c.stroke) + strut.stop_force_N(c.stroke, v);
+    c.spring_dev = (strut.spring_force_N(c.stroke) + strut.stop_force_N(c.stroke, v)) - a_.strut_static[i][l];
     c.damper = strut.damper_force_N(v, xe);
   }
-  c.strut_dev = (c.spring + c.damper) - a_.strut_static[i][l];
-  c.tyre = std::max(0.0, std::fma(a_.tyre_c[i][l], road_rate - zud,
-                                  std::fma(a_.tyre_k[i][l], road_height - zu, a_.tyre_static[i][l])));
-  c.wheel_acc = ((c.tyre - a_.tyre_static[i][l]) - c.strut_dev) * a_.inv_unsprung[i][l];
+  c.strut_dev = c.spring_dev + c.damper;
+  // The tyre cannot pull: its force k (h - zu) + c (h' - zu') + F_static stays >= 0.
+  c.tyre_dev = std::max(-a_.tyre_static[i][l],
+                        std::fma(a_.tyre_c[i][l], road_rate - zud, a_.tyre_k[i][l] * (road_height - zu)));
+  c.wheel_acc = (c.tyre_dev - c.strut_dev) * a_.inv_unsprung[i][l];
   return c;
 }
 
@@ -331,7 +340,8 @@ void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockR
   double dev[W][kCorners];
   for (int i = 0; i < kCorners; ++i) {
     for (int l = 0; l < W; ++l) {
-      const Corner c = corner(i, l, s.q[0][l], s.q[1][l], s.q[2][l], s.qd[0][l], s.qd[1][l], s.qd[2][l],
+      const Corner c = corner(i, l, axle_point(i, l, s.q[0][l], s.q[1][l]),
+                              axle_point(i, l, s.qd[0][l], s.qd[1][l]), s.q[2][l], s.qd[2][l],
                               s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
                               road.rate[i][l]);
       r.qdd[3 + i][l] = c.wheel_acc;
@@ -340,10 +350,10 @@ void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockR
       if constexpr (kKeepForces) {
         f.stroke[i][l] = c.stroke;
         f.velocity[i][l] = c.velocity;
-        f.spring_dev[i][l] = c.spring - a_.strut_static[i][l];
+        f.spring_dev[i][l] = c.spring_dev;
         f.damper[i][l] = c.damper;
-        f.tyre[i][l] = c.tyre;
-        f.strut[i][l] = c.spring + c.damper;
+        f.tyre[i][l] = c.tyre_dev + a_.tyre_static[i][l];
+        f.strut[i][l] = c.strut_dev + a_.strut_static[i][l];
       }
     }
   }
@@ -362,10 +372,14 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
                                         double* __restrict sum) {
   for (int l = 0; l < W; ++l) {
     double dev[kCorners], qdd[kDof], xed[kCorners];
+    const double front_q = axle_point(0, l, s.q[0][l], s.q[1][l]);
+    const double front_qd = axle_point(0, l, s.qd[0][l], s.qd[1][l]);
+    const double rear_q = axle_point(2, l, s.q[0][l], s.q[1][l]);
+    const double rear_qd = axle_point(2, l, s.qd[0][l], s.qd[1][l]);
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      const Corner c = corner(i, l, s.q[0][l], s.q[1][l], s.q[2][l], s.qd[0][l], s.qd[1][l], s.qd[2][l],
-                              s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
+      const Corner c = corner(i, l, i < 2 ? front_q : rear_q, i < 2 ? front_qd : rear_qd, s.q[2][l],
+                              s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
                               road.rate[i][l]);
       qdd[3 + i] = c.wheel_acc;
       xed[i] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
@@ -455,28 +469,29 @@ void BlockKernel<W, kFast>::add_scaled(const BlockState<W>& s, const BlockRate<W
 
 template <int W, bool kFast>
 void BlockKernel<W, kFast>::control_lanes(const BlockForces<W>& f, const Drive& d) {
-  double net_pitch[W], net_roll[W];
+  const BlockState<W>& s = state_;
+  // One pass over the lanes with the four corners inside, so their division and root
+  // chains overlap.
   for (int l = 0; l < W; ++l) {
     double spring_pitch = 0, spring_roll = 0;
+#pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
       spring_pitch = std::fma(-a_.x[i][l], f.spring_dev[i][l], spring_pitch);
       spring_roll += a_.y[i][l] * f.spring_dev[i][l];  // unfused: left and right cancel exactly
     }
-    net_pitch[l] = std::fma(a_.weight_h_pitch[l], state_.q[1][l],
-                            std::fma(-a_.sprung_h_pitch[l], d.ax_mps2, spring_pitch));
-    net_roll[l] = std::fma(a_.weight_h_roll[l], state_.q[2][l],
-                           std::fma(a_.sprung_h_roll[l], d.ay_mps2, spring_roll));
-  }
-  const BlockState<W>& s = state_;
-  for (int i = 0; i < kCorners; ++i) {
-    for (int l = 0; l < W; ++l) {
+    const double net_pitch = std::fma(a_.weight_h_pitch[l], state_.q[1][l],
+                                      std::fma(-a_.sprung_h_pitch[l], d.ax_mps2, spring_pitch));
+    const double net_roll = std::fma(a_.weight_h_roll[l], state_.q[2][l],
+                                     std::fma(a_.sprung_h_roll[l], d.ay_mps2, spring_roll));
+#pragma GCC unroll 4
+    for (int i = 0; i < kCorners; ++i) {
       const double zsd = std::fma(a_.y[i][l], s.qd[2][l], std::fma(-a_.x[i][l], s.qd[1][l], s.qd[0][l]));
       const double v = f.velocity[i][l];
       const double hold = x_cmd_[i][l];
       // wanted_force_N() with its products fused.
       const double wanted = std::fma(
-          a_.k_net_roll[i][l], net_roll[l],
-          std::fma(a_.k_net_pitch[i][l], net_pitch[l],
+          a_.k_net_roll[i][l], net_roll,
+          std::fma(a_.k_net_pitch[i][l], net_pitch,
                    std::fma(a_.k_roll[i][l], s.qd[2][l],
                             std::fma(a_.k_pitch[i][l], s.qd[1][l],
                                      std::fma(a_.k_heave[i][l], s.qd[0][l],

@@ -105,18 +105,19 @@ inline double onoff_opening(double body_velocity_mps, double velocity_mps, doubl
   return std::abs(velocity_mps) < hold_velocity_mps ? hold : wanted;
 }
 
-// The gas force (isothermal, less the atmosphere's push) and the square-law orifice force
-// together, with one division for both: the batched kernel's common case, where divisions
-// bound the speed. The coefficients come premultiplied (lock volume n b + V_min, K A1,
-// a n^2 A1, P_atm A1, (rho A2 / 2) A2^2) and the products are fused (std::fma, correctly
-// rounded, so every vector width gives the same bits). Equal to
-// (gas_pressure_Pa<true> - P_atm) A1 and orifice_force_N<true> up to round-off.
+// The gas force (isothermal, less an offset: the atmosphere's push and the static force)
+// and the square-law orifice force together, with one division for both: the batched
+// kernel's common case, where divisions bound the speed. The coefficients come
+// premultiplied (lock volume n b + V_min, K A1, a n^2 A1, (rho A2 / 2) A2^2) and the
+// products are fused (std::fma, correctly rounded, so every vector width gives the same
+// bits). Equal to gas_pressure_Pa<true> A1 - offset and orifice_force_N<true> up to
+// round-off.
 struct GasAndOrifice {
   double gas_N, orifice_N;
 };
 inline GasAndOrifice gas_and_orifice(double volume_m3, double lock_volume_m3, double co_volume_m3,
                                      double gas_constant_A1, double attraction_A1,
-                                     double atmosphere_A1, double velocity_mps, double flow_area,
+                                     double offset_N, double velocity_mps, double flow_area,
                                      double orifice_coefficient, double relief_force_N) {
   const double volume = std::max(volume_m3, lock_volume_m3);
   const double free_volume = volume - co_volume_m3;
@@ -125,7 +126,7 @@ inline GasAndOrifice gas_and_orifice(double volume_m3, double lock_volume_m3, do
   const double area2 = flow_area * flow_area;
   const double inv = 1.0 / (gas_denominator * area2);
   const double gas = std::fma(std::fma(gas_constant_A1, volume2, -(attraction_A1 * free_volume)),
-                              area2 * inv, -atmosphere_A1);
+                              area2 * inv, -offset_N);
   const double force = orifice_coefficient * (velocity_mps * velocity_mps) * (gas_denominator * inv);
   return {gas, std::copysign(std::min(force, relief_force_N), velocity_mps)};
 }
