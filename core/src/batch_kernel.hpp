@@ -183,6 +183,11 @@ class BlockKernel {
   void fused_stage(const BlockState<W>& __restrict s, const BlockRoad<W>& __restrict road,
                    const Drive& d, const BlockRate<W>& __restrict k1, BlockRate<W>& __restrict acc,
                    double h_next, double dt, BlockState<W>& __restrict next, double* __restrict sum);
+  // The first stage at W > 1 in one pass: rate<true>() and the next stage's q and qd (its
+  // valve states wait for the control law).
+  void fused_first_stage(const BlockRoad<W>& __restrict road, const Drive& d, double h_next,
+                         BlockRate<W>& __restrict k1, BlockForces<W>& __restrict f,
+                         BlockState<W>& __restrict next) const;
   // The same stages at W = 1 (the corners vectorise), through the same lane arithmetic.
   void corner_stages(const BlockRoad<W>* roads, const Drive* d, const BlockRate<W>& k1,
                      double dt, double* sum);
@@ -418,6 +423,44 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
 }
 
 template <int W, bool kFast>
+void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad<W>& __restrict road, const Drive& d,
+                                              double h_next, BlockRate<W>& __restrict k1,
+                                              BlockForces<W>& __restrict f,
+                                              BlockState<W>& __restrict next) const {
+  const BlockState<W>& s = state_;
+  for (int l = 0; l < W; ++l) {
+    double dev[kCorners], qdd[kDof];
+    const double front_q = axle_point(0, l, s.q[0][l], s.q[1][l]);
+    const double front_qd = axle_point(0, l, s.qd[0][l], s.qd[1][l]);
+    const double rear_q = axle_point(2, l, s.q[0][l], s.q[1][l]);
+    const double rear_qd = axle_point(2, l, s.qd[0][l], s.qd[1][l]);
+#pragma GCC unroll 4
+    for (int i = 0; i < kCorners; ++i) {
+      const Corner c = corner(i, l, i < 2 ? front_q : rear_q, i < 2 ? front_qd : rear_qd, s.q[2][l],
+                              s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
+                              road.rate[i][l]);
+      qdd[3 + i] = c.wheel_acc;
+      dev[i] = c.strut_dev;
+      f.stroke[i][l] = c.stroke;
+      f.velocity[i][l] = c.velocity;
+      f.spring_dev[i][l] = c.spring_dev;
+      f.damper[i][l] = c.damper;
+      f.tyre[i][l] = c.tyre_dev + a_.tyre_static[i][l];
+      f.strut[i][l] = c.strut_dev + a_.strut_static[i][l];
+    }
+    body_acc(l, dev, s.q[1][l], s.q[2][l], d, qdd[0], qdd[1], qdd[2]);
+#pragma GCC unroll 7
+    for (int k = 0; k < kDof; ++k) {
+      const double qd = s.qd[k][l];
+      k1.qd[k][l] = qd;
+      k1.qdd[k][l] = qdd[k];
+      next.q[k][l] = stage_value(s.q[k][l], qd, h_next);
+      next.qd[k][l] = stage_value(qd, qdd[k], h_next);
+    }
+  }
+}
+
+template <int W, bool kFast>
 void BlockKernel<W, kFast>::corner_stages(const BlockRoad<W>* roads, const Drive* d,
                                           const BlockRate<W>& k1, double dt, double* sum) {
   BlockState<W> stage;
@@ -618,7 +661,11 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
     }
     const bool in_window = t >= scenario.warmup_s - 1e-12;
 
-    rate<true>(state_, roads[0], d[0], k1, forces);
+    if constexpr (W == 1) {
+      rate<true>(state_, roads[0], d[0], k1, forces);
+    } else {
+      fused_first_stage(roads[0], d[0], dt / 2, k1, forces, stage);
+    }
     // A strut driven to its gas's co-volume has locked: that lane has diverged. The test
     // runs over all lanes at once; only a lane that locked is looked at one by one.
     if (any_locked(forces)) {
@@ -653,7 +700,9 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
     if constexpr (W == 1) {
       corner_stages(roads, d.data(), k1, dt, sum);
     } else {
-      add_scaled(state_, k1, dt / 2, stage);
+      for (int i = 0; i < kCorners; ++i) {
+        for (int l = 0; l < W; ++l) stage.xe[i][l] = stage_value(state_.xe[i][l], k1.xed[i][l], dt / 2);
+      }
       fused_stage<2>(stage, roads[1], d[1], k1, acc, dt / 2, dt, stage2, sum);
       fused_stage<3>(stage2, roads[2], d[2], k1, acc, dt, dt, stage, sum);
       fused_stage<4>(stage, roads[3], d[3], k1, acc, 0.0, dt, stage2, sum);
