@@ -651,10 +651,12 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
   for (long n = 0; n < steps && running > 0; ++n) {
     const double t = n * dt;
     const auto d = rk4_drive(scenario, t, dt, x, u);
+    bool mid_shared = false;
     for (int k = 0; k < 4; ++k) {
       // The two mid-step stages sit at the same place unless the speed is changing.
       if (k == 2 && d[2].x_m == d[1].x_m && d[2].u_mps == d[1].u_mps) {
-        roads[2] = roads[1];
+        if constexpr (W == 1) roads[2] = roads[1];  // (the blocks' stage 3 reads roads[1])
+        mid_shared = true;
       } else {
         road_inputs(road, d[k], roads[k]);
       }
@@ -704,7 +706,7 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
         for (int l = 0; l < W; ++l) stage.xe[i][l] = stage_value(state_.xe[i][l], k1.xed[i][l], dt / 2);
       }
       fused_stage<2>(stage, roads[1], d[1], k1, acc, dt / 2, dt, stage2, sum);
-      fused_stage<3>(stage2, roads[2], d[2], k1, acc, dt, dt, stage, sum);
+      fused_stage<3>(stage2, roads[mid_shared ? 1 : 2], d[2], k1, acc, dt, dt, stage, sum);
       fused_stage<4>(stage, roads[3], d[3], k1, acc, 0.0, dt, stage2, sum);
     }
     double finite = 0.0;  // sum * 0 is 0 for finite sums and NaN otherwise
