@@ -46,7 +46,7 @@ inline double stop_force_N(double stroke_m, double velocity_mps, double stroke_m
 // and the proportional valve at its opening, clamped to [x_min, 1] (all K S products).
 inline double flow_area_m2(double velocity_mps, double opening, double min_opening,
                            double fixed_area_m2, double check_area_m2, double valve_full_area_m2) {
-  const double x = std::clamp(opening, min_opening, 1.0);
+  const double x = std::min(std::max(opening, min_opening), 1.0);  // std::clamp's values
   return fixed_area_m2 + (velocity_mps > 0.0 ? check_area_m2 : 0.0) + valve_full_area_m2 * x;
 }
 
@@ -91,7 +91,8 @@ inline double valve_opening(double wanted_force_N, double velocity_mps, double h
   }
   const double wanted_area = annulus_area_m2 * std::abs(velocity_mps) * root;
   const double fixed_area = fixed_area_m2 + (velocity_mps > 0.0 ? check_area_m2 : 0.0);
-  const double opening = std::clamp((wanted_area - fixed_area) * inv_valve_full_area, min_opening, 1.0);
+  // std::clamp's values, as a max and a min (two vector operations, not four).
+  const double opening = std::min(std::max((wanted_area - fixed_area) * inv_valve_full_area, min_opening), 1.0);
   const double dissipative = orifice * velocity_mps > 0.0 ? opening : 1.0;
   return std::abs(velocity_mps) < hold_velocity_mps ? hold : dissipative;
 }
@@ -104,26 +105,40 @@ inline double onoff_opening(double body_velocity_mps, double velocity_mps, doubl
   return std::abs(velocity_mps) < hold_velocity_mps ? hold : wanted;
 }
 
-// The gas pressure (isothermal) and the square-law orifice force together, with one
-// division for both: the batched kernel's common case, where divisions bound the speed.
-// Equal to gas_pressure_Pa<true> and orifice_force_N<true> up to round-off.
+// The gas force (isothermal, less an offset: the atmosphere's push and the static force)
+// and the square-law orifice force together, with one division for both: the batched
+// kernel's common case, where divisions bound the speed. The coefficients come
+// premultiplied (lock volume n b + V_min, K A1, a n^2 A1, (rho A2 / 2) A2^2) and the
+// products are fused (std::fma, correctly rounded, so every vector width gives the same
+// bits). Equal to gas_pressure_Pa<true> A1 - offset and orifice_force_N<true> up to
+// round-off.
 struct GasAndOrifice {
-  double pressure_Pa, orifice_N;
+  double gas_N, orifice_N;
 };
-inline GasAndOrifice gas_and_orifice(double volume_m3, double co_volume_m3, double min_free_m3,
-                                     double attraction_Pa_m6, double process_constant,
-                                     double velocity_mps, double flow_area, double annulus_area_m2,
-                                     double half_rho_A2, double relief_force_N) {
-  const double volume = std::max(volume_m3, co_volume_m3 + min_free_m3);
+inline GasAndOrifice gas_and_orifice(double volume_m3, double lock_volume_m3, double co_volume_m3,
+                                     double gas_constant_A1, double attraction_A1,
+                                     double offset_N, double velocity_mps, double flow_area,
+                                     double orifice_coefficient, double relief_force_N) {
+  const double volume = std::max(volume_m3, lock_volume_m3);
   const double free_volume = volume - co_volume_m3;
   const double volume2 = volume * volume;
   const double gas_denominator = free_volume * volume2;
   const double area2 = flow_area * flow_area;
   const double inv = 1.0 / (gas_denominator * area2);
-  const double pressure = (process_constant * volume2 - attraction_Pa_m6 * free_volume) * (area2 * inv);
-  const double q = annulus_area_m2 * velocity_mps;
-  const double force = half_rho_A2 * (q * q) * (gas_denominator * inv);
-  return {pressure, std::copysign(std::min(force, relief_force_N), velocity_mps)};
+  const double gas = std::fma(std::fma(gas_constant_A1, volume2, -(attraction_A1 * free_volume)),
+                              area2 * inv, -offset_N);
+  const double force = orifice_coefficient * (velocity_mps * velocity_mps) * (gas_denominator * inv);
+  return {gas, std::copysign(std::min(force, relief_force_N), velocity_mps)};
+}
+
+// stop_force_N() with its product fused, in few vector operations: the penetration e is
+// s - s_max beyond s_max, s below 0 and 0 in between; the stop's force k e + c v counts
+// only when it has the penetration's sign (a stop pushes out, never pulls in).
+inline double stop_force_fused_N(double stroke_m, double velocity_mps, double stroke_max_m,
+                                 double stiffness_Npm, double damping_Nspm) {
+  const double penetration = stroke_m - std::min(std::max(stroke_m, 0.0), stroke_max_m);
+  const double force = std::fma(stiffness_Npm, penetration, damping_Nspm * velocity_mps);
+  return force * penetration > 0.0 ? force : 0.0;
 }
 
 }  // namespace hydroride::strut_law
