@@ -153,7 +153,6 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   ParetoMethodSettings& method = spec.method;
   method.dimension = static_cast<int>(design.variables.size());
   method.objectives = m;
-  method.constraints = static_cast<int>(design.constraints.size());
   method.seed = static_cast<std::uint64_t>(table->integer_or("seed", 1, 0, INT32_MAX));
   std::set<std::string> methods{"screen", "weighted", "epsilon"};
   if (table->has("methods")) {

@@ -66,7 +66,6 @@ const char* sampler_name(Sampler sampler);
 struct ParetoMethodSettings {
   int dimension = 1;
   int objectives = 2;
-  int constraints = 0;
   std::uint64_t seed = 1;
 
   Sampler sampler = Sampler::sobol;

@@ -67,7 +67,7 @@ struct ParetoSpec {
   std::string reference = "passive";
   std::vector<std::string> markers;      // study controllers marked on the plot
   std::vector<double> reference_point;   // one per objective
-  ParetoMethodSettings method;           // dimension, objectives, constraints filled in
+  ParetoMethodSettings method;           // dimension and objectives filled in
   PeerSettings peer;
 };
 
