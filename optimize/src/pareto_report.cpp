@@ -10,6 +10,7 @@
 
 #include "hydroride/input_error.hpp"
 #include "spec_reading.hpp"
+#include "report_writing.hpp"
 
 namespace hydroride::optimize {
 
@@ -17,19 +18,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::ofstream open_output(const std::filesystem::path& file) {
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot write the file");
-  return out;
-}
-
-std::string fmt(double value, const char* format = "%.4g") {
-  if (!std::isfinite(value)) return "-";
-  char text[48];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
+using detail::fmt;
+using detail::open_output;
 
 // JSON has no NaN: a missing number is null.
 Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
