@@ -400,8 +400,8 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
         next.q[k][l] = stage_value(state_.q[k][l], qd, h_next);
         next.qd[k][l] = stage_value(state_.qd[k][l], qdd[k], h_next);
       }
-  #pragma GCC unroll 4
-    for (int i = 0; i < kCorners; ++i) {
+#pragma GCC unroll 4
+      for (int i = 0; i < kCorners; ++i) {
         acc.xed[i][l] = rk4_sum(kStage == 2 ? k1.xed[i][l] : acc.xed[i][l], xed[i]);
         next.xe[i][l] = stage_value(state_.xe[i][l], xed[i], h_next);
       }
