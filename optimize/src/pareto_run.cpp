@@ -279,7 +279,6 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
     // Deb's usual choice: one variable mutated per child on average.
     settings.mutation_probability = 1.0 / spec.method.dimension;
     int next_eval = 0;
-    const auto penalty = spec.reference_point;
     const BatchObjectives peer_objectives = [&](const std::vector<std::vector<double>>& units) {
       std::vector<PointRequest> batch;
       for (const auto& u : units) batch.push_back({peer_search, next_eval++, "peer", spec.peer.algorithm, u});
@@ -292,8 +291,8 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
         double violation = 0.0;
         for (const double g : s.constraints) violation += std::max(0.0, g);
         for (std::size_t i = 0; i < f.size(); ++i) {
-          if (!s.ran) f[i] = 10.0 * std::abs(penalty[i]) + 10.0;
-          else if (!s.feasible) f[i] = std::max(f[i], penalty[i]) + violation;
+          if (!s.ran) f[i] = 10.0 * std::abs(spec.reference_point[i]) + 10.0;
+          else if (!s.feasible) f[i] = std::max(f[i], spec.reference_point[i]) + violation;
         }
         out.push_back(std::move(f));
       }

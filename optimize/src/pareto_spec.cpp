@@ -30,7 +30,7 @@ bool runs_controller(const studies::Study& study, const std::string& name) {
   return false;
 }
 
-std::string local_algorithm(TableReader& table, std::string_view key, const std::string& fallback) {
+std::string subproblem_algorithm(TableReader& table, std::string_view key, const std::string& fallback) {
   const std::string name = table.string_or(key, fallback);
   std::string why;
   const auto info = find_algorithm(name, why);
@@ -179,7 +179,7 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   auto weighted = table->optional_table("weighted");
   if (weighted) {
     method.weight_divisions = static_cast<int>(weighted->integer_or("divisions", method.weight_divisions, 1, 200));
-    method.weighted_algorithm = local_algorithm(*weighted, "algorithm", method.weighted_algorithm);
+    method.weighted_algorithm = subproblem_algorithm(*weighted, "algorithm", method.weighted_algorithm);
     method.weighted_evaluations = static_cast<int>(weighted->integer_or("evaluations", 0, 0, 1000000));
     weighted->finish();
   }
@@ -190,7 +190,7 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
     method.epsilon_bounds = static_cast<int>(epsilon->integer_or("bounds", method.epsilon_bounds, 1, 1000));
     method.epsilon_sweeps = static_cast<int>(epsilon->integer_or("sweeps", method.epsilon_sweeps, 1, 100));
     method.epsilon_reach = epsilon->in_range_or("reach", 0.0, 2.0, method.epsilon_reach);
-    method.epsilon_algorithm = local_algorithm(*epsilon, "algorithm", method.epsilon_algorithm);
+    method.epsilon_algorithm = subproblem_algorithm(*epsilon, "algorithm", method.epsilon_algorithm);
     if (epsilon->has("minimise")) {
       const std::string name = epsilon->string("minimise");
       method.epsilon_objective = -1;
