@@ -57,6 +57,30 @@ TEST_CASE("a candidate's metrics do not depend on its batch, position or thread 
   for (std::size_t k = 0; k < batch.size(); ++k) require_identical(moved[k], one_thread[(k * 7) % batch.size()]);
 }
 
+TEST_CASE("candidates of different wheelbases in one batch each get their lone run's numbers") {
+  // A block shares one road sample, so simulate_batch groups lanes by wheelbase; three
+  // wheelbases interleaved, enough of one to fill a block, all land in the right block.
+  const TruckParams truck = fixtures::reference_truck();
+  const Scenario scenario = fixtures::iso_scenario('C', 50 / 3.6, 2.0, 0.5, 5);
+  auto batch = spread(truck, kBlockSize + 9);
+  const double wheelbases[3] = {truck.wheelbase_m, truck.wheelbase_m - 0.4, truck.wheelbase_m + 0.3};
+  for (std::size_t k = 0; k < batch.size(); ++k) batch[k].truck.wheelbase_m = wheelbases[k % 3 == 2 ? 1 + (k / 3) % 2 : 0];
+  const auto results = simulate_batch(scenario, batch, 2);
+  bool rear_road_differs = false;
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    INFO("candidate " << k << ", wheelbase " << batch[k].truck.wheelbase_m);
+    const RunResult alone = simulate(scenario, batch[k]);
+    REQUIRE(alone.status == RunStatus::ok);
+    require_identical(results[k], alone);
+    if (batch[k].truck.wheelbase_m != truck.wheelbase_m) {
+      Candidate same = batch[k];
+      same.truck.wheelbase_m = truck.wheelbase_m;
+      rear_road_differs = rear_road_differs || simulate(scenario, same).metrics != alone.metrics;
+    }
+  }
+  CHECK(rear_road_differs);  // the wheelbase reaches the rear wheels' road
+}
+
 TEST_CASE("the kernel agrees with the plain reference loop within 1e-12 relative") {
   TruckParams truck = fixtures::reference_truck();
   truck.points = {{"cab", -1.0, 2.0, 6.0}};

@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "hydroride/constants.hpp"
 #include "hydroride/strut_law.hpp"
@@ -31,8 +32,13 @@ inline bool fast_struts(const LaneConfig& c) {
   return true;
 }
 
+// Every lane array starts on a cache line: a block's loops load a whole vector register
+// of lanes at a time, and a load that straddles two lines costs two. (A block kernel on
+// the heap at an address 16 bytes off a line ran 20% slower than one on a line.)
+inline constexpr std::size_t kLaneAlignment = 64;
+
 template <int W>
-struct BlockArrays {
+struct alignas(kLaneAlignment) BlockArrays {
   using Lanes = double[W];
   using CornerLanes = double[kCorners][W];
   // Body and corners.
@@ -53,15 +59,15 @@ struct BlockArrays {
 // The metric accumulators of a block, lane by lane: the same sums as accumulate() in the
 // same order, so a lane's metrics equal its lone run's.
 template <int W>
-struct BlockMetrics {
+struct alignas(kLaneAlignment) BlockMetrics {
   using Lanes = double[W];
   using CornerLanes = double[kCorners][W];
-  long samples = 0;
   Lanes sum_heave2{}, sum_pitch2{}, sum_roll2{}, peak_heave{}, peak_pitch{}, peak_roll{};
   double wk_state[8][W]{};
   Lanes weighted{}, sum_wk2{}, sum_wk4_dt{}, hits{}, lift{}, energy{};
   CornerLanes sum_travel2{}, sum_tyre2{}, in_stop{};
   Lanes max_use, min_use;
+  long samples = 0;  // after the lane arrays, which must start on cache lines
   BlockMetrics() {
     for (int l = 0; l < W; ++l) {
       max_use[l] = -std::numeric_limits<double>::infinity();
@@ -71,24 +77,26 @@ struct BlockMetrics {
 };
 
 template <int W>
-struct BlockState {
+struct alignas(kLaneAlignment) BlockState {
   double q[kDof][W], qd[kDof][W], xe[kCorners][W];
 };
 
 template <int W>
-struct BlockRate {
+struct alignas(kLaneAlignment) BlockRate {
   double qd[kDof][W], qdd[kDof][W], xed[kCorners][W];
 };
 
 template <int W>
-struct BlockForces {
+struct alignas(kLaneAlignment) BlockForces {
   double stroke[kCorners][W], velocity[kCorners][W], spring_dev[kCorners][W], damper[kCorners][W],
       tyre[kCorners][W], strut[kCorners][W];
 };
 
-template <int W>
-struct BlockRoad {
-  double height[kCorners][W], rate[kCorners][W];
+// The road under each corner at one stage time. Every lane of a block has the same
+// wheelbase (simulate_batch groups them so), so one sample serves the whole block and
+// the lanes read it as a broadcast rather than from arrays of copies.
+struct alignas(kLaneAlignment) BlockRoad {
+  double height[kCorners], rate[kCorners];
 };
 
 template <int W, bool kFast>
@@ -160,36 +168,42 @@ class BlockKernel {
         state_.q[k][l] = lane.state.q[k];
         state_.qd[k][l] = lane.state.qd[k];
       }
-      wheelbase_[l] = c.wheelbase_m;
     }
     for (int l = 0; l < count; ++l) has_points_ = has_points_ || !lanes[l].config.points.empty();
-    same_wheelbase_ = true;
-    for (int l = 1; l < W; ++l) same_wheelbase_ = same_wheelbase_ && wheelbase_[l] == wheelbase_[0];
+    wheelbase_ = lanes[0].config.wheelbase_m;
+    for (int l = 1; l < count; ++l) {
+      if (lanes[l].config.wheelbase_m != wheelbase_)
+        throw std::logic_error("BlockKernel: the lanes of a block must share their wheelbase");
+    }
   }
 
   // Runs the scenario; `series` (W = 1 only) records every step of lane 0.
   void run(const Scenario& scenario, TimeSeries* series);
 
  private:
-  void road_inputs(const RoadProfile& road, const Drive& d, BlockRoad<W>& out) const;
+  void road_inputs(const RoadProfile& road, const Drive& d, BlockRoad& out) const;
   // The state's rate; with kKeepForces, `f` receives the corner forces (first stage).
   template <bool kKeepForces>
-  void rate(const BlockState<W>& __restrict s, const BlockRoad<W>& __restrict road, const Drive& d,
+  void rate(const BlockState<W>& __restrict s, const BlockRoad& __restrict road, const Drive& d,
             BlockRate<W>& __restrict r, BlockForces<W>& __restrict f) const;
   // The rest of an RK4 step at W > 1: one pass over the lanes per stage, the four corners,
-  // the stage's rate, the RK4 sum and the next stage's state together. Stage 2 reads k1,
-  // stage 4 writes the step's end state into state_; `sum` gets the end state's sum.
-  template <int kStage>
-  void fused_stage(const BlockState<W>& __restrict s, const BlockRoad<W>& __restrict road,
-                   const Drive& d, const BlockRate<W>& __restrict k1, BlockRate<W>& __restrict acc,
-                   double h_next, double dt, BlockState<W>& __restrict next, double* __restrict sum);
+  // the stage's rate, the RK4 sum and the next stage's state together. A middle stage
+  // (2 or 3) adds twice its rate to the running sum `prev` into `out` and puts the next
+  // stage's state at h_next; the end stage (kEnd, 4) writes the step's end state from the
+  // sum `prev` into state_, and `sum` gets the end state's sum. Stages 2 and 3 share one
+  // body (not inlined), so the step's code stays small enough for the front end's caches.
+  template <bool kEnd>
+  [[gnu::noinline]] void fused_stage(const BlockState<W>& __restrict s, const BlockRoad& __restrict road,
+                                     const Drive& d, const BlockRate<W>& __restrict prev,
+                                     BlockRate<W>& __restrict out, double h_next, double dt,
+                                     BlockState<W>& __restrict next, double* __restrict sum);
   // The first stage at W > 1 in one pass: rate<true>() and the next stage's q and qd (its
   // valve states wait for the control law).
-  void fused_first_stage(const BlockRoad<W>& __restrict road, const Drive& d, double h_next,
+  void fused_first_stage(const BlockRoad& __restrict road, const Drive& d, double h_next,
                          BlockRate<W>& __restrict k1, BlockForces<W>& __restrict f,
                          BlockState<W>& __restrict next) const;
   // The same stages at W = 1 (the corners vectorise), through the same lane arithmetic.
-  void corner_stages(const BlockRoad<W>* roads, const Drive* d, const BlockRate<W>& k1,
+  void corner_stages(const BlockRoad* roads, const Drive* d, const BlockRate<W>& k1,
                      double dt, double* sum);
   // One corner of one lane at a stage: the strut and tyre forces and the wheel's
   // acceleration (the arithmetic every path shares).
@@ -233,7 +247,7 @@ class BlockKernel {
   void control_lane(int l, const BlockForces<W>& forces, const Drive& d);
   // One row of the time series (lane 0).
   void record(TimeSeries& series, double t, const Drive& d, const BlockRate<W>& k1,
-              const BlockForces<W>& f, const BlockRoad<W>& road) const;
+              const BlockForces<W>& f, const BlockRoad& road) const;
 
   Lane* lanes_;
   int count_;
@@ -241,38 +255,23 @@ class BlockKernel {
   BlockArrays<W> a_;
   BlockState<W> state_;
   BlockMetrics<W> metrics_;
-  double x_cmd_[kCorners][W];
-  double wheelbase_[W];
-  bool same_wheelbase_ = true;
+  alignas(kLaneAlignment) double x_cmd_[kCorners][W];
+  double wheelbase_ = 0.0;
   bool has_points_ = false;
 };
 
 template <int W, bool kFast>
-void BlockKernel<W, kFast>::road_inputs(const RoadProfile& road, const Drive& d, BlockRoad<W>& out) const {
+void BlockKernel<W, kFast>::road_inputs(const RoadProfile& road, const Drive& d, BlockRoad& out) const {
   const RoadProfile::Sample front = road.at(d.x_m);
-  const double front_values[4] = {front.z_left_m, front.z_right_m, front.slope_left * d.u_mps,
-                                  front.slope_right * d.u_mps};
-  for (int l = 0; l < W; ++l) out.height[front_left][l] = front_values[0];
-  for (int l = 0; l < W; ++l) out.height[front_right][l] = front_values[1];
-  for (int l = 0; l < W; ++l) out.rate[front_left][l] = front_values[2];
-  for (int l = 0; l < W; ++l) out.rate[front_right][l] = front_values[3];
-  if (same_wheelbase_) {  // the usual case: one rear sample serves the block
-    const RoadProfile::Sample rear = road.at(d.x_m - wheelbase_[0]);
-    const double rear_values[4] = {rear.z_left_m, rear.z_right_m, rear.slope_left * d.u_mps,
-                                   rear.slope_right * d.u_mps};
-    for (int l = 0; l < W; ++l) out.height[rear_left][l] = rear_values[0];
-    for (int l = 0; l < W; ++l) out.height[rear_right][l] = rear_values[1];
-    for (int l = 0; l < W; ++l) out.rate[rear_left][l] = rear_values[2];
-    for (int l = 0; l < W; ++l) out.rate[rear_right][l] = rear_values[3];
-    return;
-  }
-  for (int l = 0; l < W; ++l) {
-    const RoadProfile::Sample rear = road.at(d.x_m - wheelbase_[l]);
-    out.height[rear_left][l] = rear.z_left_m;
-    out.height[rear_right][l] = rear.z_right_m;
-    out.rate[rear_left][l] = rear.slope_left * d.u_mps;
-    out.rate[rear_right][l] = rear.slope_right * d.u_mps;
-  }
+  const RoadProfile::Sample rear = road.at(d.x_m - wheelbase_);
+  out.height[front_left] = front.z_left_m;
+  out.height[front_right] = front.z_right_m;
+  out.height[rear_left] = rear.z_left_m;
+  out.height[rear_right] = rear.z_right_m;
+  out.rate[front_left] = front.slope_left * d.u_mps;
+  out.rate[front_right] = front.slope_right * d.u_mps;
+  out.rate[rear_left] = rear.slope_left * d.u_mps;
+  out.rate[rear_right] = rear.slope_right * d.u_mps;
 }
 
 // The arithmetic of one lane, shared by every loop shape. Products that feed a sum are
@@ -339,7 +338,7 @@ inline double rk4_end(double base, double sum, double k4, double dt) {
 
 template <int W, bool kFast>
 template <bool kKeepForces>
-void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockRoad<W>& __restrict road,
+void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockRoad& __restrict road,
                                  const Drive& d, BlockRate<W>& __restrict r,
                                  BlockForces<W>& __restrict f) const {
   double dev[W][kCorners];
@@ -347,8 +346,8 @@ void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockR
     for (int l = 0; l < W; ++l) {
       const Corner c = corner(i, l, axle_point(i, l, s.q[0][l], s.q[1][l]),
                               axle_point(i, l, s.qd[0][l], s.qd[1][l]), s.q[2][l], s.qd[2][l],
-                              s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
-                              road.rate[i][l]);
+                              s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
+                              road.rate[i]);
       r.qdd[3 + i][l] = c.wheel_acc;
       r.xed[i][l] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
       dev[l][i] = c.strut_dev;
@@ -369,10 +368,10 @@ void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockR
 }
 
 template <int W, bool kFast>
-template <int kStage>
+template <bool kEnd>
 void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
-                                        const BlockRoad<W>& __restrict road, const Drive& d,
-                                        const BlockRate<W>& __restrict k1, BlockRate<W>& __restrict acc,
+                                        const BlockRoad& __restrict road, const Drive& d,
+                                        const BlockRate<W>& __restrict prev, BlockRate<W>& __restrict out,
                                         double h_next, double dt, BlockState<W>& __restrict next,
                                         double* __restrict sum) {
   for (int l = 0; l < W; ++l) {
@@ -384,46 +383,46 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
       const Corner c = corner(i, l, i < 2 ? front_q : rear_q, i < 2 ? front_qd : rear_qd, s.q[2][l],
-                              s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
-                              road.rate[i][l]);
+                              s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
+                              road.rate[i]);
       qdd[3 + i] = c.wheel_acc;
       xed[i] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
       dev[i] = c.strut_dev;
     }
     body_acc(l, dev, s.q[1][l], s.q[2][l], d, qdd[0], qdd[1], qdd[2]);
-    if constexpr (kStage == 2 || kStage == 3) {
+    if constexpr (!kEnd) {
 #pragma GCC unroll 7
       for (int k = 0; k < kDof; ++k) {
         const double qd = s.qd[k][l];
-        acc.qd[k][l] = rk4_sum(kStage == 2 ? k1.qd[k][l] : acc.qd[k][l], qd);
-        acc.qdd[k][l] = rk4_sum(kStage == 2 ? k1.qdd[k][l] : acc.qdd[k][l], qdd[k]);
+        out.qd[k][l] = rk4_sum(prev.qd[k][l], qd);
+        out.qdd[k][l] = rk4_sum(prev.qdd[k][l], qdd[k]);
         next.q[k][l] = stage_value(state_.q[k][l], qd, h_next);
         next.qd[k][l] = stage_value(state_.qd[k][l], qdd[k], h_next);
       }
 #pragma GCC unroll 4
       for (int i = 0; i < kCorners; ++i) {
-        acc.xed[i][l] = rk4_sum(kStage == 2 ? k1.xed[i][l] : acc.xed[i][l], xed[i]);
+        out.xed[i][l] = rk4_sum(prev.xed[i][l], xed[i]);
         next.xe[i][l] = stage_value(state_.xe[i][l], xed[i], h_next);
       }
     } else {
       double total = 0.0;
 #pragma GCC unroll 7
       for (int k = 0; k < kDof; ++k) {
-        const double q = rk4_end(state_.q[k][l], acc.qd[k][l], s.qd[k][l], dt);
-        const double qd = rk4_end(state_.qd[k][l], acc.qdd[k][l], qdd[k], dt);
+        const double q = rk4_end(state_.q[k][l], prev.qd[k][l], s.qd[k][l], dt);
+        const double qd = rk4_end(state_.qd[k][l], prev.qdd[k][l], qdd[k], dt);
         state_.q[k][l] = q;
         state_.qd[k][l] = qd;
         total += q + qd;
       }
 #pragma GCC unroll 4
-      for (int i = 0; i < kCorners; ++i) state_.xe[i][l] = rk4_end(state_.xe[i][l], acc.xed[i][l], xed[i], dt);
+      for (int i = 0; i < kCorners; ++i) state_.xe[i][l] = rk4_end(state_.xe[i][l], prev.xed[i][l], xed[i], dt);
       sum[l] = total;
     }
   }
 }
 
 template <int W, bool kFast>
-void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad<W>& __restrict road, const Drive& d,
+void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad& __restrict road, const Drive& d,
                                               double h_next, BlockRate<W>& __restrict k1,
                                               BlockForces<W>& __restrict f,
                                               BlockState<W>& __restrict next) const {
@@ -437,8 +436,8 @@ void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad<W>& __restrict roa
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
       const Corner c = corner(i, l, i < 2 ? front_q : rear_q, i < 2 ? front_qd : rear_qd, s.q[2][l],
-                              s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i][l],
-                              road.rate[i][l]);
+                              s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
+                              road.rate[i]);
       qdd[3 + i] = c.wheel_acc;
       dev[i] = c.strut_dev;
       f.stroke[i][l] = c.stroke;
@@ -461,7 +460,7 @@ void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad<W>& __restrict roa
 }
 
 template <int W, bool kFast>
-void BlockKernel<W, kFast>::corner_stages(const BlockRoad<W>* roads, const Drive* d,
+void BlockKernel<W, kFast>::corner_stages(const BlockRoad* roads, const Drive* d,
                                           const BlockRate<W>& k1, double dt, double* sum) {
   BlockState<W> stage;
   BlockRate<W> k, acc;
@@ -579,7 +578,7 @@ void BlockKernel<W, kFast>::accumulate_lanes(const BlockRate<W>& k1, const Block
     }
   }
   if (!in_window) return;
-  double any_lift[W];
+  alignas(kLaneAlignment) double any_lift[W];
   for (int l = 0; l < W; ++l) any_lift[l] = 0.0;
   for (int i = 0; i < kCorners; ++i) {
     for (int l = 0; l < W; ++l) {
@@ -644,19 +643,17 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
   double x = 0.0, u = scenario.speed_mps;
   int running = 0;
   for (int l = 0; l < count_; ++l) running += lanes_[l].running ? 1 : 0;
-  BlockRoad<W> roads[4];
-  BlockRate<W> k1, acc;
+  BlockRoad roads[4];
+  BlockRate<W> k1, acc;  // k1, then (once stage 2 has read it) k1 + 2 k2 + 2 k3; k1 + 2 k2
   BlockForces<W> forces;
   BlockState<W> stage, stage2;
   for (long n = 0; n < steps && running > 0; ++n) {
     const double t = n * dt;
     const auto d = rk4_drive(scenario, t, dt, x, u);
-    bool mid_shared = false;
     for (int k = 0; k < 4; ++k) {
       // The two mid-step stages sit at the same place unless the speed is changing.
       if (k == 2 && d[2].x_m == d[1].x_m && d[2].u_mps == d[1].u_mps) {
-        if constexpr (W == 1) roads[2] = roads[1];  // (the blocks' stage 3 reads roads[1])
-        mid_shared = true;
+        roads[2] = roads[1];
       } else {
         road_inputs(road, d[k], roads[k]);
       }
@@ -698,16 +695,16 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
         accumulate_points(lanes_[l], {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, wk, in_window);
     }
     if (series) record(*series, t, d[0], k1, forces, roads[0]);
-    double sum[W];
+    alignas(kLaneAlignment) double sum[W];
     if constexpr (W == 1) {
       corner_stages(roads, d.data(), k1, dt, sum);
     } else {
       for (int i = 0; i < kCorners; ++i) {
         for (int l = 0; l < W; ++l) stage.xe[i][l] = stage_value(state_.xe[i][l], k1.xed[i][l], dt / 2);
       }
-      fused_stage<2>(stage, roads[1], d[1], k1, acc, dt / 2, dt, stage2, sum);
-      fused_stage<3>(stage2, roads[mid_shared ? 1 : 2], d[2], k1, acc, dt, dt, stage, sum);
-      fused_stage<4>(stage, roads[3], d[3], k1, acc, 0.0, dt, stage2, sum);
+      fused_stage<false>(stage, roads[1], d[1], k1, acc, dt / 2, dt, stage2, sum);
+      fused_stage<false>(stage2, roads[2], d[2], acc, k1, dt, dt, stage, sum);
+      fused_stage<true>(stage, roads[3], d[3], k1, acc, 0.0, dt, stage2, sum);
     }
     double finite = 0.0;  // sum * 0 is 0 for finite sums and NaN otherwise
     for (int l = 0; l < W; ++l) finite += sum[l] * 0.0;
@@ -758,7 +755,7 @@ void BlockKernel<W, kFast>::control_lane(int l, const BlockForces<W>& forces, co
 
 template <int W, bool kFast>
 void BlockKernel<W, kFast>::record(TimeSeries& series, double t, const Drive& d, const BlockRate<W>& k1,
-                                   const BlockForces<W>& f, const BlockRoad<W>& road) const {
+                                   const BlockForces<W>& f, const BlockRoad& road) const {
   constexpr int l = 0;
   std::vector<double> row = {t, d.x_m};
   for (int k = 0; k < 3; ++k) row.push_back(state_.q[k][l]);
@@ -768,7 +765,7 @@ void BlockKernel<W, kFast>::record(TimeSeries& series, double t, const Drive& d,
   for (int i = 0; i < kCorners; ++i) {
     row.insert(row.end(), {state_.q[3 + i][l], f.stroke[i][l], f.velocity[i][l], f.strut[i][l],
                            f.damper[i][l], state_.xe[i][l], x_cmd_[i][l], f.tyre[i][l],
-                           road.height[i][l]});
+                           road.height[i]});
   }
   series.rows.push_back(std::move(row));
 }

@@ -5,6 +5,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 #include "batch_kernel.hpp"
 #include "kernels.hpp"
 
@@ -26,23 +28,30 @@ std::vector<RunResult> simulate_batch(const Scenario& scenario,
 #pragma omp parallel for schedule(dynamic, 8) num_threads(team)
   for (int k = 0; k < count; ++k) lanes[k] = prepare_lane(scenario, candidates[k]);
 
-  // Blocks of runnable lanes of one strut kind; infeasible lanes already hold their result.
+  // Blocks of runnable lanes of one strut kind and one wheelbase (so that one road sample
+  // serves a block); infeasible lanes already hold their result. A block is closed when
+  // full; the lanes' numbers do not depend on which block they are in.
   struct Block {
     std::vector<int> members;
     bool fast;
+    double wheelbase_m;
   };
   std::vector<Block> blocks;
   for (const bool fast : {true, false}) {
-    Block block{{}, fast};
+    std::vector<Block> open;  // one per wheelbase, in order of first appearance
     for (int k = 0; k < count; ++k) {
       if (!lanes[k].running || fast_struts(lanes[k].config) != fast) continue;
-      block.members.push_back(k);
-      if (static_cast<int>(block.members.size()) == kBlockSize) {
-        blocks.push_back(block);
-        block.members.clear();
+      const double wheelbase = lanes[k].config.wheelbase_m;
+      auto block = std::find_if(open.begin(), open.end(),
+                                [&](const Block& b) { return b.wheelbase_m == wheelbase; });
+      if (block == open.end()) block = open.insert(open.end(), Block{{}, fast, wheelbase});
+      block->members.push_back(k);
+      if (static_cast<int>(block->members.size()) == kBlockSize) {
+        blocks.push_back(std::move(*block));
+        open.erase(block);
       }
     }
-    if (!block.members.empty()) blocks.push_back(block);
+    for (auto& block : open) blocks.push_back(std::move(block));
   }
   const int block_count = static_cast<int>(blocks.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(team)
