@@ -226,6 +226,8 @@ class BlockKernel {
                                        double& roll) const;
   static void add_scaled(const BlockState<W>& s, const BlockRate<W>& r, double h, BlockState<W>& out);
   // True when some lane's strut has driven its gas to the co-volume (the strut locked).
+  // (A floating-point count: integer and per-lane-flag forms of this test were measured
+  // 8-10% slower over the whole step.)
   bool any_locked(const BlockForces<W>& f) const {
     double locked = 0.0;
     for (int i = 0; i < kCorners; ++i) {

@@ -279,16 +279,6 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
   return lane;
 }
 
-// Braking to a stop holds the truck still: once stopped, a braking demand no longer
-// decelerates the body (no speed change, no dive moment).
-Drive drive_at(const Scenario& scenario, double t, double x, double u) {
-  double ax = scenario.longitudinal.at(t);
-  if (u <= 0.0 && ax < 0.0) ax = 0.0;
-  return {x, u, ax, scenario.lateral.at(t)};
-}
-
-double speed_rate(const Drive& d) { return d.ax_mps2; }
-
 void road_under(const RoadProfile& road, double x_front, double u, double wheelbase,
                 CornerRoad& out) {
   const RoadProfile::Sample front = road.at(x_front);
@@ -296,21 +286,6 @@ void road_under(const RoadProfile& road, double x_front, double u, double wheelb
   out.height = {front.z_left_m, front.z_right_m, rear.z_left_m, rear.z_right_m};
   out.rate = {front.slope_left * u, front.slope_right * u, rear.slope_left * u,
               rear.slope_right * u};
-}
-
-
-std::array<Drive, 4> rk4_drive(const Scenario& scenario, double t, double dt, double x, double u) {
-  const Drive d1 = drive_at(scenario, t, x, u);
-  const Drive d2 = drive_at(scenario, t + dt / 2, x + dt / 2 * d1.u_mps, u + dt / 2 * speed_rate(d1));
-  const Drive d3 = drive_at(scenario, t + dt / 2, x + dt / 2 * d2.u_mps, u + dt / 2 * speed_rate(d2));
-  const Drive d4 = drive_at(scenario, t + dt, x + dt * d3.u_mps, u + dt * speed_rate(d3));
-  return {d1, d2, d3, d4};
-}
-
-void advance_drive(const std::array<Drive, 4>& d, double dt, double& x, double& u) {
-  x += dt / 6 * (d[0].u_mps + 2 * d[1].u_mps + 2 * d[2].u_mps + d[3].u_mps);
-  u += dt / 6 * (speed_rate(d[0]) + 2 * speed_rate(d[1]) + 2 * speed_rate(d[2]) + speed_rate(d[3]));
-  u = std::max(0.0, u);
 }
 
 std::string format_time(double t) {

@@ -3,6 +3,8 @@
 // the drive and road inputs, and the metric accumulators. Internal to hydroride::core.
 #pragma once
 
+#include <algorithm>
+
 #include <array>
 #include <limits>
 #include <string>
@@ -138,14 +140,32 @@ void accumulate_points(Lane& lane, const std::array<double, 3>& body_acc, const 
 // finite).
 void finish_metrics(Lane& lane);
 
-Drive drive_at(const Scenario& scenario, double t, double x, double u);
-double speed_rate(const Drive& d);
+// The drive functions run once per step of every run; they are inline so a lone
+// candidate's step does not pay for calls (they were 6% of its time).
+// Braking to a stop holds the truck still: once stopped, a braking demand no longer
+// decelerates the body (no speed change, no dive moment).
+inline Drive drive_at(const Scenario& scenario, double t, double x, double u) {
+  double ax = scenario.longitudinal.at(t);
+  if (u <= 0.0 && ax < 0.0) ax = 0.0;
+  return {x, u, ax, scenario.lateral.at(t)};
+}
+inline double speed_rate(const Drive& d) { return d.ax_mps2; }
 // Road height and vertical rate under each corner, front axle at x_front.
 void road_under(const RoadProfile& road, double x_front, double u, double wheelbase, CornerRoad& out);
 // The shared drive through one RK4 step: positions and speeds at the four stages.
-std::array<Drive, 4> rk4_drive(const Scenario& scenario, double t, double dt, double x, double u);
+inline std::array<Drive, 4> rk4_drive(const Scenario& scenario, double t, double dt, double x, double u) {
+  const Drive d1 = drive_at(scenario, t, x, u);
+  const Drive d2 = drive_at(scenario, t + dt / 2, x + dt / 2 * d1.u_mps, u + dt / 2 * speed_rate(d1));
+  const Drive d3 = drive_at(scenario, t + dt / 2, x + dt / 2 * d2.u_mps, u + dt / 2 * speed_rate(d2));
+  const Drive d4 = drive_at(scenario, t + dt, x + dt * d3.u_mps, u + dt * speed_rate(d3));
+  return {d1, d2, d3, d4};
+}
 // Advances the drive (x, u) over one step from its stage values.
-void advance_drive(const std::array<Drive, 4>& d, double dt, double& x, double& u);
+inline void advance_drive(const std::array<Drive, 4>& d, double dt, double& x, double& u) {
+  x += dt / 6 * (d[0].u_mps + 2 * d[1].u_mps + 2 * d[2].u_mps + d[3].u_mps);
+  u += dt / 6 * (speed_rate(d[0]) + 2 * speed_rate(d[1]) + 2 * speed_rate(d[2]) + speed_rate(d[3]));
+  u = std::max(0.0, u);
+}
 
 std::string format_time(double t);
 std::vector<std::string> series_columns();

@@ -17,7 +17,15 @@ struct Manoeuvre {
   double start_s = 0.0;
   double hold_s = 0.0;
   double ramp_s = 0.0;
-  double at(double t_s) const;
+  double at(double t_s) const {  // inline: every stage of every step asks
+    if (value_mps2 == 0.0) return 0.0;
+    const double t = t_s - start_s;
+    const double end = 2.0 * ramp_s + hold_s;
+    if (t <= 0.0 || t >= end) return 0.0;
+    if (ramp_s > 0.0 && t < ramp_s) return value_mps2 * t / ramp_s;
+    if (ramp_s > 0.0 && t > ramp_s + hold_s) return value_mps2 * (end - t) / ramp_s;
+    return value_mps2;
+  }
 };
 
 struct Scenario {
