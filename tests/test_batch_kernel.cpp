@@ -124,6 +124,31 @@ TEST_CASE("odd candidates in a batch do not disturb their neighbours") {
   require_identical(results[3], alone);
 }
 
+TEST_CASE("a lane whose strut locks in a full block ends diverged as it does alone") {
+  // Rear wheels thrown into their struts: the reference struts take it, the soft-charged
+  // ones (static stroke near the lock) drive their gas to the co-volume.
+  const TruckParams truck = fixtures::reference_truck();
+  TruckParams soft = truck;
+  soft.strut_rear.precharge_Pa = 0.62 * truck.strut_rear.precharge_Pa;
+  Scenario scenario = fixtures::flat_scenario(1.0);
+  scenario.initial_displacement[3 + rear_left] = 0.06;
+  scenario.initial_displacement[3 + rear_right] = 0.06;
+  const auto law = fixtures::controller(ControlLaw::compensated_skyhook);
+  std::vector<Candidate> batch(kBlockSize, Candidate{truck, law});
+  batch[5].truck = soft;
+  const auto results = simulate_batch(scenario, batch, 1);
+  const RunResult soft_alone = simulate(scenario, batch[5]);
+  REQUIRE(soft_alone.status == RunStatus::diverged);
+  CHECK_THAT(soft_alone.reason, Catch::Contains("co-volume"));
+  CHECK(results[5].status == RunStatus::diverged);
+  CHECK(results[5].reason == soft_alone.reason);
+  const RunResult alone = simulate(scenario, batch[0]);
+  REQUIRE(alone.status == RunStatus::ok);
+  for (int k = 0; k < kBlockSize; ++k) {
+    if (k != 5) require_identical(results[k], alone);
+  }
+}
+
 TEST_CASE("evaluate fills a candidate x scenario table with a status per cell") {
   const TruckParams truck = fixtures::reference_truck();
   TruckParams weak = truck;

@@ -90,6 +90,7 @@ template <int W>
 struct alignas(kLaneAlignment) BlockForces {
   double stroke[kCorners][W], velocity[kCorners][W], spring_dev[kCorners][W], damper[kCorners][W],
       tyre[kCorners][W], strut[kCorners][W];
+  double locked[W];  // W > 1: 1 where some strut's gas is at its co-volume (StrutModel::gas_locked)
 };
 
 // The road under each corner at one stage time. Every lane of a block has the same
@@ -226,17 +227,22 @@ class BlockKernel {
                                        double& roll) const;
   static void add_scaled(const BlockState<W>& s, const BlockRate<W>& r, double h, BlockState<W>& out);
   // True when some lane's strut has driven its gas to the co-volume (the strut locked).
-  // (A floating-point count: integer and per-lane-flag forms of this test were measured
-  // 8-10% slower over the whole step.)
+  // A block's first stage flags each lane as it computes the forces (a separate pass over
+  // the strokes cost the block 5%); a lone run tests its four strokes here.
   bool any_locked(const BlockForces<W>& f) const {
     double locked = 0.0;
-    for (int i = 0; i < kCorners; ++i) {
-      for (int l = 0; l < W; ++l) {
-        const double volume = a_.volume0[i][l] - a_.piston_area[i][l] * f.stroke[i][l];
-        locked += volume <= a_.co_volume[i][l] ? 1.0 : 0.0;
-      }
+    if constexpr (W == 1) {
+      for (int i = 0; i < kCorners; ++i) locked = lock_flag(i, 0, f.stroke[i][0], locked);
+    } else {
+      for (int l = 0; l < W; ++l) locked += f.locked[l];
     }
     return locked > 0.0;
+  }
+  // The gas volume as StrutModel::gas_locked() computes it (unfused), against the
+  // co-volume: 1 when the strut has locked, else `locked`.
+  [[gnu::always_inline]] inline double lock_flag(int i, int l, double stroke, double locked) const {
+    const double volume = a_.volume0[i][l] - a_.piston_area[i][l] * stroke;
+    return volume <= a_.co_volume[i][l] ? 1.0 : locked;
   }
   // The control law for every lane at once (fast struts only).
   void control_lanes(const BlockForces<W>& f, const Drive& d);
@@ -430,7 +436,7 @@ void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad& __restrict road, 
                                               BlockState<W>& __restrict next) const {
   const BlockState<W>& s = state_;
   for (int l = 0; l < W; ++l) {
-    double dev[kCorners], qdd[kDof];
+    double dev[kCorners], qdd[kDof], locked = 0.0;
     const double front_q = axle_point(0, l, s.q[0][l], s.q[1][l]);
     const double front_qd = axle_point(0, l, s.qd[0][l], s.qd[1][l]);
     const double rear_q = axle_point(2, l, s.q[0][l], s.q[1][l]);
@@ -448,7 +454,9 @@ void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad& __restrict road, 
       f.damper[i][l] = c.damper;
       f.tyre[i][l] = c.tyre_dev + a_.tyre_static[i][l];
       f.strut[i][l] = c.strut_dev + a_.strut_static[i][l];
+      locked = lock_flag(i, l, c.stroke, locked);
     }
+    f.locked[l] = locked;
     body_acc(l, dev, s.q[1][l], s.q[2][l], d, qdd[0], qdd[1], qdd[2]);
 #pragma GCC unroll 7
     for (int k = 0; k < kDof; ++k) {
