@@ -124,7 +124,7 @@ result = {
                          'what': 'mpirun -np 2 hydroride --help: the fixed cost of a 2-rank job'},
     'machine': {'cores': os.cpu_count(), 'cpu_model': cpu_model,
                 'load_average_before': load_before, 'load_average_after': load_after,
-                'note': 'shared with other builds while measured; MPI over shared memory on one host'},
+                'note': 'MPI over shared memory on one host; the load averages before and after say how quiet the machine was (they lag by about a minute)'},
     'configurations': configs,
 }
 os.makedirs(os.path.dirname(target), exist_ok=True)

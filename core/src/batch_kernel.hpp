@@ -192,7 +192,7 @@ class BlockKernel {
   // (2 or 3) adds twice its rate to the running sum `prev` into `out` and puts the next
   // stage's state at h_next; the end stage (kEnd, 4) writes the step's end state from the
   // sum `prev` into state_, and `sum` gets the end state's sum. Stages 2 and 3 share one
-  // body (not inlined), so the step's code stays small enough for the front end's caches.
+  // body (not inlined into run(), which then stays a third smaller).
   template <bool kEnd>
   [[gnu::noinline]] void fused_stage(const BlockState<W>& __restrict s, const BlockRoad& __restrict road,
                                      const Drive& d, const BlockRate<W>& __restrict prev,
