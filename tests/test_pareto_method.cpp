@@ -5,6 +5,7 @@
 // called beyond its answers.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -170,6 +171,82 @@ TEST_CASE("The method is a function of its settings: the same points twice, anot
   s.seed = 2;
   const auto other = run_pareto_method(s, c);
   CHECK(other.points.front().request.unit != first.points.front().request.unit);
+}
+
+TEST_CASE("A Chebyshev subproblem ends where its ray crosses the front of a quadratic pair") {
+  // No screen and nothing before: the normaliser is the identity, so the subproblem with
+  // reference point z minimises max(f1 - z1, f2 - z2) + 0.01 (f1 + f2). On the segment
+  // x = a + t (b - a), f1 = t^2 and f2 = (1 - t)^2, and the maximum is least where both
+  // are equal, t = (1 + z1 - z2) / 2, when that lies inside the segment (the augmentation
+  // moves it by less than 1e-3), and near the end otherwise. Off the segment both
+  // objectives are worse.
+  QuadraticPair problem;
+  ParetoMethodSettings s;
+  s.dimension = 3;
+  s.screen_points = 0;
+  s.weight_divisions = 0;
+  s.epsilon_bounds = 0;
+  s.chebyshev_divisions = 4;
+  s.chebyshev_reach = 0.1;  // z1 - z2 = 1.2 (w1 - w2): t from -0.1 (clamped to 0) to 1.1 (to 1)
+  s.chebyshev_algorithm = "LN_SBPLX";
+  s.subproblem_evaluations = 400;
+  s.xtol_rel = 1e-8;
+  const auto result = run_pareto_method(s, problem);
+  REQUIRE(result.subproblems.size() == 5);
+  for (const auto& sub : result.subproblems) {
+    REQUIRE(sub.kind == "chebyshev");
+    const double z1 = sub.parameters[0], z2 = sub.parameters[1];
+    CHECK(z1 + z2 == Approx(1.0));
+    // Along the segment the scalarisation is a function of t alone, least at its kink
+    // t = (1 + z1 - z2) / 2 inside, or next to the end beyond which the kink lies.
+    auto along = [&](double u) {
+      return std::max(u * u - z1, (1.0 - u) * (1.0 - u) - z2) + 0.01 * (u * u + (1.0 - u) * (1.0 - u));
+    };
+    double t = 0.0;
+    for (int k = 0; k <= 100000; ++k) {
+      if (along(k * 1e-5) < along(t)) t = k * 1e-5;
+    }
+    const double kink = (1.0 + z1 - z2) / 2.0;
+    if (kink > 0.0 && kink < 1.0) CHECK(t == Approx(kink).margin(1e-3));
+    // The search's best point by the scalarisation, computed here.
+    double best = 1e300;
+    std::vector<double> at;
+    for (const auto& p : result.points) {
+      if (p.request.search != sub.search) continue;
+      const auto& f = p.score.objectives;
+      const double v = std::max(f[0] - z1, f[1] - z2) + 0.01 * (f[0] + f[1]);
+      if (v < best) {
+        best = v;
+        at = f;
+      }
+    }
+    INFO("reference (" << z1 << ", " << z2 << "): t = " << t << ", found (" << at[0] << ", " << at[1] << ")");
+    CHECK(at[0] == Approx(t * t).margin(0.01));
+    CHECK(at[1] == Approx((1.0 - t) * (1.0 - t)).margin(0.01));
+  }
+}
+
+TEST_CASE("The end subproblems reach both ends of a quadratic pair's front") {
+  // Minimising n1 + 0.01 (n1 + n2), n the objectives over the screen's front: near a.
+  QuadraticPair problem;
+  ParetoMethodSettings s;
+  s.dimension = 3;
+  s.screen_points = 16;
+  s.weight_divisions = 0;
+  s.epsilon_bounds = 0;
+  s.end_evaluations = 300;
+  s.weighted_algorithm = "LN_SBPLX";
+  s.xtol_rel = 1e-8;
+  const auto result = run_pareto_method(s, problem);
+  REQUIRE(result.subproblems.size() == 2);
+  const auto& f = front_objectives(result);
+  REQUIRE(!f.empty());
+  // The normaliser scales the augmentation, so t is only known to be small: f1 < 1e-3
+  // puts it below 0.032, and f2 <= 1 keeps the point on the segment's side of a.
+  CHECK(f.front()[0] < 1e-3);
+  CHECK(f.front()[1] <= 1.0 + 1e-3);
+  CHECK(f.back()[1] < 1e-3);
+  CHECK(f.back()[0] <= 1.0 + 1e-3);
 }
 
 TEST_CASE("Bad method settings are refused with a reason") {

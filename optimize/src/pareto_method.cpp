@@ -28,7 +28,6 @@ constexpr double kAugmentation = 0.01;  // rho of the augmented weighted sum
 // the front's hypervolume fell 3% short), while a penalised BOBYQA stays within about
 // gradient / (2 x this) of the limit, close enough for a front point.
 constexpr double kBoundPenalty = 1000.0;
-constexpr double kConstraintMargin = 1e-3;  // normalised constraint value
 
 // Maps objectives to [0, 1] over a front: 0 at its best value, 1 at its worst.
 struct Normaliser {
@@ -64,11 +63,13 @@ Normaliser normaliser_of(const std::vector<EvaluatedPoint>& points, int objectiv
 // One subproblem: its scalarisation of a MultiScore into what NLopt minimises.
 struct Subproblem {
   SubproblemReport report;
-  std::vector<double> weights;  // weighted: per objective
-  int minimised = 0;            // epsilon: the objective minimised
-  std::vector<double> bounds;   // epsilon: per objective, normalised (NaN: not bounded)
+  std::vector<double> weights;    // weighted and end: per objective
+  int minimised = 0;              // epsilon: the objective minimised
+  std::vector<double> bounds;     // epsilon: per objective, normalised (NaN: not bounded)
+  std::vector<double> reference;  // chebyshev: the reference point, normalised
   Normaliser normaliser;
   double failure_objective = 1e4;
+  double constraint_penalty = 1000.0, constraint_margin = 1e-3;
 
   // NLopt sees no constraints: the study's constraints and the bounds are penalties.
   Score score(const MultiScore& m) const {
@@ -78,9 +79,19 @@ struct Subproblem {
       s.objective = failure_objective;
       return s;
     }
-    if (report.kind == "weighted") {
+    if (report.kind == "weighted" || report.kind == "end") {
       for (std::size_t i = 0; i < weights.size(); ++i)
         s.objective += (weights[i] + kAugmentation) * normaliser(static_cast<int>(i), m.objectives[i]);
+    } else if (report.kind == "chebyshev") {
+      // Pascoletti-Serafini along (1, ..., 1): the largest distance past the reference
+      // point, so that the search moves toward the ideal, not along the front.
+      double worst = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < reference.size(); ++i) {
+        const double n = normaliser(static_cast<int>(i), m.objectives[i]);
+        worst = std::max(worst, n - reference[i]);
+        s.objective += kAugmentation * n;
+      }
+      s.objective += worst;
     } else {
       s.objective = normaliser(minimised, m.objectives[minimised]);
       for (std::size_t i = 0; i < bounds.size(); ++i) {
@@ -94,8 +105,8 @@ struct Subproblem {
     // The study's constraints as penalties too, each from a little inside its limit, so
     // that the penalised optimum lies on the feasible side.
     for (const double g : m.constraints) {
-      const double excess = std::max(0.0, g + kConstraintMargin);
-      s.objective += kBoundPenalty * excess * excess;
+      const double excess = std::max(0.0, g + constraint_margin);
+      s.objective += constraint_penalty * excess * excess;
     }
     s.feasible = s.ran;
     return s;
@@ -230,7 +241,9 @@ void check_settings(const ParetoMethodSettings& s) {
     throw std::invalid_argument("pareto: 2 or 3 objectives, not " + std::to_string(s.objectives));
   if (s.epsilon_objective < 0 || s.epsilon_objective >= s.objectives)
     throw std::invalid_argument("pareto: epsilon_objective out of range");
-  for (const auto* name : {&s.weighted_algorithm, &s.epsilon_algorithm}) {
+  if (!(s.constraint_penalty > 0.0)) throw std::invalid_argument("pareto: the constraint penalty must be positive");
+  if (!(s.constraint_margin >= 0.0)) throw std::invalid_argument("pareto: the constraint margin must be >= 0");
+  for (const auto* name : {&s.weighted_algorithm, &s.epsilon_algorithm, &s.chebyshev_algorithm}) {
     std::string why;
     const auto info = find_algorithm(*name, why);
     if (!info) throw std::invalid_argument(*name + ": " + why);
@@ -286,6 +299,8 @@ ParetoMethodResult run_pareto_method(const ParetoMethodSettings& settings, Batch
     sub.report.algorithm = algorithm;
     sub.normaliser = n;
     sub.failure_objective = settings.failure_objective;
+    sub.constraint_penalty = settings.constraint_penalty;
+    sub.constraint_margin = settings.constraint_margin;
     return sub;
   };
 
@@ -333,7 +348,41 @@ ParetoMethodResult run_pareto_method(const ParetoMethodSettings& settings, Batch
     for (auto& sub : stage) epsilon.push_back(std::move(sub));
   }
 
-  for (auto* stage : {&weighted, &epsilon}) {
+  // Chebyshev sweeps: reference points on the lattice of the normalised front's
+  // simplex, stretched by the reach beyond both ends, each subproblem pushing the front
+  // toward the ideal where the ray through its reference point crosses it.
+  std::vector<Subproblem> chebyshev;
+  for (int sweep = 0; settings.chebyshev_divisions > 0 && sweep < settings.chebyshev_sweeps; ++sweep) {
+    const Normaliser n = normaliser_of(points, settings.objectives);
+    std::vector<Subproblem> stage;
+    const double reach = settings.chebyshev_reach;
+    for (const auto& w : weight_lattice(settings.objectives, settings.chebyshev_divisions)) {
+      Subproblem sub = make("chebyshev", settings.chebyshev_algorithm, n);
+      for (const double wi : w) sub.reference.push_back(-reach + (1.0 + 2.0 * reach) * wi);
+      sub.report.parameters = sub.reference;
+      stage.push_back(std::move(sub));
+    }
+    run_stage(stage, settings.chebyshev_evaluations > 0 ? settings.chebyshev_evaluations : settings.subproblem_evaluations,
+              settings, source, points);
+    for (auto& sub : stage) chebyshev.push_back(std::move(sub));
+  }
+
+  // The ends: each objective minimised (with the augmentation) from the best point the
+  // archive has for it, with a budget of its own: the end points bound the most area.
+  std::vector<Subproblem> ends;
+  if (settings.end_evaluations > 0) {
+    const Normaliser n = normaliser_of(points, settings.objectives);
+    for (int i = 0; i < settings.objectives; ++i) {
+      Subproblem sub = make("end", settings.weighted_algorithm, n);
+      sub.weights.assign(settings.objectives, 0.0);
+      sub.weights[i] = 1.0;
+      sub.report.parameters = sub.weights;
+      ends.push_back(std::move(sub));
+    }
+    run_stage(ends, settings.end_evaluations, settings, source, points);
+  }
+
+  for (auto* stage : {&weighted, &epsilon, &chebyshev, &ends}) {
     for (auto& sub : *stage) result.subproblems.push_back(sub.report);
   }
   result.front = feasible_front(points);

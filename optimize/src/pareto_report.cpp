@@ -59,6 +59,19 @@ std::string join(const std::vector<std::string>& fields) {
   return line;
 }
 
+// The stages the method ran, for the summary's row: "screen + weighted sums + ...".
+std::string method_label(const ParetoMethodSettings& m) {
+  std::vector<std::string> stages;
+  if (m.screen_points > 0) stages.push_back("screen");
+  if (m.weight_divisions > 0) stages.push_back("weighted sums");
+  if (m.epsilon_bounds > 0) stages.push_back("epsilon constraints");
+  if (m.chebyshev_divisions > 0) stages.push_back("Chebyshev");
+  if (m.end_evaluations > 0) stages.push_back("ends");
+  std::string label;
+  for (const auto& s : stages) label += (label.empty() ? "" : " + ") + s;
+  return label;
+}
+
 }  // namespace
 
 void write_front_csv(const std::filesystem::path& file, const ParetoSpec& spec, const ParetoRun& run) {
@@ -127,7 +140,10 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
     for (const double p : s.parameters) parameters.push_back(number(p));
     subproblems.push_back({{"search", s.search},
                            {"kind", s.kind},
-                           {s.kind == "weighted" ? "weights" : "bounds_normalised", parameters},
+                           {s.kind == "weighted" || s.kind == "end" ? "weights"
+                            : s.kind == "chebyshev"                ? "reference_normalised"
+                                                                   : "bounds_normalised",
+                            parameters},
                            {"algorithm", s.algorithm},
                            {"result", s.result},
                            {"evaluations", s.evaluations}});
@@ -151,7 +167,7 @@ std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpe
   for (const auto& o : spec.objectives) md << "- `" << o.label << "`\n";
   md << "\nReference point " << tuple(spec.reference_point) << ".\n\n";
   md << "| | evaluations | front points | hypervolume | spread |\n|---|---:|---:|---:|---:|\n";
-  md << "| screen + weighted sums + epsilon constraints | " << run.method_evaluations << " | "
+  md << "| " << method_label(spec.method) << " | " << run.method_evaluations << " | "
      << run.front.points.size() << " | " << fmt(run.front.hypervolume, "%.5g") << " | " << fmt(run.front.spread)
      << " |\n";
   if (run.peer.ran)

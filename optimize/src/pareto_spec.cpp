@@ -155,14 +155,15 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   method.objectives = m;
   method.seed = static_cast<std::uint64_t>(table->integer_or("seed", 1, 0, INT32_MAX));
   std::set<std::string> methods{"screen", "weighted", "epsilon"};
+  const std::set<std::string> known{"screen", "weighted", "epsilon", "chebyshev", "ends"};
   if (table->has("methods")) {
     methods.clear();
     for (const auto& name : detail::string_list(*table, "methods")) {
-      if (name != "screen" && name != "weighted" && name != "epsilon")
-        table->fail("methods", "'" + name + "': expected screen, weighted or epsilon");
+      if (!known.count(name))
+        table->fail("methods", "'" + name + "': expected screen, weighted, epsilon, chebyshev or ends");
       methods.insert(name);
     }
-    if (methods.empty()) table->fail("methods", "name at least one of screen, weighted, epsilon");
+    if (methods.empty()) table->fail("methods", "name at least one of screen, weighted, epsilon, chebyshev, ends");
   }
 
   auto screen = table->optional_table("screen");
@@ -203,12 +204,35 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   }
   if (!methods.count("epsilon")) method.epsilon_bounds = 0;
 
+  method.chebyshev_divisions = 8;
+  auto chebyshev = table->optional_table("chebyshev");
+  if (chebyshev) {
+    method.chebyshev_divisions =
+        static_cast<int>(chebyshev->integer_or("divisions", method.chebyshev_divisions, 1, 1000));
+    method.chebyshev_sweeps = static_cast<int>(chebyshev->integer_or("sweeps", method.chebyshev_sweeps, 1, 100));
+    method.chebyshev_reach = chebyshev->in_range_or("reach", 0.0, 2.0, method.chebyshev_reach);
+    method.chebyshev_evaluations = static_cast<int>(chebyshev->integer_or("evaluations", 0, 0, 1000000));
+    method.chebyshev_algorithm = subproblem_algorithm(*chebyshev, "algorithm", method.chebyshev_algorithm);
+    chebyshev->finish();
+  }
+  if (!methods.count("chebyshev")) method.chebyshev_divisions = 0;
+
+  method.end_evaluations = 300;
+  auto ends = table->optional_table("ends");
+  if (ends) {
+    method.end_evaluations = static_cast<int>(ends->integer_or("evaluations", method.end_evaluations, 1, 1000000));
+    ends->finish();
+  }
+  if (!methods.count("ends")) method.end_evaluations = 0;
+
   auto local = table->optional_table("local");
   if (local) {
     method.subproblem_evaluations =
         static_cast<int>(local->integer_or("evaluations", method.subproblem_evaluations, 1, 1000000));
     method.local_step = local->in_range_or("step", 1e-6, 0.5, method.local_step);
     method.xtol_rel = local->non_negative_or("xtol_rel", method.xtol_rel);
+    method.constraint_penalty = local->in_range_or("penalty", 1.0, 1e12, method.constraint_penalty);
+    method.constraint_margin = local->in_range_or("margin", 0.0, 0.1, method.constraint_margin);
     local->finish();
   }
 

@@ -14,15 +14,24 @@
 //    `epsilon_reach` of its span beyond its best end, so that a sweep fills in the front,
 //    non-convex parts included, and pushes its end; `epsilon_sweeps` sweeps, each from
 //    the archive the one before left.
+// 4. Chebyshev (Pascoletti-Serafini) sweeps: minimise max_i (n_i - z_i) + rho sum_i n_i
+//    for reference points z on the simplex lattice sum_i z_i = 1, stretched by
+//    `chebyshev_reach` beyond the front's ends: each subproblem moves the front point
+//    on the ray z + t (1, ..., 1) toward the ideal, straight into area the front does
+//    not yet dominate, where an epsilon bound may slide along the front instead.
+// 5. Ends: each objective minimised alone (with the augmentation rho) on a budget of its
+//    own, from the best archived point for it: the end points bound the most area.
 // Each subproblem is a local NLopt search from the archived point that best suits it,
-// with the study's constraints as penalties (1000 max(0, g + 0.001)^2 per normalised
-// constraint value g); the subproblems of a stage run at once, their points evaluated
-// together in batches. The front is the archive: every feasible evaluated point that no
-// other feasible evaluated point dominates.
+// with the study's constraints as penalties (constraint_penalty max(0, g + margin)^2
+// per normalised constraint value g; a steep penalty keeps the search's optimum, which
+// lies where the penalty's slope meets the objective's, inside the limit, where a
+// front bounded by a constraint lies); the subproblems of a stage run at once, their
+// points evaluated together in batches. The front is the archive: every feasible
+// evaluated point that no other feasible evaluated point dominates.
 //
 // Search ids: 0 is the screen (eval = index in the design), 1, 2, ... the subproblems
-// in plan order (weighted, then epsilon). A run is a function of the settings and the
-// source's answers alone.
+// in plan order (weighted, epsilon, Chebyshev, ends). A run is a function of the
+// settings and the source's answers alone.
 #pragma once
 
 #include <cstdint>
@@ -79,10 +88,18 @@ struct ParetoMethodSettings {
   double epsilon_reach = 0.3;    // the bounds span [-reach, 1] of the front's normalised range
   int epsilon_objective = 0;     // the objective the sweep minimises
   std::string epsilon_algorithm = "LN_BOBYQA";
+  int chebyshev_divisions = 0;   // reference points on the simplex lattice; 0: no Chebyshev sweep
+  int chebyshev_sweeps = 1;
+  double chebyshev_reach = 0.3;  // the lattice spans [-reach, 1 + reach] of the normalised front
+  int chebyshev_evaluations = 0; // per Chebyshev subproblem; 0: subproblem_evaluations
+  std::string chebyshev_algorithm = "LN_BOBYQA";
+  int end_evaluations = 0;       // per end subproblem (one per objective); 0: no end stage
   int subproblem_evaluations = 100;
   int weighted_evaluations = 0;  // per weighted subproblem; 0: subproblem_evaluations
   double local_step = 0.1;       // initial step of the local searches, unit-cube coordinates
   double xtol_rel = 1e-4;
+  double constraint_penalty = 1000.0;  // weight of a constraint's squared excess
+  double constraint_margin = 1e-3;     // the excess counts from this far inside the limit
   double failure_objective = 1e4;  // scalarised objective of a point that did not run
 };
 

@@ -11,7 +11,8 @@
 //                                        study controllers shown on the front (default:
 //                                        every controller of the study)
 //   reference_point = [1.5, 1.5]         hypervolume reference, one per objective
-//   methods = ["screen", "weighted", "epsilon"]   any of them (default: all three)
+//   methods = ["screen", "weighted", "epsilon"]   any of them and "chebyshev", "ends"
+//                                        (default: those three)
 //   seed = 1
 //
 //   [[pareto.objective]]                 2 or 3 of them, in axis order (default: ride =
@@ -28,7 +29,14 @@
 //   [pareto.weighted] divisions = 6, algorithm = "LN_BOBYQA"
 //   [pareto.epsilon] bounds = 12, sweeps = 1, reach = 0.3, minimise = "ride",
 //                    algorithm = "LN_BOBYQA"
-//   [pareto.local]   evaluations = 80 (per subproblem), step = 0.1, xtol_rel = 1e-4
+//   [pareto.chebyshev] divisions = 8 (reference points: divisions + 1 for 2 objectives),
+//                    sweeps = 1, reach = 0.3, evaluations = (per subproblem; default
+//                    [pareto.local]'s), algorithm = "LN_BOBYQA"
+//   [pareto.ends]    evaluations = 300 (per end, one per objective; its algorithm is
+//                    [pareto.weighted]'s)
+//   [pareto.local]   evaluations = 80 (per subproblem), step = 0.1, xtol_rel = 1e-4,
+//                    penalty = 1000 (weight of a constraint's squared excess), margin =
+//                    1e-3 (the excess counts from this far inside the normalised limit)
 //   The subproblems' algorithms are NLopt's local derivative-free ones (LN_...); they see
 //   the constraints and the epsilon bounds as penalties (pareto_method.hpp).
 //   [pareto.peer]    algorithm = "nsga2", population = 32, seed = 1; off: enabled = false.
