@@ -187,6 +187,12 @@ TEST_CASE("Bad Pareto studies are refused with one line naming the key") {
   CHECK_THAT(refused({"pareto.reference_point=[1.5]"}), Contains("expected 2 numbers"));
   CHECK_THAT(refused({"pareto.peer.population=10"}), Contains("multiple of 4"));
   CHECK_THAT(refused({"pareto.epsilon.algorithm=\"GN_MLSL_LDS\""}), Contains("needs a local optimiser"));
+  CHECK_THAT(refused({"pareto.methods=[\"screen\", \"pascoletti\"]"}), Contains("methods") && Contains("chebyshev"));
+  CHECK_THAT(refused({"pareto.chebyshev.divisions=0"}), Contains("pareto.chebyshev") && Contains("divisions"));
+  CHECK_THAT(refused({"pareto.chebyshev.reach=-0.1"}), Contains("reach"));
+  CHECK_THAT(refused({"pareto.ends.evaluations=0"}), Contains("pareto.ends") && Contains("evaluations"));
+  CHECK_THAT(refused({"pareto.local.penalty=0"}), Contains("penalty"));
+  CHECK_THAT(refused({"pareto.local.margin=0.5"}), Contains("margin"));
   for (const std::string& message : {one, unknown, beaten}) CHECK(message.find('\n') == std::string::npos);
 
   // Through the command: one line on stderr, exit code 2, nothing written.
