@@ -1,5 +1,6 @@
-// Screen, weighted sums and epsilon sweep: the subproblems are NLopt searches (search.hpp)
-// over scalarisations of the objectives, run concurrently and batched by the broker.
+// Screen, weighted sums, epsilon and Chebyshev sweeps, ends: the subproblems are NLopt
+// searches (search.hpp) over scalarisations of the objectives, run concurrently and
+// batched by the broker.
 #include "hydroride/optimize/pareto_method.hpp"
 
 #include <algorithm>
@@ -362,8 +363,9 @@ ParetoMethodResult run_pareto_method(const ParetoMethodSettings& settings, Batch
       sub.report.parameters = sub.reference;
       stage.push_back(std::move(sub));
     }
-    run_stage(stage, settings.chebyshev_evaluations > 0 ? settings.chebyshev_evaluations : settings.subproblem_evaluations,
-              settings, source, points);
+    const int budget =
+        settings.chebyshev_evaluations > 0 ? settings.chebyshev_evaluations : settings.subproblem_evaluations;
+    run_stage(stage, budget, settings, source, points);
     for (auto& sub : stage) chebyshev.push_back(std::move(sub));
   }
 
