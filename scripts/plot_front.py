@@ -4,7 +4,8 @@
     scripts/plot_front.py DIR [--variables NAME NAME]
 
 DIR/front.png: the front (and the NSGA-II peer's, when it ran) over every evaluated
-design, faded, with the marker designs (passive, skyhook, the paper's) labelled.
+design, faded, with the marker designs (passive, skyhook, the paper's) labelled; on the
+left up to the reference point, on the right the fronts close up.
 DIR/front_variables.png: two design variables (default: the first two) along the front,
 against the first objective. Reads DIR/front.json, DIR/front.csv and DIR/evaluations.csv.
 With three objectives the third is the colour.
@@ -60,41 +61,58 @@ def main():
     def objectives(rows):
         return [tuple(number(r[c]) for c in columns) for r in rows]
 
-    fig, ax = plt.subplots(figsize=(8, 6))
     ran = [r for r in evaluations if r["status"] == "ok" and r["search"] != "-1"]
     faded = objectives(ran)
-    ax.scatter([p[0] for p in faded], [p[1] for p in faded], s=4, color="0.8", label="every evaluated design, feasible or not")
     peer_rows = [r for r in evaluations if r["phase"] == "peer" and r["feasible"] == "1"]
-    if peer_rows:
-        peer = non_dominated(objectives(peer_rows))
-        ax.plot([p[0] for p in peer], [p[1] for p in peer], "s", ms=4, mfc="none", color="tab:orange",
-                label=f"NSGA-II front (hypervolume {summary['peer']['hypervolume']:.4g})")
+    peer = non_dominated(objectives(peer_rows)) if peer_rows else []
     ours = objectives(front)
-    style = dict(c=[p[2] for p in ours], cmap="viridis") if three else dict(color="tab:blue")
-    points = ax.scatter([p[0] for p in ours], [p[1] for p in ours], s=18, zorder=3,
-                        label=f"front (hypervolume {summary['hypervolume']:.4g})", **style)
-    if three:
-        fig.colorbar(points, ax=ax, label=labels[2])
-    for marker in summary["markers"]:
-        o = [marker["objectives"][n] for n in names]
-        if o[0] is None:
-            continue
-        ax.plot(o[0], o[1], "k^", ms=8, zorder=4)
-        ax.annotate(marker["name"], (o[0], o[1]), textcoords="offset points", xytext=(6, 4))
     ref = summary["reference_point"]
-    ax.plot(ref[0], ref[1], "kx", ms=8)
-    ax.annotate("reference point", (ref[0], ref[1]), textcoords="offset points", xytext=(-90, 6))
-    shown = ours + (peer if peer_rows else []) + [tuple(ref)]
+
+    def draw(ax, legend):
+        ax.scatter([p[0] for p in faded], [p[1] for p in faded], s=4, color="0.8",
+                   label="every evaluated design, feasible or not")
+        if peer:
+            ax.plot([p[0] for p in peer], [p[1] for p in peer], "s", ms=4, mfc="none", color="tab:orange",
+                    label=f"NSGA-II front (hypervolume {summary['peer']['hypervolume']:.4g})")
+        style = dict(c=[p[2] for p in ours], cmap="viridis") if three else dict(color="tab:blue")
+        points = ax.scatter([p[0] for p in ours], [p[1] for p in ours], s=18, zorder=3,
+                            label=f"front (hypervolume {summary['hypervolume']:.4g})", **style)
+        for marker in summary["markers"]:
+            o = [marker["objectives"][n] for n in names]
+            if o[0] is None:
+                continue
+            ax.plot(o[0], o[1], "k^", ms=8, zorder=4)
+            ax.annotate(marker["name"], (o[0], o[1]), textcoords="offset points", xytext=(6, 4))
+        ax.plot(ref[0], ref[1], "kx", ms=8)
+        ax.annotate("reference point", (ref[0], ref[1]), textcoords="offset points", xytext=(-90, 6))
+        ax.set_xlabel(labels[0] + " (ratio, 1)")
+        ax.set_ylabel(labels[1] + " (ratio, 1)")
+        ax.grid(True, alpha=0.3)
+        if legend:
+            ax.legend(loc="upper center", fontsize=8)
+        return points
+
+    # Left: everything up to the reference point; right: the fronts close up, where the
+    # method and the peer differ by a few per cent.
+    fig, (whole, close) = plt.subplots(1, 2, figsize=(14, 6))
+    points = draw(whole, legend=True)
+    draw(close, legend=False)
+    if three:
+        fig.colorbar(points, ax=close, label=labels[2])
+    shown = ours + peer + [tuple(ref)]
     lo = [min(p[i] for p in shown) for i in range(2)]
-    ax.set_xlim(lo[0] - 0.05 * (ref[0] - lo[0]), ref[0] + 0.05 * (ref[0] - lo[0]))
-    ax.set_ylim(lo[1] - 0.05 * (ref[1] - lo[1]), ref[1] + 0.05 * (ref[1] - lo[1]))
-    ax.set_xlabel(labels[0] + " (ratio, 1)")
-    ax.set_ylabel(labels[1] + " (ratio, 1)")
-    ax.set_title(f"{summary['study']}: {len(front)} front points of {summary['evaluations']} evaluations")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="upper center", fontsize=8)
+    whole.set_xlim(lo[0] - 0.05 * (ref[0] - lo[0]), ref[0] + 0.05 * (ref[0] - lo[0]))
+    whole.set_ylim(lo[1] - 0.05 * (ref[1] - lo[1]), ref[1] + 0.05 * (ref[1] - lo[1]))
+    fronts = ours + peer
+    if fronts:
+        for i, limits in enumerate((close.set_xlim, close.set_ylim)):
+            low, high = min(p[i] for p in fronts), max(p[i] for p in fronts)
+            pad = 0.1 * (high - low) if high > low else 0.01 * max(abs(low), 1e-12)
+            limits(low - pad, high + pad)
+    whole.set_title(f"{summary['study']}: {len(front)} front points of {summary['evaluations']} evaluations")
+    close.set_title("the fronts close up")
     fig.tight_layout()
-    fig.savefig(os.path.join(args.dir, "front.png"), dpi=120)
+    fig.savefig(os.path.join(args.dir, "front.png"), dpi=110)
 
     variables = [c for c in front[0].keys() if c not in columns and c not in ("search", "eval", "phase")] if front else []
     chosen = args.variables or variables[:2]

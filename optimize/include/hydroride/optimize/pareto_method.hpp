@@ -98,8 +98,8 @@ struct ParetoMethodSettings {
   int weighted_evaluations = 0;  // per weighted subproblem; 0: subproblem_evaluations
   double local_step = 0.1;       // initial step of the local searches, unit-cube coordinates
   double xtol_rel = 1e-4;
-  double constraint_penalty = 1000.0;  // weight of a constraint's squared excess
-  double constraint_margin = 1e-3;     // the excess counts from this far inside the limit
+  double constraint_penalty = 1e5;     // weight of a constraint's squared excess
+  double constraint_margin = 1e-4;     // the excess counts from this far inside the limit
   double failure_objective = 1e4;  // scalarised objective of a point that did not run
 };
 

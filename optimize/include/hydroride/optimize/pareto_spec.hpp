@@ -35,8 +35,10 @@
 //   [pareto.ends]    evaluations = 300 (per end, one per objective; its algorithm is
 //                    [pareto.weighted]'s)
 //   [pareto.local]   evaluations = 80 (per subproblem), step = 0.1, xtol_rel = 1e-4,
-//                    penalty = 1000 (weight of a constraint's squared excess), margin =
-//                    1e-3 (the excess counts from this far inside the normalised limit)
+//                    penalty = 1e5 (weight of a constraint's squared excess), margin =
+//                    1e-4 (the excess counts from this far inside the normalised limit;
+//                    1000 and 1e-3 left the shipped study's searches 0.5% beyond its
+//                    tyre-load limit, where the front lies)
 //   The subproblems' algorithms are NLopt's local derivative-free ones (LN_...); they see
 //   the constraints and the epsilon bounds as penalties (pareto_method.hpp).
 //   [pareto.peer]    algorithm = "nsga2", population = 32, seed = 1; off: enabled = false.
