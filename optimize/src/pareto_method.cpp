@@ -70,7 +70,7 @@ struct Subproblem {
   std::vector<double> reference;  // chebyshev: the reference point, normalised
   Normaliser normaliser;
   double failure_objective = 1e4;
-  double constraint_penalty = 1000.0, constraint_margin = 1e-3;
+  double constraint_penalty = 0.0, constraint_margin = 0.0;  // from the settings
 
   // NLopt sees no constraints: the study's constraints and the bounds are penalties.
   Score score(const MultiScore& m) const {
