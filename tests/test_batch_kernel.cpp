@@ -81,6 +81,28 @@ TEST_CASE("candidates of different wheelbases in one batch each get their lone r
   CHECK(rear_road_differs);  // the wheelbase reaches the rear wheels' road
 }
 
+TEST_CASE("under braking and cornering, blocks reading the shared step inputs match lone runs") {
+  // A batch of several blocks reads the drive and road from one table per scenario; a
+  // lone run works them out as it goes. With the speed changing, the two mid-step
+  // stages sit at different places, so every stage's road sample is exercised.
+  const TruckParams truck = fixtures::reference_truck();
+  Scenario scenario = fixtures::iso_scenario('C', 50 / 3.6, 2.5, 0.5, 11);
+  scenario.longitudinal = {-2.5, 0.6, 0.8, 0.3};
+  scenario.lateral = {1.5, 0.4, 1.0, 0.2};
+  const auto batch = spread(truck, 2 * kBlockSize + 1);
+  const auto results = simulate_batch(scenario, batch, 2);
+  Scenario straight = scenario;
+  straight.longitudinal = {};
+  straight.lateral = {};
+  CHECK(simulate(straight, batch[0]).metrics != simulate(scenario, batch[0]).metrics);  // the manoeuvres act
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    INFO("candidate " << k);
+    const RunResult alone = simulate(scenario, batch[k]);
+    REQUIRE(alone.status == RunStatus::ok);
+    require_identical(results[k], alone);
+  }
+}
+
 TEST_CASE("the kernel agrees with the plain reference loop within 1e-12 relative") {
   TruckParams truck = fixtures::reference_truck();
   truck.points = {{"cab", -1.0, 2.0, 6.0}};

@@ -18,6 +18,7 @@
 #include "hydroride/constants.hpp"
 #include "hydroride/strut_law.hpp"
 #include "simulation_parts.hpp"
+#include "step_inputs.hpp"
 
 namespace hydroride::detail {
 
@@ -93,12 +94,6 @@ struct alignas(kLaneAlignment) BlockForces {
   double locked[W];  // W > 1: 1 where some strut's gas is at its co-volume (StrutModel::gas_locked)
 };
 
-// The road under each corner at one stage time. Every lane of a block has the same
-// wheelbase (simulate_batch groups them so), so one sample serves the whole block and
-// the lanes read it as a broadcast rather than from arrays of copies.
-struct alignas(kLaneAlignment) BlockRoad {
-  double height[kCorners], rate[kCorners];
-};
 
 template <int W, bool kFast>
 class BlockKernel {
@@ -182,7 +177,6 @@ class BlockKernel {
   void run(const Scenario& scenario, TimeSeries* series);
 
  private:
-  void road_inputs(const RoadProfile& road, const Drive& d, BlockRoad& out) const;
   // The state's rate; with kKeepForces, `f` receives the corner forces (first stage).
   template <bool kKeepForces>
   void rate(const BlockState<W>& __restrict s, const BlockRoad& __restrict road, const Drive& d,
@@ -267,20 +261,6 @@ class BlockKernel {
   double wheelbase_ = 0.0;
   bool has_points_ = false;
 };
-
-template <int W, bool kFast>
-void BlockKernel<W, kFast>::road_inputs(const RoadProfile& road, const Drive& d, BlockRoad& out) const {
-  const RoadProfile::Sample front = road.at(d.x_m);
-  const RoadProfile::Sample rear = road.at(d.x_m - wheelbase_);
-  out.height[front_left] = front.z_left_m;
-  out.height[front_right] = front.z_right_m;
-  out.height[rear_left] = rear.z_left_m;
-  out.height[rear_right] = rear.z_right_m;
-  out.rate[front_left] = front.slope_left * d.u_mps;
-  out.rate[front_right] = front.slope_right * d.u_mps;
-  out.rate[rear_left] = rear.slope_left * d.u_mps;
-  out.rate[rear_right] = rear.slope_right * d.u_mps;
-}
 
 // The arithmetic of one lane, shared by every loop shape. Products that feed a sum are
 // fused with std::fma (correctly rounded: the same bits scalar or in any vector width).
@@ -646,28 +626,21 @@ void BlockKernel<W, kFast>::store_metrics(int l, Accumulator& a) const {
 template <int W, bool kFast>
 void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
   const double dt = scenario.dt_s;
-  const long steps = std::lround(scenario.duration_s / dt);
+  const long steps = step_count(scenario);
   const WkFilter wk(dt);
-  const RoadProfile& road = *scenario.road;
   if (series) series->columns = series_columns();
   double x = 0.0, u = scenario.speed_mps;
   int running = 0;
   for (int l = 0; l < count_; ++l) running += lanes_[l].running ? 1 : 0;
-  BlockRoad roads[4];
   BlockRate<W> k1, acc;  // k1, then (once stage 2 has read it) k1 + 2 k2 + 2 k3; k1 + 2 k2
   BlockForces<W> forces;
   BlockState<W> stage, stage2;
   for (long n = 0; n < steps && running > 0; ++n) {
     const double t = n * dt;
-    const auto d = rk4_drive(scenario, t, dt, x, u);
-    for (int k = 0; k < 4; ++k) {
-      // The two mid-step stages sit at the same place unless the speed is changing.
-      if (k == 2 && d[2].x_m == d[1].x_m && d[2].u_mps == d[1].u_mps) {
-        roads[2] = roads[1];
-      } else {
-        road_inputs(road, d[k], roads[k]);
-      }
-    }
+    StepInputs in;  // the drive and road at the step's four stages
+    step_inputs(scenario, wheelbase_, t, x, u, in);
+    const std::array<Drive, 4>& d = in.drive;
+    const BlockRoad* roads = in.road;
     const bool in_window = t >= scenario.warmup_s - 1e-12;
 
     if constexpr (W == 1) {
