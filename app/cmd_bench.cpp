@@ -4,6 +4,7 @@
 // reported; figures printed and written to DIR/bench.json.
 #include <omp.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -71,18 +72,54 @@ std::vector<Candidate> spread_candidates(const studies::Study& study, int count)
   return candidates;
 }
 
+// The process's CPU time (s), all threads.
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+struct Timing {
+  double wall_s, cpu_s;
+};
+
+// Wall and CPU time of evaluating `candidates` on `scenario` once.
+Timing time_once(const Scenario& scenario, const std::vector<Candidate>& candidates, int threads) {
+  const auto start = Clock::now();
+  const double cpu_start = process_cpu_s();
+  const MetricsTable table = evaluate({scenario}, candidates, {threads});
+  const Timing timing{seconds_since(start), process_cpu_s() - cpu_start};
+  if (table.status(0, 0) != RunStatus::ok)
+    throw InputError("bench: the reference candidate did not run: " + table.reason(0, 0));
+  return timing;
+}
+
 // Median wall time (s) of evaluating `candidates` on `scenario`.
 double time_batch(const Scenario& scenario, const std::vector<Candidate>& candidates, int threads,
                   int repeats) {
   std::vector<double> times;
-  for (int r = 0; r < repeats; ++r) {
-    const auto start = Clock::now();
-    const MetricsTable table = evaluate({scenario}, candidates, {threads});
-    times.push_back(seconds_since(start));
-    if (table.status(0, 0) != RunStatus::ok)
-      throw InputError("bench: the reference candidate did not run: " + table.reason(0, 0));
-  }
+  for (int r = 0; r < repeats; ++r) times.push_back(time_once(scenario, candidates, threads).wall_s);
   return median(times);
+}
+
+// Median wall and CPU times on one thread and on `threads`, the two runs taking turns,
+// so that both see the same spells of a shared machine and their ratio (the parallel
+// efficiency) does not depend on when each was timed.
+struct OneAndAll {
+  Timing one, all;
+};
+OneAndAll time_one_and_all(const Scenario& scenario, const std::vector<Candidate>& candidates, int threads,
+                           int repeats) {
+  std::vector<double> one_wall, one_cpu, all_wall, all_cpu;
+  for (int r = 0; r < repeats; ++r) {
+    const Timing one = time_once(scenario, candidates, 1);
+    const Timing all = time_once(scenario, candidates, threads);
+    one_wall.push_back(one.wall_s);
+    one_cpu.push_back(one.cpu_s);
+    all_wall.push_back(all.wall_s);
+    all_cpu.push_back(all.cpu_s);
+  }
+  return {{median(one_wall), median(one_cpu)}, {median(all_wall), median(all_cpu)}};
 }
 
 double peak_rss_MB() {
@@ -115,10 +152,10 @@ void run_bench(const BenchOptions& options) {
 
   progress("lone candidate");
   const double lone_s = time_batch(scenario, {candidates.front()}, 1, options.repeats * 3);
-  progress("batch of " + std::to_string(options.candidates) + " on 1 thread");
-  const double one_thread_s = time_batch(scenario, candidates, 1, options.repeats);
-  progress("batch on " + std::to_string(all_threads) + " threads");
-  const double all_threads_s = time_batch(scenario, candidates, all_threads, options.repeats);
+  progress("batch of " + std::to_string(options.candidates) + " on 1 and on " + std::to_string(all_threads) +
+           " threads, in turn");
+  const OneAndAll batch = time_one_and_all(scenario, candidates, all_threads, options.repeats);
+  const double one_thread_s = batch.one.wall_s, all_threads_s = batch.all.wall_s;
 
   // Linearity: cost against simulated time and against batch size.
   nlohmann::ordered_json by_duration = nlohmann::ordered_json::array();
@@ -148,6 +185,10 @@ void run_bench(const BenchOptions& options) {
       {"threads", all_threads},
       {"lone_candidate_ms", lone_s * 1e3},
       {"parallel_efficiency", per_s_all / (per_s_1 * all_threads)},
+      // CPU time per evaluation: on a shared virtual machine the wall times above move
+      // with the host's load; these move only when the cores themselves slow down.
+      {"cpu_ms_per_eval_1_thread", batch.one.cpu_s / options.candidates * 1e3},
+      {"cpu_ms_per_eval_all_threads", batch.all.cpu_s / options.candidates * 1e3},
       {"block_size", kBlockSize},
       {"road_generation_ms", road_ms},
       {"repeats", options.repeats},
