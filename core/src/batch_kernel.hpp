@@ -34,8 +34,8 @@ inline bool fast_struts(const LaneConfig& c) {
 }
 
 // Every lane array starts on a cache line: a block's loops load a whole vector register
-// of lanes at a time, and a load that straddles two lines costs two. (A block kernel on
-// the heap at an address 16 bytes off a line ran 20% slower than one on a line.)
+// of lanes at a time, and a load that straddles two lines costs two. (A block kernel
+// whose arrays the heap happened to place off a line ran 20% slower.)
 inline constexpr std::size_t kLaneAlignment = 64;
 
 template <int W>
