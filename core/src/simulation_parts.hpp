@@ -4,7 +4,6 @@
 #pragma once
 
 #include <algorithm>
-
 #include <array>
 #include <limits>
 #include <string>
@@ -141,7 +140,7 @@ void accumulate_points(Lane& lane, const std::array<double, 3>& body_acc, const 
 void finish_metrics(Lane& lane);
 
 // The drive functions run once per step of every run; they are inline so a lone
-// candidate's step does not pay for calls (they were 6% of its time).
+// candidate's step does not pay for calls (6% of its profile).
 // Braking to a stop holds the truck still: once stopped, a braking demand no longer
 // decelerates the body (no speed change, no dive moment).
 inline Drive drive_at(const Scenario& scenario, double t, double x, double u) {

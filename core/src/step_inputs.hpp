@@ -6,7 +6,7 @@
 #pragma once
 
 #include <array>
-#include <vector>
+#include <cmath>
 
 #include "simulation_parts.hpp"
 
