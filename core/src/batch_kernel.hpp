@@ -211,6 +211,16 @@ class BlockKernel {
   [[gnu::always_inline]] inline Corner corner(int i, int l, double axle_q, double axle_qd, double q2,
                                               double qd2, double zu, double zud, double xe,
                                               double road_height, double road_rate) const;
+  // corner() of corner i of lane l at stage state s: the fused stages' loop body. The
+  // axle point is taken at the axle's first corner, so the two corners of an axle share
+  // it once the corner loop is unrolled.
+  [[gnu::always_inline]] inline Corner stage_corner(int i, int l, const BlockState<W>& s,
+                                                    const BlockRoad& road) const {
+    const int axle = i & ~1;
+    return corner(i, l, axle_point(axle, l, s.q[0][l], s.q[1][l]), axle_point(axle, l, s.qd[0][l], s.qd[1][l]),
+                  s.q[2][l], s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
+                  road.rate[i]);
+  }
   // z - x theta at the axle of corner i (both corners of an axle sit at the same x).
   [[gnu::always_inline]] inline double axle_point(int i, int l, double z, double theta) const {
     return std::fma(-a_.x[i][l], theta, z);
@@ -364,15 +374,9 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
                                         double* __restrict sum) {
   for (int l = 0; l < W; ++l) {
     double dev[kCorners], qdd[kDof], xed[kCorners];
-    const double front_q = axle_point(0, l, s.q[0][l], s.q[1][l]);
-    const double front_qd = axle_point(0, l, s.qd[0][l], s.qd[1][l]);
-    const double rear_q = axle_point(2, l, s.q[0][l], s.q[1][l]);
-    const double rear_qd = axle_point(2, l, s.qd[0][l], s.qd[1][l]);
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      const Corner c = corner(i, l, i < 2 ? front_q : rear_q, i < 2 ? front_qd : rear_qd, s.q[2][l],
-                              s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
-                              road.rate[i]);
+      const Corner c = stage_corner(i, l, s, road);
       qdd[3 + i] = c.wheel_acc;
       xed[i] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
       dev[i] = c.strut_dev;
@@ -417,15 +421,9 @@ void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad& __restrict road, 
   const BlockState<W>& s = state_;
   for (int l = 0; l < W; ++l) {
     double dev[kCorners], qdd[kDof], locked = 0.0;
-    const double front_q = axle_point(0, l, s.q[0][l], s.q[1][l]);
-    const double front_qd = axle_point(0, l, s.qd[0][l], s.qd[1][l]);
-    const double rear_q = axle_point(2, l, s.q[0][l], s.q[1][l]);
-    const double rear_qd = axle_point(2, l, s.qd[0][l], s.qd[1][l]);
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      const Corner c = corner(i, l, i < 2 ? front_q : rear_q, i < 2 ? front_qd : rear_qd, s.q[2][l],
-                              s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
-                              road.rate[i]);
+      const Corner c = stage_corner(i, l, s, road);
       qdd[3 + i] = c.wheel_acc;
       dev[i] = c.strut_dev;
       f.stroke[i][l] = c.stroke;
