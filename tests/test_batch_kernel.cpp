@@ -171,6 +171,37 @@ TEST_CASE("a lane whose strut locks in a full block ends diverged as it does alo
   }
 }
 
+TEST_CASE("a lane riding its bump stops in a full block matches its lone run") {
+  // A block leaves the stops out of its stages while every stroke is inside [0, s_max]
+  // and runs a stage again with them when one is not (BlockKernel::run_stage()); a lone
+  // run always has them. On a rough road one soft-charged rear strut hits its stops again
+  // and again, its fifteen neighbours never do: every lane must still equal its lone run.
+  const TruckParams truck = fixtures::reference_truck();
+  TruckParams soft = truck;
+  soft.strut_rear.precharge_Pa = 0.65 * truck.strut_rear.precharge_Pa;
+  const Scenario scenario = fixtures::iso_scenario('E', 40 / 3.6, 4.0, 0.5, 11);
+  auto batch = spread(truck, kBlockSize);
+  batch[9].truck = soft;
+  const auto results = simulate_batch(scenario, batch, 1);
+  auto hits = [](const RunResult& r) {
+    for (const auto& [key, value] : r.metrics) {
+      if (key == "bumpstop_hits") return value;
+    }
+    return -1.0;
+  };
+  for (int k = 0; k < kBlockSize; ++k) {
+    INFO("candidate " << k << ", stop hits " << hits(results[k]));
+    const RunResult alone = simulate(scenario, batch[k]);
+    REQUIRE(alone.status == RunStatus::ok);
+    require_identical(results[k], alone);
+    if (k == 9) {
+      CHECK(hits(alone) >= 3);  // in and out of the stops, more than once
+    } else {
+      CHECK(hits(alone) == 0);
+    }
+  }
+}
+
 TEST_CASE("evaluate fills a candidate x scenario table with a status per cell") {
   const TruckParams truck = fixtures::reference_truck();
   TruckParams weak = truck;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #include "hydroride/constants.hpp"
 #include "hydroride/strut_law.hpp"
@@ -187,16 +188,46 @@ class BlockKernel {
   // stage's state at h_next; the end stage (kEnd, 4) writes the step's end state from the
   // sum `prev` into state_, and `sum` gets the end state's sum. Stages 2 and 3 share one
   // body (not inlined into run(), which then stays a third smaller).
-  template <bool kEnd>
+  // Without kStops (stages 1-3 only: they leave state_ alone, so they can run again),
+  // `margin` gets each lane's least distance of a stroke inside [0, s_max] (see
+  // run_stage()).
+  template <bool kEnd, bool kStops>
   [[gnu::noinline]] void fused_stage(const BlockState<W>& __restrict s, const BlockRoad& __restrict road,
                                      const Drive& d, const BlockRate<W>& __restrict prev,
                                      BlockRate<W>& __restrict out, double h_next, double dt,
-                                     BlockState<W>& __restrict next, double* __restrict sum);
+                                     BlockState<W>& __restrict next, double* __restrict sum,
+                                     double* __restrict margin);
   // The first stage at W > 1 in one pass: rate<true>() and the next stage's q and qd (its
   // valve states wait for the control law).
+  template <bool kStops>
   void fused_first_stage(const BlockRoad& __restrict road, const Drive& d, double h_next,
                          BlockRate<W>& __restrict k1, BlockForces<W>& __restrict f,
-                         BlockState<W>& __restrict next) const;
+                         BlockState<W>& __restrict next, double* __restrict margin) const;
+  // Runs a stage (a callable taking std::bool_constant<kStops> and the margins) of a block
+  // of fast struts without the elastomer stops, which are +0.0 while every stroke is inside
+  // [0, s_max] and cost the stage a tenth of its time, and again with them when some
+  // stroke was not: the same numbers either way. A block that needed its stops keeps them
+  // for kStopHoldSteps steps, so a lane that rides a stop does not pay twice each step.
+  static constexpr int kStopHoldSteps = 128;
+  template <class Stage>
+  void run_stage(Stage&& stage) {
+    if constexpr (kFast && W > 1) {
+      if (stop_steps_ == 0) {
+        alignas(kLaneAlignment) double margin[W];
+        stage(std::false_type{}, margin);
+        double least = std::numeric_limits<double>::infinity();
+        for (int l = 0; l < W; ++l) least = std::min(least, margin[l]);  // a NaN stroke has no stop force
+        if (!(least < 0.0)) return;
+        stop_steps_ = kStopHoldSteps;
+      }
+    }
+    stage(std::true_type{}, nullptr);
+  }
+  // Each lane's margin of its strokes: min(margin, s, s_max - s), negative when a stroke is
+  // in a stop (below 0 or beyond s_max), where the stops' force may not be 0.
+  [[gnu::always_inline]] inline double stop_margin(int i, int l, double stroke, double margin) const {
+    return std::min(margin, std::min(stroke, a_.s_max[i][l] - stroke));
+  }
   // The same stages at W = 1 (the corners vectorise), through the same lane arithmetic.
   void corner_stages(const BlockRoad* roads, const Drive* d, const BlockRate<W>& k1,
                      double dt, double* sum);
@@ -208,16 +239,20 @@ class BlockKernel {
   struct Corner {
     double stroke, velocity, spring_dev, damper, tyre_dev, strut_dev, wheel_acc;
   };
+  // kStops = false leaves the elastomer stops out (fast struts): exact while the stroke is
+  // inside [0, s_max], where their force is +0.0; the caller checks that it was.
+  template <bool kStops = true>
   [[gnu::always_inline]] inline Corner corner(int i, int l, double axle_q, double axle_qd, double q2,
                                               double qd2, double zu, double zud, double xe,
                                               double road_height, double road_rate) const;
   // corner() of corner i of lane l at stage state s: the fused stages' loop body. The
   // axle point is taken at the axle's first corner, so the two corners of an axle share
   // it once the corner loop is unrolled.
+  template <bool kStops>
   [[gnu::always_inline]] inline Corner stage_corner(int i, int l, const BlockState<W>& s,
                                                     const BlockRoad& road) const {
     const int axle = i & ~1;
-    return corner(i, l, axle_point(axle, l, s.q[0][l], s.q[1][l]), axle_point(axle, l, s.qd[0][l], s.qd[1][l]),
+    return corner<kStops>(i, l, axle_point(axle, l, s.q[0][l], s.q[1][l]), axle_point(axle, l, s.qd[0][l], s.qd[1][l]),
                   s.q[2][l], s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
                   road.rate[i]);
   }
@@ -270,11 +305,13 @@ class BlockKernel {
   alignas(kLaneAlignment) double x_cmd_[kCorners][W];
   double wheelbase_ = 0.0;
   bool has_points_ = false;
+  int stop_steps_ = 0;  // steps left in which the stages keep the stops (run_stage())
 };
 
 // The arithmetic of one lane, shared by every loop shape. Products that feed a sum are
 // fused with std::fma (correctly rounded: the same bits scalar or in any vector width).
 template <int W, bool kFast>
+template <bool kStops>
 typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
     int i, int l, double axle_q, double axle_qd, double q2, double qd2, double zu, double zud,
     double xe, double road_height, double road_rate) const {
@@ -293,8 +330,14 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
                                                 a_.gas_A1[i][l], a_.attraction_A1[i][l],
                                                 a_.gas_offset[i][l], v, area, a_.orifice_coeff[i][l],
                                                 a_.relief[i][l]);
-    c.spring_dev = gas.gas_N + strut_law::stop_force_fused_N(c.stroke, v, a_.s_max[i][l],
-                                                             a_.stop_k[i][l], a_.stop_c[i][l]);
+    if constexpr (kStops) {
+      c.spring_dev = gas.gas_N + strut_law::stop_force_fused_N(c.stroke, v, a_.s_max[i][l],
+                                                               a_.stop_k[i][l], a_.stop_c[i][l]);
+    } else {
+      // The same bits as adding the stops' +0.0: the gas force is never -0.0, its offset
+      // (the atmosphere's push and the static force) being nonzero.
+      c.spring_dev = gas.gas_N;
+    }
     c.damper = std::fma(a_.laminar[i][l], v, gas.orifice_N);
   } else {
     const StrutModel& strut = model_[l]->strut[i];
@@ -366,21 +409,25 @@ void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockR
 }
 
 template <int W, bool kFast>
-template <bool kEnd>
+template <bool kEnd, bool kStops>
 void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
                                         const BlockRoad& __restrict road, const Drive& d,
                                         const BlockRate<W>& __restrict prev, BlockRate<W>& __restrict out,
                                         double h_next, double dt, BlockState<W>& __restrict next,
-                                        double* __restrict sum) {
+                                        double* __restrict sum, double* __restrict margin) {
+  static_assert(kStops || !kEnd, "the end stage writes state_ and cannot run again");
   for (int l = 0; l < W; ++l) {
     double dev[kCorners], qdd[kDof], xed[kCorners];
+    double least = std::numeric_limits<double>::infinity();
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      const Corner c = stage_corner(i, l, s, road);
+      const Corner c = stage_corner<kStops>(i, l, s, road);
       qdd[3 + i] = c.wheel_acc;
       xed[i] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
       dev[i] = c.strut_dev;
+      if constexpr (!kStops) least = stop_margin(i, l, c.stroke, least);
     }
+    if constexpr (!kStops) margin[l] = least;
     body_acc(l, dev, s.q[1][l], s.q[2][l], d, qdd[0], qdd[1], qdd[2]);
     if constexpr (!kEnd) {
 #pragma GCC unroll 7
@@ -414,16 +461,20 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
 }
 
 template <int W, bool kFast>
+template <bool kStops>
 void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad& __restrict road, const Drive& d,
                                               double h_next, BlockRate<W>& __restrict k1,
                                               BlockForces<W>& __restrict f,
-                                              BlockState<W>& __restrict next) const {
+                                              BlockState<W>& __restrict next,
+                                              double* __restrict margin) const {
   const BlockState<W>& s = state_;
   for (int l = 0; l < W; ++l) {
     double dev[kCorners], qdd[kDof], locked = 0.0;
+    double least = std::numeric_limits<double>::infinity();
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      const Corner c = stage_corner(i, l, s, road);
+      const Corner c = stage_corner<kStops>(i, l, s, road);
+      if constexpr (!kStops) least = stop_margin(i, l, c.stroke, least);
       qdd[3 + i] = c.wheel_acc;
       dev[i] = c.strut_dev;
       f.stroke[i][l] = c.stroke;
@@ -435,6 +486,7 @@ void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad& __restrict road, 
       locked = lock_flag(i, l, c.stroke, locked);
     }
     f.locked[l] = locked;
+    if constexpr (!kStops) margin[l] = least;
     body_acc(l, dev, s.q[1][l], s.q[2][l], d, qdd[0], qdd[1], qdd[2]);
 #pragma GCC unroll 7
     for (int k = 0; k < kDof; ++k) {
@@ -635,6 +687,7 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
   BlockState<W> stage, stage2;
   for (long n = 0; n < steps && running > 0; ++n) {
     const double t = n * dt;
+    if (stop_steps_ > 0) --stop_steps_;
     StepInputs in;  // the drive and road at the step's four stages
     step_inputs(scenario, wheelbase_, t, x, u, in);
     const std::array<Drive, 4>& d = in.drive;
@@ -644,7 +697,9 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
     if constexpr (W == 1) {
       rate<true>(state_, roads[0], d[0], k1, forces);
     } else {
-      fused_first_stage(roads[0], d[0], dt / 2, k1, forces, stage);
+      run_stage([&](auto stops, double* margin) {
+        fused_first_stage<stops.value>(roads[0], d[0], dt / 2, k1, forces, stage, margin);
+      });
     }
     // A strut driven to its gas's co-volume has locked: that lane has diverged. The test
     // runs over all lanes at once; only a lane that locked is looked at one by one.
@@ -683,9 +738,13 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
       for (int i = 0; i < kCorners; ++i) {
         for (int l = 0; l < W; ++l) stage.xe[i][l] = stage_value(state_.xe[i][l], k1.xed[i][l], dt / 2);
       }
-      fused_stage<false>(stage, roads[1], d[1], k1, acc, dt / 2, dt, stage2, sum);
-      fused_stage<false>(stage2, roads[2], d[2], acc, k1, dt, dt, stage, sum);
-      fused_stage<true>(stage, roads[3], d[3], k1, acc, 0.0, dt, stage2, sum);
+      run_stage([&](auto stops, double* margin) {
+        fused_stage<false, stops.value>(stage, roads[1], d[1], k1, acc, dt / 2, dt, stage2, sum, margin);
+      });
+      run_stage([&](auto stops, double* margin) {
+        fused_stage<false, stops.value>(stage2, roads[2], d[2], acc, k1, dt, dt, stage, sum, margin);
+      });
+      fused_stage<true, true>(stage, roads[3], d[3], k1, acc, 0.0, dt, stage2, sum, nullptr);
     }
     double finite = 0.0;  // sum * 0 is 0 for finite sums and NaN otherwise
     for (int l = 0; l < W; ++l) finite += sum[l] * 0.0;
