@@ -283,8 +283,10 @@ class BlockKernel {
     const double volume = a_.volume0[i][l] - a_.piston_area[i][l] * stroke;
     return volume <= a_.co_volume[i][l] ? 1.0 : locked;
   }
-  // The control law for every lane at once (fast struts only).
-  void control_lanes(const BlockForces<W>& f, const Drive& d);
+  // The control law for every lane at once (fast struts only), with the valves' rates k1.xed
+  // that follow from their commands and the valve states of the next stage at h_next.
+  void control_lanes(const BlockForces<W>& f, const Drive& d, BlockRate<W>& __restrict k1,
+                     double h_next, BlockState<W>& __restrict next);
   // The metrics of every lane at once (everything but the body points).
   void accumulate_lanes(const BlockRate<W>& k1, const BlockForces<W>& f, const WkFilter& wk,
                         double dt, bool in_window);
@@ -550,7 +552,9 @@ void BlockKernel<W, kFast>::add_scaled(const BlockState<W>& s, const BlockRate<W
 }
 
 template <int W, bool kFast>
-void BlockKernel<W, kFast>::control_lanes(const BlockForces<W>& f, const Drive& d) {
+void BlockKernel<W, kFast>::control_lanes(const BlockForces<W>& f, const Drive& d,
+                                          BlockRate<W>& __restrict k1, double h_next,
+                                          BlockState<W>& __restrict next) {
   const BlockState<W>& s = state_;
   // One pass over the lanes with the four corners inside, so their division and root
   // chains overlap.
@@ -586,10 +590,16 @@ void BlockKernel<W, kFast>::control_lanes(const BlockForces<W>& f, const Drive& 
           a_.fixed_area[i][l], a_.check_area[i][l], a_.inv_valve_area[i][l], a_.min_opening[i][l]);
       const double onoff =
           strut_law::onoff_opening(zsd, v, hold, a_.hold_velocity[i][l], a_.min_opening[i][l]);
+      // Loaded whatever the mode: a load under the select would be a masked one.
+      const double fixed = a_.opening[i][l];
       const double mode = a_.mode[l];
-      x_cmd_[i][l] = mode == double(ControlGains::fixed_opening) ? a_.opening[i][l]
-                     : mode == double(ControlGains::on_off)      ? onoff
-                                                                 : continuous;
+      const double command = mode == double(ControlGains::fixed_opening) ? fixed
+                             : mode == double(ControlGains::on_off)      ? onoff
+                                                                         : continuous;
+      x_cmd_[i][l] = command;
+      const double xed = (command - s.xe[i][l]) * a_.inv_tau[i][l];
+      k1.xed[i][l] = xed;
+      next.xe[i][l] = stage_value(s.xe[i][l], xed, h_next);
     }
   }
 }
@@ -718,12 +728,15 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
       }
     }
     if constexpr (kFast) {
-      control_lanes(forces, d[0]);
+      control_lanes(forces, d[0], k1, dt / 2, stage);  // a lone run's stages set their own
     } else {
       for (int l = 0; l < count_; ++l) control_lane(l, forces, d[0]);
-    }
-    for (int i = 0; i < kCorners; ++i) {
-      for (int l = 0; l < W; ++l) k1.xed[i][l] = (x_cmd_[i][l] - state_.xe[i][l]) * a_.inv_tau[i][l];
+      for (int i = 0; i < kCorners; ++i) {
+        for (int l = 0; l < W; ++l) {
+          k1.xed[i][l] = (x_cmd_[i][l] - state_.xe[i][l]) * a_.inv_tau[i][l];
+          stage.xe[i][l] = stage_value(state_.xe[i][l], k1.xed[i][l], dt / 2);
+        }
+      }
     }
     accumulate_lanes(k1, forces, wk, dt, in_window);
     if (has_points_) {
@@ -735,9 +748,6 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
     if constexpr (W == 1) {
       corner_stages(roads, d.data(), k1, dt, sum);
     } else {
-      for (int i = 0; i < kCorners; ++i) {
-        for (int l = 0; l < W; ++l) stage.xe[i][l] = stage_value(state_.xe[i][l], k1.xed[i][l], dt / 2);
-      }
       run_stage([&](auto stops, double* margin) {
         fused_stage<false, stops.value>(stage, roads[1], d[1], k1, acc, dt / 2, dt, stage2, sum, margin);
       });
