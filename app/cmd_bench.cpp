@@ -102,16 +102,19 @@ double time_batch(const Scenario& scenario, const std::vector<Candidate>& candid
   return median(times);
 }
 
-// Median wall and CPU times on one thread and on `threads`, the two runs taking turns,
-// so that both see the same spells of a shared machine and their ratio (the parallel
-// efficiency) does not depend on when each was timed.
+// Median wall and CPU times of the batch on one thread and on `threads`, and the median
+// wall time of its first candidate alone (3 runs a turn), all taking turns, so that
+// they see the same spells of a shared machine: the parallel efficiency does not depend
+// on when each was timed, and a brief slow spell does not decide the lone figure.
 struct OneAndAll {
   Timing one, all;
+  double lone_s;
 };
 OneAndAll time_one_and_all(const Scenario& scenario, const std::vector<Candidate>& candidates, int threads,
                            int repeats) {
-  std::vector<double> one_wall, one_cpu, all_wall, all_cpu;
+  std::vector<double> one_wall, one_cpu, all_wall, all_cpu, lone;
   for (int r = 0; r < repeats; ++r) {
+    for (int k = 0; k < 3; ++k) lone.push_back(time_once(scenario, {candidates.front()}, 1).wall_s);
     const Timing one = time_once(scenario, candidates, 1);
     const Timing all = time_once(scenario, candidates, threads);
     one_wall.push_back(one.wall_s);
@@ -119,7 +122,7 @@ OneAndAll time_one_and_all(const Scenario& scenario, const std::vector<Candidate
     all_wall.push_back(all.wall_s);
     all_cpu.push_back(all.cpu_s);
   }
-  return {{median(one_wall), median(one_cpu)}, {median(all_wall), median(all_cpu)}};
+  return {{median(one_wall), median(one_cpu)}, {median(all_wall), median(all_cpu)}, median(lone)};
 }
 
 double peak_rss_MB() {
@@ -150,12 +153,10 @@ void run_bench(const BenchOptions& options) {
   const int all_threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   const auto candidates = spread_candidates(study, options.candidates);
 
-  progress("lone candidate");
-  const double lone_s = time_batch(scenario, {candidates.front()}, 1, options.repeats * 3);
-  progress("batch of " + std::to_string(options.candidates) + " on 1 and on " + std::to_string(all_threads) +
-           " threads, in turn");
+  progress("a lone candidate, and the batch of " + std::to_string(options.candidates) + " on 1 and on " +
+           std::to_string(all_threads) + " threads, in turn");
   const OneAndAll batch = time_one_and_all(scenario, candidates, all_threads, options.repeats);
-  const double one_thread_s = batch.one.wall_s, all_threads_s = batch.all.wall_s;
+  const double one_thread_s = batch.one.wall_s, all_threads_s = batch.all.wall_s, lone_s = batch.lone_s;
 
   // Linearity: cost against simulated time and against batch size.
   nlohmann::ordered_json by_duration = nlohmann::ordered_json::array();
