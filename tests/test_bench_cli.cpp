@@ -9,9 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "sim_fixtures.hpp"
+#include "scratch_dir.hpp"
 
 TEST_CASE("bench writes bench.json with its figures, consistent with each other") {
-  const auto dir = std::filesystem::temp_directory_path() / "hydroride_test_bench";
+  const auto dir = fixtures::scratch_dir("hydroride_test_bench");
   std::filesystem::remove_all(dir);
   int code = -1;
   const std::string output =

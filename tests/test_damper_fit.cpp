@@ -22,6 +22,7 @@
 #include "hydroride/strut.hpp"
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/studies/truck_loader.hpp"
+#include "scratch_dir.hpp"
 
 using namespace hydroride;
 using namespace hydroride::optimize;
@@ -73,7 +74,7 @@ FitOptions options_for(const FitModel& model, const std::string& loss = "none") 
   return options;
 }
 
-const std::filesystem::path kDir = std::filesystem::temp_directory_path() / "hydroride_test_damper_fit";
+const std::filesystem::path kDir = fixtures::scratch_dir("hydroride_test_damper_fit");
 
 }  // namespace
 

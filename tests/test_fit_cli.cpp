@@ -15,12 +15,13 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include "scratch_dir.hpp"
 
 using Catch::Contains;
 
 namespace {
 
-const std::filesystem::path kDir = std::filesystem::temp_directory_path() / "hydroride_test_fit_cli";
+const std::filesystem::path kDir = fixtures::scratch_dir("hydroride_test_fit_cli");
 
 // The bench's damper: the reference front strut with every fit coefficient moved.
 const std::string kTruth =

@@ -22,11 +22,12 @@
 
 #include "hydroride/optimize/evaluation_log.hpp"
 #include "sim_fixtures.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kDir = fs::temp_directory_path() / "hydroride_test_optimize_cli";
+const fs::path kDir = fixtures::scratch_dir("hydroride_test_optimize_cli");
 
 const char* kStudy = R"(
 [study]

@@ -9,13 +9,14 @@
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/evaluation_log.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
 using namespace hydroride::optimize;
 namespace fs = std::filesystem;
 
-const fs::path kDir = fs::temp_directory_path() / "hydroride_test_optimize_log";
+const fs::path kDir = fixtures::scratch_dir("hydroride_test_optimize_log");
 
 EvaluationLog make_log(const std::string& name) {
   fs::create_directories(kDir);

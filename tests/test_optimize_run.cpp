@@ -15,6 +15,7 @@
 #include "hydroride/optimize/optimize_report.hpp"
 #include "hydroride/optimize/optimize_run.hpp"
 #include "hydroride/optimize/score.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
@@ -22,7 +23,7 @@ using namespace hydroride::optimize;
 namespace studies = hydroride::studies;
 namespace fs = std::filesystem;
 
-const fs::path kDir = fs::temp_directory_path() / "hydroride_test_optimize_run";
+const fs::path kDir = fixtures::scratch_dir("hydroride_test_optimize_run");
 
 const char* kScenario = R"(
 [scenario.short_c]

@@ -15,6 +15,7 @@
 #include "hydroride/optimize/pareto_run.hpp"
 #include "hydroride/optimize/pareto_spec.hpp"
 #include "sim_fixtures.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
@@ -22,7 +23,7 @@ using namespace hydroride::optimize;
 namespace studies = hydroride::studies;
 namespace fs = std::filesystem;
 
-const fs::path kDir = fs::temp_directory_path() / "hydroride_test_pareto_run";
+const fs::path kDir = fixtures::scratch_dir("hydroride_test_pareto_run");
 
 const char* kStudy = R"(
 [study]

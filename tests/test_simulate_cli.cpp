@@ -10,10 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "sim_fixtures.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 
-const std::filesystem::path kDir = std::filesystem::temp_directory_path() / "hydroride_test_simulate";
+const std::filesystem::path kDir = fixtures::scratch_dir("hydroride_test_simulate");
 
 const char* kGoodStudy = R"(
 [controller.passive]

@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +19,7 @@
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/studies/truck_loader.hpp"
 #include "hydroride/vehicle.hpp"
+#include "scratch_dir.hpp"
 
 using namespace hydroride;
 using Catch::Contains;
@@ -58,19 +58,10 @@ std::string edit_front_strut(const std::string& key, const std::string& line) {
   return edit_front_strut(reference_truck_text(), key, line);
 }
 
-// One scratch directory per test process, removed when the process ends.
 std::filesystem::path temp_dir() {
-  struct Scratch {
-    std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                ("hydroride_test_strut_" + std::to_string(::getpid()));
-    ~Scratch() {
-      std::error_code ignored;
-      std::filesystem::remove_all(dir, ignored);
-    }
-  };
-  static const Scratch scratch;
-  std::filesystem::create_directories(scratch.dir);
-  return scratch.dir;
+  static const auto dir = fixtures::scratch_dir("hydroride_test_strut");
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {

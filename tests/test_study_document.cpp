@@ -8,6 +8,7 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/studies/table_reader.hpp"
+#include "scratch_dir.hpp"
 
 using hydroride::InputError;
 using hydroride::studies::StudyDocument;
@@ -16,7 +17,7 @@ using hydroride::studies::TableReader;
 namespace {
 
 std::filesystem::path write_file(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "hydroride_test_study_document";
+  static const auto dir = fixtures::scratch_dir("hydroride_test_study_document");
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << text;
