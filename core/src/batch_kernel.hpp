@@ -4,6 +4,8 @@
 //
 // Every lane does exactly the arithmetic of the reference loop (reference_simulator.cpp)
 // in the same order, whatever W is, so a candidate's numbers do not depend on its block.
+// (One exception gives the same bits: a block leaves out the bump stops' force while it
+// is +0.0 for every lane, see run_stage().)
 // Struts of the common kind (van der Waals gas, isothermal, square-law orifices, no seal
 // friction) run on coefficient arrays; any other strut runs through StrutModel's methods
 // (the same formulas, lane by lane), in blocks of its own.
