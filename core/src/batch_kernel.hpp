@@ -46,7 +46,7 @@ struct alignas(kLaneAlignment) BlockArrays {
   using Lanes = double[W];
   using CornerLanes = double[kCorners][W];
   // Body and corners.
-  CornerLanes x, y, inv_unsprung, tyre_k, tyre_c, tyre_static, strut_static, inv_tau;
+  CornerLanes x, y, inv_unsprung, tyre_k, tyre_c, tyre_static, neg_tyre_static, strut_static, inv_tau;
   Lanes inv_sprung, inv_pitch, inv_roll, sprung_h_pitch, sprung_h_roll, weight_h_pitch, weight_h_roll;
   // Strut coefficients (fast kind), premultiplied as strut_law::gas_and_orifice() takes them.
   CornerLanes s_static, s_max, piston_area, volume0, co_volume, lock_volume, gas_A1, attraction_A1,
@@ -114,6 +114,7 @@ class BlockKernel {
         a_.tyre_k[i][l] = c.tyre_k[i];
         a_.tyre_c[i][l] = c.tyre_c[i];
         a_.tyre_static[i][l] = c.tyre_static_N[i];
+        a_.neg_tyre_static[i][l] = -c.tyre_static_N[i];  // the floor of the tyre's deviation
         a_.strut_static[i][l] = c.strut_static_N[i];
         a_.inv_tau[i][l] = c.inv_valve_tau[i];
         const StrutCoefficients k = c.strut[i].coefficients();
@@ -156,6 +157,7 @@ class BlockKernel {
         x_cmd_[i][l] = lane.x_cmd[i];
       }
       a_.mode[l] = c.gains.mode;
+      all_wanted_force_ = all_wanted_force_ && c.gains.mode == ControlGains::wanted_force;
       a_.inv_sprung[l] = c.inv_sprung;
       a_.inv_pitch[l] = c.inv_pitch_inertia;
       a_.inv_roll[l] = c.inv_roll_inertia;
@@ -287,8 +289,19 @@ class BlockKernel {
   }
   // The control law for every lane at once (fast struts only), with the valves' rates k1.xed
   // that follow from their commands and the valve states of the next stage at h_next.
+  // A block whose lanes all ask for a damper force (ControlGains::wanted_force, every law
+  // but on/off skyhook and fixed openings) skips the other modes' commands and selects.
   void control_lanes(const BlockForces<W>& f, const Drive& d, BlockRate<W>& __restrict k1,
-                     double h_next, BlockState<W>& __restrict next);
+                     double h_next, BlockState<W>& __restrict next) {
+    if (all_wanted_force_) {
+      control_pass<true>(f, d, k1, h_next, next);
+    } else {
+      control_pass<false>(f, d, k1, h_next, next);
+    }
+  }
+  template <bool kAllWantedForce>
+  void control_pass(const BlockForces<W>& f, const Drive& d, BlockRate<W>& __restrict k1,
+                    double h_next, BlockState<W>& __restrict next);
   // The metrics of every lane at once (everything but the body points).
   void accumulate_lanes(const BlockRate<W>& k1, const BlockForces<W>& f, const WkFilter& wk,
                         double dt, bool in_window);
@@ -309,6 +322,7 @@ class BlockKernel {
   alignas(kLaneAlignment) double x_cmd_[kCorners][W];
   double wheelbase_ = 0.0;
   bool has_points_ = false;
+  bool all_wanted_force_ = true;  // see control_lanes()
   int stop_steps_ = 0;  // steps left in which the stages keep the stops (run_stage())
 };
 
@@ -350,7 +364,7 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
   }
   c.strut_dev = c.spring_dev + c.damper;
   // The tyre cannot pull: its force k (h - zu) + c (h' - zu') + F_static stays >= 0.
-  c.tyre_dev = std::max(-a_.tyre_static[i][l],
+  c.tyre_dev = std::max(a_.neg_tyre_static[i][l],
                         std::fma(a_.tyre_c[i][l], road_rate - zud, a_.tyre_k[i][l] * (road_height - zu)));
   c.wheel_acc = (c.tyre_dev - c.strut_dev) * a_.inv_unsprung[i][l];
   return c;
@@ -554,9 +568,10 @@ void BlockKernel<W, kFast>::add_scaled(const BlockState<W>& s, const BlockRate<W
 }
 
 template <int W, bool kFast>
-void BlockKernel<W, kFast>::control_lanes(const BlockForces<W>& f, const Drive& d,
-                                          BlockRate<W>& __restrict k1, double h_next,
-                                          BlockState<W>& __restrict next) {
+template <bool kAllWantedForce>
+void BlockKernel<W, kFast>::control_pass(const BlockForces<W>& f, const Drive& d,
+                                         BlockRate<W>& __restrict k1, double h_next,
+                                         BlockState<W>& __restrict next) {
   const BlockState<W>& s = state_;
   // One pass over the lanes with the four corners inside, so their division and root
   // chains overlap.
@@ -590,14 +605,17 @@ void BlockKernel<W, kFast>::control_lanes(const BlockForces<W>& f, const Drive& 
       const double continuous = strut_law::valve_opening<true>(
           wanted, v, hold, a_.hold_velocity[i][l], other, a_.half_rho_A2[i][l], a_.annulus[i][l], 2.0,
           a_.fixed_area[i][l], a_.check_area[i][l], a_.inv_valve_area[i][l], a_.min_opening[i][l]);
-      const double onoff =
-          strut_law::onoff_opening(zsd, v, hold, a_.hold_velocity[i][l], a_.min_opening[i][l]);
-      // Loaded whatever the mode: a load under the select would be a masked one.
-      const double fixed = a_.opening[i][l];
-      const double mode = a_.mode[l];
-      const double command = mode == double(ControlGains::fixed_opening) ? fixed
-                             : mode == double(ControlGains::on_off)      ? onoff
-                                                                         : continuous;
+      double command = continuous;
+      if constexpr (!kAllWantedForce) {
+        const double onoff =
+            strut_law::onoff_opening(zsd, v, hold, a_.hold_velocity[i][l], a_.min_opening[i][l]);
+        // Loaded whatever the mode: a load under the select would be a masked one.
+        const double fixed = a_.opening[i][l];
+        const double mode = a_.mode[l];
+        command = mode == double(ControlGains::fixed_opening) ? fixed
+                  : mode == double(ControlGains::on_off)      ? onoff
+                                                              : continuous;
+      }
       x_cmd_[i][l] = command;
       const double xed = (command - s.xe[i][l]) * a_.inv_tau[i][l];
       k1.xed[i][l] = xed;
