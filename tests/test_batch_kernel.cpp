@@ -200,6 +200,10 @@ TEST_CASE("a lane riding its bump stops in a full block matches its lone run") {
       CHECK(hits(alone) == 0);
     }
   }
+  // The same in a short block (3 lanes run at width 4).
+  const std::vector<Candidate> few = {batch[8], batch[9], batch[10]};
+  const auto short_block = simulate_batch(scenario, few, 1);
+  for (int k = 0; k < 3; ++k) require_identical(short_block[k], results[8 + k]);
 }
 
 TEST_CASE("evaluate fills a candidate x scenario table with a status per cell") {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
 #include "scratch_dir.hpp"
 
 using Catch::Contains;

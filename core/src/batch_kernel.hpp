@@ -209,7 +209,7 @@ class BlockKernel {
                          BlockState<W>& __restrict next, double* __restrict margin) const;
   // Runs a stage (a callable taking std::bool_constant<kStops> and the margins) of a block
   // of fast struts without the elastomer stops, which are +0.0 while every stroke is inside
-  // [0, s_max] and cost the stage a tenth of its time, and again with them when some
+  // [0, s_max] and take about a tenth of a stage's operations, and again with them when some
   // stroke was not: the same numbers either way. A block that needed its stops keeps them
   // for kStopHoldSteps steps, so a lane that rides a stop does not pay twice each step.
   static constexpr int kStopHoldSteps = 128;
@@ -289,8 +289,8 @@ class BlockKernel {
   }
   // The control law for every lane at once (fast struts only), with the valves' rates k1.xed
   // that follow from their commands and the valve states of the next stage at h_next.
-  // A block whose lanes all ask for a damper force (ControlGains::wanted_force, every law
-  // but on/off skyhook and fixed openings) skips the other modes' commands and selects.
+  // A block whose lanes all ask for a damper force (ControlGains::wanted_force: every law
+  // but passive and on/off skyhook) skips the other modes' commands and selects.
   void control_lanes(const BlockForces<W>& f, const Drive& d, BlockRate<W>& __restrict k1,
                      double h_next, BlockState<W>& __restrict next) {
     if (all_wanted_force_) {
