@@ -22,6 +22,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# Boost.Math (headers only): Student's t and normal quantiles for the scenario-set intervals.
+find_package(Boost REQUIRED)
 set(HYDRORIDE_HAVE_PAGMO OFF)
 if(HYDRORIDE_WITH_PAGMO)
   find_package(Pagmo CONFIG QUIET)

@@ -14,3 +14,4 @@ target_include_directories(hydroride_studies PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hydroride_studies PUBLIC hydroride_core tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json)
+target_link_libraries(hydroride_studies PRIVATE Boost::headers)
