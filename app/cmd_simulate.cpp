@@ -29,9 +29,16 @@ struct SimulateOptions {
   int threads = 0;
 };
 
-// A design file (optimize's best.json: {"design": {"<key>": value, ...}}) as overrides,
-// applied before the command line's own --set values.
-std::vector<std::string> design_overrides(const std::string& file) {
+// A design file (optimize's best.json: {"design": {"<key>": value, ...}, "controller":
+// "<name>"}) as overrides, applied before the command line's own --set values, and the
+// controller it designs.
+struct DesignFile {
+  std::vector<std::string> overrides;
+  std::string controller;
+  bool hardware = false;  // it sets a value outside controller.*
+};
+
+DesignFile read_design_file(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open the design file");
   nlohmann::json json;
@@ -42,47 +49,98 @@ std::vector<std::string> design_overrides(const std::string& file) {
   }
   if (!json.is_object() || !json.contains("design") || !json["design"].is_object())
     throw InputError(file + ": expected an object with a \"design\" object of key: value pairs");
-  std::vector<std::string> overrides;
+  if (!json.contains("controller") || !json["controller"].is_string())
+    throw InputError(file + ": expected a \"controller\" naming the designed controller (as optimize's best.json has)");
+  DesignFile design;
+  design.controller = json["controller"].get<std::string>();
   for (const auto& [key, value] : json["design"].items()) {
     if (!value.is_number())
       throw InputError(file + ": design." + key + " = " + value.dump() + ": expected a number");
     char text[64];
     std::snprintf(text, sizeof text, "%.17g", value.get<double>());
-    overrides.push_back(key + "=" + text);
+    design.overrides.push_back(key + "=" + text);
+    design.hardware = design.hardware || key.rfind("controller.", 0) != 0;
   }
-  return overrides;
+  return design;
+}
+
+const ControllerParams* passive_of(const studies::Study& study) {
+  for (const auto& c : study.controllers) {
+    if (c.name == "passive") return &c;
+  }
+  for (const auto& c : study.controllers) {
+    if (c.law == ControlLaw::passive) return &c;
+  }
+  return nullptr;
+}
+
+// The candidates of a study: each controller on the study's truck, except the designed
+// one, which gets the design's hardware and gains; and, when the design changes
+// hardware, that hardware with the valve held at the passive opening (a column of its
+// own, "<controller>_failsafe"), appended to the study's controllers.
+std::vector<Candidate> study_candidates(studies::Study& study, const SimulateOptions& options) {
+  std::vector<Candidate> candidates;
+  if (options.design.empty()) {
+    for (const auto& controller : study.controllers) candidates.push_back({study.truck, controller});
+    return candidates;
+  }
+  const DesignFile design = read_design_file(options.design);
+  std::vector<std::string> overrides = design.overrides;
+  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+  const studies::Study designed = studies::load_study(options.study, overrides);
+  const ControllerParams* designed_controller = nullptr;
+  for (const auto& c : designed.controllers) {
+    if (c.name == design.controller) designed_controller = &c;
+  }
+  if (!designed_controller)
+    throw InputError(options.design + ": controller = \"" + design.controller + "\": the study " + options.study +
+                     " runs no controller of that name");
+  for (const auto& controller : study.controllers) {
+    if (controller.name == design.controller) {
+      candidates.push_back({designed.truck, *designed_controller});
+    } else {
+      candidates.push_back({study.truck, controller});
+    }
+  }
+  if (const ControllerParams* passive = passive_of(study); passive && design.hardware) {
+    ControllerParams failsafe = *passive;
+    failsafe.name = design.controller + "_failsafe";
+    candidates.push_back({designed.truck, failsafe});
+    study.controllers.push_back(failsafe);
+  }
+  return candidates;
 }
 
 void run_simulate(const SimulateOptions& options) {
-  std::vector<std::string> overrides;
-  if (!options.design.empty()) overrides = design_overrides(options.design);
-  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
-  const studies::Study study = studies::load_study(options.study, overrides);
+  studies::Study study = studies::load_study(options.study, options.overrides);
   if (study.controllers.empty())
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
   if (study.scenarios.empty())
     throw InputError(options.study + ": the study defines no [scenario.<name>] table");
+  for (const auto& warning : study.warnings) std::cerr << "hydroride: warning: " << warning << "\n";
   const std::filesystem::path out(options.out);
   studies::ResultGrid results(study.scenarios.size());
-  std::vector<Candidate> candidates;
-  for (const auto& controller : study.controllers) candidates.push_back({study.truck, controller});
+  const std::vector<Candidate> candidates = study_candidates(study, options);
 
+  // Through the cell executor: spread over the ranks under mpirun, the same numbers.
+  results = cluster::evaluate_grid(study.scenarios, candidates, options.threads);
   if (options.timeseries) {
-    const int runs = static_cast<int>(study.scenarios.size() * candidates.size());
-    for (auto& row : results) row.resize(candidates.size());
+    // One recorded run per scenario and controller; of a set, its first member only,
+    // under the set's name (the others differ in their road's realization).
+    std::vector<std::size_t> recorded;
+    for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
+      if (s == 0 || study.scenario_info[s].group != study.scenario_info[s - 1].group) recorded.push_back(s);
+    }
+    const int runs = static_cast<int>(recorded.size() * candidates.size());
     const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(team)
     for (int run = 0; run < runs; ++run) {
-      const std::size_t s = run / candidates.size(), c = run % candidates.size();
+      const std::size_t s = recorded[run / candidates.size()], c = run % candidates.size();
       TimeSeries series;
-      results[s][c] = simulate(study.scenarios[s], candidates[c], &series);
-      studies::write_timeseries_csv(
-          out / study.scenarios[s].name / (study.controllers[c].name + ".csv"), series,
-          options.record_every);
+      simulate(study.scenarios[s], candidates[c], &series);
+      studies::write_timeseries_csv(out / study.scenario_info[s].group / (study.controllers[c].name + ".csv"),
+                                    series, options.record_every);
     }
-  } else {
-    // Through the cell executor: spread over the ranks under mpirun, the same numbers.
-    results = cluster::evaluate_grid(study.scenarios, candidates, options.threads);
   }
   studies::write_metrics_json(out / "metrics.json", study, results);
   studies::write_comparison_csv(out / "comparison.csv", study, results);
@@ -102,17 +160,23 @@ void register_simulate_command(CLI::App& app) {
       "The study is layered over the embedded reference truck, so it needs to give only\n"
       "what differs (see studies/paper.toml). Writes DIR/metrics.json, DIR/comparison.md\n"
       "and DIR/comparison.csv (improvements over `passive` in percent, the paper's figures\n"
-      "beside them) and, with --timeseries, DIR/<scenario>/<controller>.csv.");
+      "beside them) and, with --timeseries, DIR/<scenario>/<controller>.csv.\n"
+      "A scenario set ([scenario_set.<name>]) is reported as the mean over its members with\n"
+      "its 95% interval, improvements paired road by road; metrics.json has every road.\n"
+      "--design gives the designed controller (best.json's \"controller\") the design's\n"
+      "hardware and gains; the other controllers keep the study's truck, and a column\n"
+      "<controller>_failsafe shows the designed hardware with the valve at the passive opening.");
   cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
   cmd->add_option("--set", options->overrides,
                   "Override a study value, e.g. --set strut.front.precharge_Pa=3.1e6 (repeatable)");
   cmd->add_option("--design", options->design,
-                  "Apply a design file (optimize's best.json) before the --set overrides")
+                  "A design file (optimize's best.json) for its controller, applied before the --set overrides")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--timeseries", options->timeseries,
-                "Also write every run's time series (body states and accelerations, strut "
-                "strokes and forces, valve openings, tyre forces)");
+                "Also write the runs' time series (body states and accelerations, strut "
+                "strokes and forces, valve openings, tyre forces): every scenario's, and of a set "
+                "its first member's, in DIR/<scenario or set>/<controller>.csv");
   cmd->add_option("--record-every", options->record_every,
                   "Keep every n-th step in the time series")
       ->check(CLI::PositiveNumber)->capture_default_str();

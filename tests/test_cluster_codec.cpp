@@ -39,6 +39,8 @@ Scenario unusual_scenario() {
   s.longitudinal = {-1.5, 0.75, 0.5, 0.25};
   s.lateral = {0.8, 1.0, 0.25, 0.125};
   s.gas_temperature_K = 301.5;
+  s.payload_fraction = 0.875;
+  s.payload_offset_m = 0.3;
   s.initial_displacement[2] = 0.01;
   return s;
 }

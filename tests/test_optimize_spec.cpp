@@ -93,7 +93,7 @@ TEST_CASE("a design study reads into its spec") {
   CHECK(spec.objective.terms[0].weight == 2.0);
   CHECK(spec.objective.terms[0].scenarios == std::vector<int>{0, 1});
   CHECK(spec.objective.terms[1].scenarios == std::vector<int>{0});
-  CHECK(spec.objective.terms[1].aggregate == Aggregate::worst);
+  CHECK(spec.objective.terms[1].aggregate.kind == Aggregate::worst);
   REQUIRE(spec.constraints.size() == 2);
   CHECK(spec.constraints[0].name == "bumpstop_hits_eq");
   CHECK(spec.constraints[0].op == ConstraintOp::equal);

@@ -248,11 +248,11 @@ HYDRORIDE_CODEC_SIZE(Candidate, 816);
 
 HYDRORIDE_CODEC_SIZE(Manoeuvre, 32);
 HYDRORIDE_CODEC_SIZE(RoadProfile, 64);
-HYDRORIDE_CODEC_SIZE(Scenario, 240);
+HYDRORIDE_CODEC_SIZE(Scenario, 256);
 [[maybe_unused]] void scenario_field_count(const Scenario& s) {
   [[maybe_unused]] const auto& [m1, m2, m3, m4] = s.longitudinal;
   [[maybe_unused]] const auto& [r1, r2, r3, r4] = *s.road;
-  [[maybe_unused]] const auto& [s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11] = s;
+  [[maybe_unused]] const auto& [s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13] = s;
 }
 
 void encode_manoeuvre(ByteWriter& out, const Manoeuvre& m) {
@@ -290,6 +290,8 @@ void encode_without_road(ByteWriter& out, const Scenario& s) {
   out.str(s.name);
   for (const double v : {s.speed_mps, s.duration_s, s.dt_s, s.warmup_s}) out.f64(v);
   out.str(s.load_case);
+  out.f64(s.payload_fraction);
+  out.f64(s.payload_offset_m);
   encode_manoeuvre(out, s.longitudinal);
   encode_manoeuvre(out, s.lateral);
   out.f64(s.gas_temperature_K);
@@ -311,6 +313,8 @@ Scenario decode_scenario(ByteReader& in) {
   s.name = in.str();
   for (double* v : {&s.speed_mps, &s.duration_s, &s.dt_s, &s.warmup_s}) *v = in.f64();
   s.load_case = in.str();
+  s.payload_fraction = in.f64();
+  s.payload_offset_m = in.f64();
   s.longitudinal = decode_manoeuvre(in);
   s.lateral = decode_manoeuvre(in);
   s.gas_temperature_K = in.f64();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "hydroride/constants.hpp"
 #include "hydroride/strut_law.hpp"
@@ -195,10 +196,21 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
   const TruckParams& truck = candidate.truck;
   LaneConfig& c = lane.config;
   const LoadCase* load = nullptr;
-  for (const auto& l : truck.load_cases) {
-    if (l.name == scenario.load_case) load = &l;
+  PayloadBody payload;  // the body at the scenario's payload fraction, when it sets one
+  if (scenario.payload_fraction >= 0.0) {
+    try {
+      payload = payload_body(truck, scenario.payload_fraction, scenario.payload_offset_m);
+    } catch (const std::invalid_argument& error) {
+      return reject(error.what());
+    }
+    load = &payload.load;
+  } else {
+    for (const auto& l : truck.load_cases) {
+      if (l.name == scenario.load_case) load = &l;
+    }
+    if (!load) return reject("the truck has no load case '" + scenario.load_case + "'");
   }
-  if (!load) return reject("the truck has no load case '" + scenario.load_case + "'");
+  const double y_cg = payload.cg_lateral_m;
   const double a = cg_to_front_axle_m(truck, *load), b = cg_to_rear_axle_m(truck, *load);
   c.sprung_kg = load->sprung_mass_kg;
   c.pitch_inertia = load->pitch_inertia_kgm2;
@@ -213,7 +225,7 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
     const double temperature = scenario.gas_temperature_K > 0.0
                                    ? scenario.gas_temperature_K
                                    : truck.strut(axle).precharge_temperature_K;
-    c.strut.emplace_back(truck.strut(axle), static_strut_load_N(*load, axle), temperature);
+    c.strut.emplace_back(truck.strut(axle), static_corner_load_N(truck, *load, i, y_cg), temperature);
     if (!c.strut.back().feasible() && lane.running) {
       lane.result.status = RunStatus::infeasible;
       lane.result.reason = std::string("strut ") + axle_name(axle) + ", load case " + load->name +
@@ -221,7 +233,7 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
       lane.running = false;
     }
     c.x[i] = axle == Axle::front ? a : -b;
-    c.y[i] = (corner_is_left(i) ? 0.5 : -0.5) * ap.strut_spacing_m;
+    c.y[i] = (corner_is_left(i) ? 0.5 : -0.5) * ap.strut_spacing_m - y_cg;
     c.unsprung_kg[i] = ap.unsprung_mass_kg;
     c.tyre_k[i] = ap.tyre_stiffness_Npm;
     c.tyre_c[i] = ap.tyre_damping_Nspm;
@@ -264,7 +276,7 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
   }
   c.gains = control_gains(c);
   for (const auto& point : truck.points) {
-    c.points.push_back({a - point.x_behind_front_axle_m, point.y_left_m,
+    c.points.push_back({a - point.x_behind_front_axle_m, point.y_left_m - y_cg,
                         point.height_m - (load->cg_height_m)});
     c.point_names.push_back(point.name);
   }

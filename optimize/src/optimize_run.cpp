@@ -9,8 +9,11 @@
 #include <memory>
 #include <thread>
 
+#include <time.h>
+
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/design_problem.hpp"
+#include "hydroride/optimize/validation.hpp"
 #include "run_context.hpp"
 #include "run_directory.hpp"
 
@@ -46,7 +49,66 @@ std::vector<ReferenceDesign> reference_designs(const studies::Study& study, cons
   return designs;
 }
 
+const ControllerParams* passive_controller(const studies::Study& study) {
+  for (const auto& c : study.controllers) {
+    if (c.name == "passive") return &c;
+  }
+  for (const auto& c : study.controllers) {
+    if (c.law == ControlLaw::passive) return &c;
+  }
+  return nullptr;
+}
+
+double process_cpu_time_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The failsafe design on the training scenarios, and the best and reference designs on
+// the validation scenarios.
+EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spec, const DesignProblem& problem,
+                            const OptimizeRun& run, int threads) {
+  EndEvaluations end;
+  const LoggedEvaluation& best = run.evaluations[run.best];
+  const Candidate design = problem.candidate(best.values);
+  Candidate failsafe;
+  end.has_failsafe = failsafe_candidate(study, spec, design, failsafe);
+  if (end.has_failsafe) end.failsafe = problem.evaluate({failsafe}, threads).front();
+  const ValidationView view = validation_view(study, spec);
+  if (view.empty()) return end;
+  const DesignProblem validation(view.study, view.spec);
+  std::vector<Candidate> batch{design, validation.study_candidate(spec.objective.reference)};
+  const ControllerParams* passive = passive_controller(study);
+  if (passive) batch.push_back(validation.study_candidate(passive->name));
+  if (end.has_failsafe) batch.push_back(failsafe);
+  auto results = validation.evaluate(batch, threads);
+  end.validated = true;
+  end.best = results[0];
+  end.reference = results[1];
+  if (passive) end.passive = results[2];
+  if (end.has_failsafe) end.failsafe_validation = results.back();
+  if (end.reference.status == RunStatus::ok) {
+    const Scorer scorer(view.spec, validation.metric_names(), validation.scenario_names(), end.reference);
+    end.best_score = scorer.score(end.best);
+    end.reference_score = scorer.score(end.reference);
+  }
+  return end;
+}
+
 }  // namespace
+
+bool failsafe_candidate(const studies::Study& study, const OptimizeSpec& spec, const Candidate& design,
+                        Candidate& failsafe) {
+  bool hardware = false;
+  for (const auto& v : spec.variables) {
+    for (const auto& key : v.keys) hardware = hardware || key.rfind("controller.", 0) != 0;
+  }
+  const ControllerParams* passive = passive_controller(study);
+  if (!hardware || !passive) return false;
+  failsafe = {design.truck, *passive};
+  return true;
+}
 
 std::string study_fingerprint(const studies::StudyDocument& document) {
   return detail::document_fingerprint("optimize", document);
@@ -54,6 +116,7 @@ std::string study_fingerprint(const studies::StudyDocument& document) {
 
 OptimizeRun run_optimization(const studies::StudyDocument& document, const studies::Study& study,
                              const OptimizeSpec& spec, const RunOptions& options) {
+  const double cpu_start_s = process_cpu_time_s();
   const DesignProblem problem(study, spec);
   std::vector<std::string> variable_names, constraint_names;
   for (const auto& v : spec.variables) variable_names.push_back(v.name);
@@ -187,6 +250,8 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   result.searches = std::move(reports);
   result.reference_objective = scorer.reference_objective();
   result.failure_objective = scorer.failure_objective();
+  if (result.best >= 0) result.end = evaluate_end(study, spec, problem, result, options.threads);
+  result.cpu_time_s = process_cpu_time_s() - cpu_start_s;
   return result;
 }
 

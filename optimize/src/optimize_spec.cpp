@@ -2,6 +2,7 @@
 #include "hydroride/optimize/optimize_spec.hpp"
 
 #include <cstdio>
+#include <numeric>
 
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
@@ -9,8 +10,6 @@
 #include "spec_reading.hpp"
 
 namespace hydroride::optimize {
-
-const char* aggregate_name(Aggregate aggregate) { return aggregate == Aggregate::worst ? "worst" : "mean"; }
 
 const char* constraint_op_text(ConstraintOp op) {
   switch (op) {
@@ -38,28 +37,72 @@ std::vector<std::string> string_list(TableReader& table, std::string_view key) {
   return names;
 }
 
-std::vector<int> scenario_indices(TableReader& table, std::string_view key,
-                                  const std::vector<std::string>& evaluated) {
+std::vector<int> scenario_indices(TableReader& table, std::string_view key, const EvaluatedScenarios& evaluated) {
   std::vector<int> indices;
   if (!table.has(key)) {
-    for (std::size_t s = 0; s < evaluated.size(); ++s) indices.push_back(static_cast<int>(s));
+    for (std::size_t s = 0; s < evaluated.names.size(); ++s) indices.push_back(static_cast<int>(s));
     return indices;
   }
   std::string known;
-  for (const auto& name : evaluated) known += (known.empty() ? "" : ", ") + name;
+  for (std::size_t s = 0; s < evaluated.names.size(); ++s) {
+    if (s == 0 || evaluated.groups[s] != evaluated.groups[s - 1])
+      known += (known.empty() ? "" : ", ") + evaluated.groups[s];
+  }
   for (const auto& name : string_list(table, key)) {
-    int found = -1;
-    for (std::size_t s = 0; s < evaluated.size(); ++s) {
-      if (evaluated[s] == name) found = static_cast<int>(s);
+    bool found = false;
+    for (std::size_t s = 0; s < evaluated.names.size(); ++s) {
+      if (evaluated.names[s] != name && evaluated.groups[s] != name) continue;
+      found = true;
+      for (const int i : indices) {
+        if (i == static_cast<int>(s)) table.fail(key, "'" + name + "' is listed twice (or in a set listed too)");
+      }
+      indices.push_back(static_cast<int>(s));
     }
-    if (found < 0) table.fail(key, "'" + name + "' is not among the evaluated scenarios (" + known + ")");
-    for (const int s : indices) {
-      if (s == found) table.fail(key, "'" + name + "' is listed twice");
-    }
-    indices.push_back(found);
+    if (!found) table.fail(key, "'" + name + "' is not among the evaluated scenarios or sets (" + known + ")");
   }
   if (indices.empty()) table.fail(key, "must name at least one scenario");
   return indices;
+}
+
+EvaluatedScenarios read_evaluated_scenarios(const studies::StudyDocument& document, TableReader& table,
+                                            const studies::Study& study, OptimizeSpec& spec) {
+  EvaluatedScenarios all, evaluated;
+  for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
+    all.names.push_back(study.scenarios[s].name);
+    all.groups.push_back(study.scenario_info[s].group);
+  }
+  if (all.names.empty()) throw InputError(document.name() + ": the study runs no scenario");
+  spec.scenarios = scenario_indices(table, "scenarios", all);
+  for (const int s : spec.scenarios) {
+    evaluated.names.push_back(all.names[s]);
+    evaluated.groups.push_back(all.groups[s]);
+    spec.scenario_weights.push_back(study.scenario_info[s].weight);
+  }
+  return evaluated;
+}
+
+void link_validation(const studies::Study& study, OptimizeSpec& spec) {
+  std::vector<int> every(study.validation.scenarios.size()), positions(spec.scenarios.size());
+  std::iota(every.begin(), every.end(), 0);
+  std::iota(positions.begin(), positions.end(), 0);
+  for (const int v : validation_of(positions, spec.scenarios, study, every)) {
+    spec.validation.push_back(v);
+    spec.validation_weights.push_back(study.validation.info[v].weight);
+  }
+  for (const auto& c : spec.constraints)
+    spec.validation_constraints.push_back(validation_of(c.scenarios, spec.scenarios, study, spec.validation));
+}
+
+std::vector<int> validation_of(const std::vector<int>& training, const std::vector<int>& evaluated,
+                               const studies::Study& study, const std::vector<int>& validation) {
+  std::vector<int> out;
+  for (std::size_t v = 0; v < validation.size(); ++v) {
+    const auto& identity = study.validation.info[validation[v]].identity;
+    bool matched = false;
+    for (const int t : training) matched = matched || study.scenario_info[evaluated[t]].identity == identity;
+    if (matched) out.push_back(static_cast<int>(v));
+  }
+  return out;
 }
 
 bool is_plain_name(std::string_view name) {
@@ -151,12 +194,7 @@ OptimizeSpec read_optimize_spec(const studies::StudyDocument& document, const st
   if (!controller) table->fail("controller", "the study runs no controller of that name (it runs: " + names + ")");
   const Candidate base{study.truck, *controller};
 
-  std::vector<std::string> all;
-  for (const auto& s : study.scenarios) all.push_back(s.name);
-  if (all.empty()) throw InputError(document.name() + ": the study runs no scenario");
-  spec.scenarios = detail::scenario_indices(*table, "scenarios", all);
-  std::vector<std::string> evaluated;
-  for (const int s : spec.scenarios) evaluated.push_back(all[s]);
+  const auto evaluated = detail::read_evaluated_scenarios(document, *table, study, spec);
 
   spec.variables = detail::read_design(document, base, spec.start);
   spec.settings = read_settings(*table, static_cast<int>(spec.variables.size()));
@@ -165,6 +203,10 @@ OptimizeSpec read_optimize_spec(const studies::StudyDocument& document, const st
   const auto metrics = metric_names_of(base);
   spec.objective = detail::read_objective(document, study, evaluated, metrics);
   spec.constraints = detail::read_constraints(document, evaluated, metrics);
+
+  detail::link_validation(study, spec);
+  for (const auto& t : spec.objective.terms)
+    spec.validation_terms.push_back(detail::validation_of(t.scenarios, spec.scenarios, study, spec.validation));
   return spec;
 }
 

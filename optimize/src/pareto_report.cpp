@@ -1,6 +1,7 @@
 // front.csv, front.json and summary.md of a Pareto study.
 #include "hydroride/optimize/pareto_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/optimize/validation.hpp"
 #include "spec_reading.hpp"
 #include "report_writing.hpp"
 
@@ -44,6 +46,50 @@ Json quality_json(const FrontQuality& q) {
           {"points_beyond_reference", q.beyond_reference}};
 }
 
+Json named(const ParetoSpec& spec, const std::vector<double>& values) {
+  Json out = Json::object();
+  for (std::size_t i = 0; i < spec.objectives.size() && i < values.size(); ++i)
+    out[spec.objectives[i].name] = number(values[i]);
+  return out;
+}
+
+Json constraints_of(const ParetoSpec& spec, const MultiScore& score) {
+  Json out = Json::object();
+  for (std::size_t c = 0; c < spec.design.constraints.size() && c < score.constraints.size(); ++c)
+    out[spec.design.constraints[c].name] = number(score.constraints[c]);
+  return out;
+}
+
+// The metrics the objectives are made of, once each.
+std::vector<std::string> objective_metrics(const ParetoSpec& spec) {
+  std::vector<std::string> metrics;
+  for (const auto& o : spec.objectives) {
+    for (const auto& t : o.objective.terms) {
+      if (std::find(metrics.begin(), metrics.end(), t.metric) == metrics.end()) metrics.push_back(t.metric);
+    }
+  }
+  return metrics;
+}
+
+// A front point's paired improvement over the reference, per objective metric, over all
+// the scenarios of a run (training or validation).
+Json improvements_json(const std::vector<std::string>& wanted, const std::vector<std::string>& metric_names,
+                       const PointResult& point, const PointResult& reference, const std::vector<double>& weights) {
+  Json out = Json::object();
+  if (point.status != RunStatus::ok || reference.status != RunStatus::ok) return out;
+  std::vector<int> all(weights.size());
+  for (std::size_t s = 0; s < all.size(); ++s) all[s] = static_cast<int>(s);
+  for (const auto& row : metric_statistics(point, reference, metric_names, all, weights)) {
+    if (std::find(wanted.begin(), wanted.end(), row.metric) == wanted.end() || !row.has_improvement) continue;
+    const auto& i = row.improvement_pct;
+    out[row.metric] = {{"mean_pct", i.mean},
+                       {"std_pct", i.std},
+                       {"ci95_pct", i.defined ? Json::array({i.low, i.high}) : Json(nullptr)},
+                       {"n", i.n}};
+  }
+  return out;
+}
+
 std::string tuple(const std::vector<double>& values) {
   std::string text = "(";
   for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + fmt(values[i]);
@@ -70,6 +116,42 @@ std::string method_label(const ParetoMethodSettings& m) {
   std::string label;
   for (const auto& s : stages) label += (label.empty() ? "" : " + ") + s;
   return label;
+}
+
+// Plain warnings: front points that break a constraint on the validation roads, and
+// objective metrics whose validation improvement falls short of training's beyond its
+// interval.
+std::vector<std::string> validation_warnings(const ParetoSpec& spec, const ParetoRun& run) {
+  std::vector<std::string> warnings;
+  const auto& v = run.validation;
+  if (!v.ran) return warnings;
+  const auto wanted = objective_metrics(spec);
+  const auto& reference_row = run.evaluations[run.markers.front().row];
+  std::vector<int> training_all(spec.design.scenario_weights.size()), validation_all(v.weights.size());
+  for (std::size_t s = 0; s < training_all.size(); ++s) training_all[s] = static_cast<int>(s);
+  for (std::size_t s = 0; s < validation_all.size(); ++s) validation_all[s] = static_cast<int>(s);
+  int infeasible = 0;
+  for (std::size_t p = 0; p < run.front.points.size(); ++p) {
+    const auto& row = run.evaluations[run.front.points[p]];
+    if (!v.point_scores[p].feasible) ++infeasible;
+    if (row.result.status != RunStatus::ok || v.points[p].status != RunStatus::ok ||
+        reference_row.result.status != RunStatus::ok || v.markers.front().status != RunStatus::ok)
+      continue;
+    const auto t = metric_statistics(row.result, reference_row.result, run.metric_names, training_all,
+                                     spec.design.scenario_weights);
+    const auto w = metric_statistics(v.points[p], v.markers.front(), v.metric_names, validation_all, v.weights);
+    for (std::size_t m = 0; m < t.size(); ++m) {
+      if (std::find(wanted.begin(), wanted.end(), t[m].metric) == wanted.end()) continue;
+      if (!t[m].has_improvement || !w[m].has_improvement) continue;
+      const auto text = overfitting_warning("front point " + std::to_string(p + 1) + ", " + t[m].metric,
+                                            t[m].improvement_pct, w[m].improvement_pct);
+      if (!text.empty()) warnings.push_back(text);
+    }
+  }
+  if (infeasible > 0)
+    warnings.push_back(std::to_string(infeasible) + " of " + std::to_string(run.front.points.size()) +
+                       " front points break a constraint on the validation roads");
+  return warnings;
 }
 
 }  // namespace
@@ -112,14 +194,28 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
   json["spread"] = number(run.front.spread);
   json["widest_gap"] = number(run.front.widest_gap);
   json["points_beyond_reference"] = run.front.beyond_reference;
+  const auto wanted = objective_metrics(spec);
+  const auto& reference_row = run.evaluations[run.markers.front().row];
   Json points = Json::array();
-  for (const int k : run.front.points) {
-    const auto& row = run.evaluations[k];
-    points.push_back({{"design", design_of(spec, row)},
-                      {"objectives", objectives_of(spec, row)},
-                      {"search", row.search},
-                      {"eval", row.eval},
-                      {"phase", row.phase}});
+  for (std::size_t p = 0; p < run.front.points.size(); ++p) {
+    const auto& row = run.evaluations[run.front.points[p]];
+    Json point = {{"design", design_of(spec, row)},
+                  {"objectives", objectives_of(spec, row)},
+                  {"search", row.search},
+                  {"eval", row.eval},
+                  {"phase", row.phase}};
+    point["training_improvement_over_reference"] =
+        improvements_json(wanted, run.metric_names, row.result, reference_row.result, spec.design.scenario_weights);
+    if (run.validation.ran) {
+      const auto& v = run.validation;
+      point["validation"] = {
+          {"objectives", named(spec, v.point_scores[p].objectives)},
+          {"feasible", v.point_scores[p].feasible},
+          {"constraints", constraints_of(spec, v.point_scores[p])},
+          {"improvement_over_reference", improvements_json(wanted, v.metric_names, v.points[p], v.markers.front(),
+                                                           v.weights)}};
+    }
+    points.push_back(std::move(point));
   }
   json["points"] = points;
   Json markers = Json::array();
@@ -131,6 +227,11 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
                    {"dominated_by_front", m.dominated_by >= 0}};
     if (m.dominated_by >= 0) marker["dominated_by"] = objectives_of(spec, run.evaluations[m.dominated_by]);
     if (!row.result.reason.empty()) marker["reason"] = row.result.reason;
+    if (run.validation.ran) {
+      const std::size_t k = static_cast<std::size_t>(&m - run.markers.data());
+      marker["validation"] = {{"objectives", named(spec, run.validation.marker_scores[k].objectives)},
+                              {"feasible", run.validation.marker_scores[k].feasible}};
+    }
     markers.push_back(marker);
   }
   json["markers"] = markers;
@@ -149,6 +250,10 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
                            {"evaluations", s.evaluations}});
   }
   json["subproblems"] = subproblems;
+  if (run.validation.ran) {
+    json["validation_scenarios"] = run.validation.scenario_names;
+    json["validation_warnings"] = validation_warnings(spec, run);
+  }
   if (run.peer.ran) {
     Json peer = {{"algorithm", run.peer.algorithm},
                  {"population", run.peer.population},
@@ -177,6 +282,31 @@ std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpe
   if (run.front.beyond_reference > 0)
     md << "\n" << run.front.beyond_reference
        << " front points lie beyond the reference point and add nothing to the hypervolume.\n";
+  if (run.validation.ran) {
+    const auto& v = run.validation;
+    md << "\n## Validation\n\nEvery front point again on " << v.scenario_names.size()
+       << " scenarios the search never saw (the same objectives and constraints):\n\n"
+          "| point | training objectives | validation objectives | feasible on validation |\n|---:|---|---|---|\n";
+    for (std::size_t p = 0; p < run.front.points.size(); ++p) {
+      const auto& row = run.evaluations[run.front.points[p]];
+      md << "| " << p + 1 << " | " << tuple(row.objectives) << " | " << tuple(v.point_scores[p].objectives) << " | "
+         << (v.point_scores[p].feasible ? "yes" : "**no**") << " |\n";
+    }
+    for (std::size_t k = 0; k < run.markers.size(); ++k)
+      md << "| " << run.markers[k].name << " | " << tuple(run.evaluations[run.markers[k].row].objectives) << " | "
+         << tuple(v.marker_scores[k].objectives) << " | " << (v.marker_scores[k].feasible ? "yes" : "**no**")
+         << " |\n";
+    const auto warnings = validation_warnings(spec, run);
+    for (const auto& w : warnings) md << "\n> **Warning:** " << w << ".\n";
+    if (warnings.empty())
+      md << "\nEvery front point holds its constraints on the validation roads, and no objective metric falls "
+            "short of its training improvement beyond the validation interval.\n";
+    md << "\nThe improvement of each point over the reference, per metric, with its 95% interval paired road by "
+          "road, is in front.json.\n";
+  } else {
+    md << "\nThe study has no `[validation]` table: the front is about the roads it was searched on.\n";
+  }
+  for (const auto& w : study.warnings) md << "\n> **Warning:** " << w << ".\n";
   md << "\n| design | objectives | feasible | dominated by the front |\n|---|---|---|---|\n";
   for (const auto& m : run.markers) {
     const auto& row = run.evaluations[m.row];

@@ -18,7 +18,9 @@
 #include "hydroride/optimize/pareto_archive.hpp"
 #include "hydroride/optimize/progress_line.hpp"
 #include "hydroride/optimize/score.hpp"
+#include "hydroride/optimize/validation.hpp"
 #include "run_directory.hpp"
+#include "spec_reading.hpp"
 
 namespace hydroride::optimize {
 
@@ -187,6 +189,41 @@ FrontQuality quality_of(const std::vector<LoggedEvaluation>& rows, const std::ve
 }
 
 // The reference first, then the other markers.
+// The front points and the markers on the validation scenarios, one batch.
+ParetoValidation validate_front(const studies::Study& study, const ParetoSpec& spec, const DesignProblem& problem,
+                                const ParetoRun& run, int threads) {
+  ParetoValidation out;
+  const ValidationView view = validation_view(study, spec.design);
+  if (view.empty()) return out;
+  ParetoSpec vspec = spec;
+  vspec.design = view.spec;
+  for (auto& o : vspec.objectives) {
+    for (auto& t : o.objective.terms)
+      t.scenarios = detail::validation_of(t.scenarios, spec.design.scenarios, study, spec.design.validation);
+  }
+  const DesignProblem validation(view.study, vspec.design);
+  std::vector<Candidate> batch;
+  for (const auto& m : run.markers) batch.push_back(validation.study_candidate(m.name));
+  for (const int k : run.front.points) batch.push_back(problem.candidate(run.evaluations[k].values));
+  auto results = validation.evaluate(batch, threads);
+  const ObjectiveScorer scorer(vspec, validation, results.front());
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    Score first;
+    const MultiScore score = scorer.score(results[k], first);
+    const bool marker = k < run.markers.size();
+    (marker ? out.markers : out.points).push_back(std::move(results[k]));
+    (marker ? out.marker_scores : out.point_scores).push_back(score);
+  }
+  out.ran = true;
+  out.metric_names = validation.metric_names();
+  out.scenario_names = validation.scenario_names();
+  for (const auto& info : view.study.scenario_info) {
+    out.groups.push_back(info.group);
+    out.weights.push_back(info.weight);
+  }
+  return out;
+}
+
 std::vector<std::string> marker_designs(const ParetoSpec& spec) {
   std::vector<std::string> names{spec.reference};
   for (const auto& m : spec.markers) {
@@ -346,6 +383,8 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
   run.session_time_s = source.session_s();
   run.total_time_s = source.now_s();
   run.session_evaluations = source.session_evaluations();
+  run.metric_names = problem.metric_names();
+  run.validation = validate_front(study, spec, problem, run, options.threads);
   return run;
 }
 

@@ -76,15 +76,11 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   if (!runs_controller(study, design.controller))
     table->fail("controller", "the study runs no controller of that name (it runs: " + controller_list(study) + ")");
   const Candidate base = base_candidate(study, design);
-  std::vector<std::string> all;
-  for (const auto& s : study.scenarios) all.push_back(s.name);
-  if (all.empty()) throw InputError(document.name() + ": the study runs no scenario");
-  design.scenarios = detail::scenario_indices(*table, "scenarios", all);
-  std::vector<std::string> evaluated;
-  for (const int s : design.scenarios) evaluated.push_back(all[s]);
+  const auto evaluated = detail::read_evaluated_scenarios(document, *table, study, design);
   design.variables = detail::read_design(document, base, design.start);
   const auto metrics = metric_names_of(base);
   design.constraints = detail::read_constraints(document, evaluated, metrics);
+  detail::link_validation(study, design);
 
   spec.reference = table->string_or("reference", "passive");
   if (!runs_controller(study, spec.reference))
@@ -115,7 +111,7 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
       spec.objectives.push_back(std::move(o));
     });
   } else {
-    spec.objectives = default_objectives(static_cast<int>(evaluated.size()), spec.reference);
+    spec.objectives = default_objectives(static_cast<int>(evaluated.names.size()), spec.reference);
   }
   const int m = static_cast<int>(spec.objectives.size());
   if (m < 2 || m > 3)

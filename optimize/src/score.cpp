@@ -39,7 +39,8 @@ bool better(const Score& a, const Score& b) {
 
 Scorer::Scorer(const OptimizeSpec& spec, const std::vector<std::string>& metric_names,
                const std::vector<std::string>& scenario_names, const PointResult& reference)
-    : reference_(reference.metrics) {
+    : reference_(reference.metrics), weights_(spec.scenario_weights) {
+  weights_.resize(scenario_names.size(), 1.0);
   const std::string& ref = spec.objective.reference;
   if (reference.status != RunStatus::ok)
     throw InputError("objective.reference = \"" + ref + "\": the reference design does not run (" +
@@ -59,7 +60,7 @@ Scorer::Scorer(const OptimizeSpec& spec, const std::vector<std::string>& metric_
     terms_.push_back(std::move(term));
   }
   for (const auto& c : spec.constraints) {
-    Bound bound{index_of(metric_names, c.metric), c.op, c.value, c.relative, c.scenarios};
+    Bound bound{index_of(metric_names, c.metric), c.op, c.value, c.relative, c.scenarios, c.aggregate};
     if (bound.relative) {
       for (const int s : bound.scenarios) check_divisor(bound.metric, s, "constraint " + c.name);
     }
@@ -69,15 +70,39 @@ Scorer::Scorer(const OptimizeSpec& spec, const std::vector<std::string>& metric_
                                                              : 10.0 * reference_objective_;
 }
 
+void Scorer::gather(int metric, bool relative, const std::vector<int>& scenarios, const PointResult& point,
+                    std::vector<double>& values, std::vector<double>& weights) const {
+  values.clear();
+  weights.clear();
+  for (const int s : scenarios) {
+    double m = point.metrics[s][metric];
+    if (relative) m /= reference_[s][metric];
+    values.push_back(m);
+    weights.push_back(weights_[s]);
+  }
+}
+
 double Scorer::term_value(int k, const PointResult& point) const {
   const Term& term = terms_[k];
-  double mean = 0.0, worst = -INFINITY;
-  for (const int s : term.scenarios) {
-    const double ratio = point.metrics[s][term.metric] / reference_[s][term.metric];
-    mean += ratio / static_cast<double>(term.scenarios.size());
-    worst = std::max(worst, ratio);
+  if (term.aggregate.kind == Aggregate::mean || term.aggregate.kind == Aggregate::worst) {
+    // The weighted mean as sum_s ratio_s w_s / W: with unit weights the same bits as
+    // the plain mean of the ratios.
+    double total = 0.0;
+    for (const int s : term.scenarios) total += weights_[s];
+    double mean = 0.0, worst = -INFINITY;
+    for (const int s : term.scenarios) {
+      const double ratio = point.metrics[s][term.metric] / reference_[s][term.metric];
+      mean += ratio * weights_[s] / total;
+      if (weights_[s] > 0.0) worst = std::max(worst, ratio);
+    }
+    return term.aggregate.kind == Aggregate::worst ? worst : mean;
   }
-  return term.aggregate == Aggregate::worst ? worst : mean;
+  std::vector<double> values, weights;
+  gather(term.metric, true, term.scenarios, point, values, weights);
+  for (const double v : values) {
+    if (!std::isfinite(v)) return NAN;  // caught by score() as a failed run
+  }
+  return studies::aggregate(term.aggregate, values, weights);
 }
 
 Score Scorer::score(const PointResult& point) const {
@@ -91,13 +116,23 @@ Score Scorer::score(const PointResult& point) const {
   double objective = 0.0;
   for (std::size_t k = 0; k < terms_.size(); ++k) objective += terms_[k].weight * term_value(static_cast<int>(k), point);
   std::vector<double> constraints(bounds_.size(), -INFINITY);
+  std::vector<double> values, weights;
   for (std::size_t b = 0; b < bounds_.size(); ++b) {
     const Bound& bound = bounds_[b];
-    for (const int s : bound.scenarios) {
-      double m = point.metrics[s][bound.metric];
-      if (bound.relative) m /= reference_[s][bound.metric];
-      constraints[b] = std::max(constraints[b], constraint_value(bound.op, m, bound.value));
+    if (bound.aggregate.kind == Aggregate::worst) {
+      for (const int s : bound.scenarios) {
+        double m = point.metrics[s][bound.metric];
+        if (bound.relative) m /= reference_[s][bound.metric];
+        if (weights_[s] > 0.0) constraints[b] = std::max(constraints[b], constraint_value(bound.op, m, bound.value));
+      }
+      continue;
     }
+    gather(bound.metric, bound.relative, bound.scenarios, point, values, weights);
+    bool finite = true;
+    for (const double v : values) finite = finite && std::isfinite(v);
+    constraints[b] = finite ? constraint_value(bound.op, studies::aggregate(bound.aggregate, values, weights),
+                                               bound.value)
+                            : NAN;
   }
   // A metric that is not finite is a failed run the simulator did not catch: the point
   // stays infeasible rather than hand NLopt a NaN.

@@ -1,5 +1,7 @@
 // Reads [objective] (weighted, reference-normalised metric terms) and the [[constraint]]
 // tables, checking every metric name against the metrics a candidate reports.
+#include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "hydroride/input_error.hpp"
@@ -22,18 +24,64 @@ std::string read_metric(TableReader& table, const std::vector<std::string>& metr
   table.fail("metric", "not a metric (known: " + list + ")");
 }
 
-Aggregate read_aggregate(TableReader& table, Aggregate fallback) {
-  const std::string text =
-      table.choice_or("aggregate", {"mean", "worst"}, fallback == Aggregate::worst ? "worst" : "mean");
-  return text == "worst" ? Aggregate::worst : Aggregate::mean;
-}
+// Metrics that count events: their probability aggregate needs no event ("> 0").
+bool is_count_metric(const std::string& metric) { return metric == "bumpstop_hits"; }
 
 }  // namespace
 
+studies::AggregateSpec read_aggregate(TableReader& table, const studies::AggregateSpec& fallback, bool constraint,
+                                      const std::string& metric) {
+  studies::AggregateSpec spec = fallback;
+  if (table.has("aggregate")) {
+    const auto kind = studies::parse_aggregate_kind(table.string("aggregate"));
+    if (!kind)
+      table.fail("aggregate", constraint ? "expected worst, mean, quantile, cvar, mean_plus_k_std or probability"
+                                         : "expected mean, worst, quantile, cvar or mean_plus_k_std");
+    spec.kind = *kind;
+  }
+  if (spec.kind == Aggregate::probability && !constraint)
+    table.fail("aggregate", "a probability bounds a constraint; an objective term takes mean, worst, quantile, "
+                            "cvar or mean_plus_k_std");
+  const bool tail = spec.kind == Aggregate::quantile || spec.kind == Aggregate::cvar;
+  if (tail || table.has("q")) {
+    if (!tail) table.fail("q", "only a quantile or cvar aggregate takes a level q");
+    const double q = table.number_or("q", spec.q);
+    if (!(q > 0.0 && q < 1.0)) table.fail("q", "a quantile level must lie in (0, 1)");
+    spec.q = q;
+  }
+  if (table.has("k")) {
+    if (spec.kind != Aggregate::mean_plus_k_std) table.fail("k", "only a mean_plus_k_std aggregate takes k");
+    spec.k = table.non_negative_or("k", spec.k);
+  }
+  if (spec.kind == Aggregate::probability) {
+    if (table.has("event")) {
+      const std::string event = table.string("event");
+      char op[3] = {0, 0, 0};
+      double threshold = 0.0;
+      char rest = 0;
+      const int n = std::sscanf(event.c_str(), " %2[<>=] %lf %c", op, &threshold, &rest);
+      const auto parsed = n == 2 ? studies::parse_event_op(op) : std::nullopt;
+      if (!parsed || !std::isfinite(threshold))
+        table.fail("event", "expected a comparison with a number, such as \"> 0\" or \">= 0.01\"");
+      spec.event_op = *parsed;
+      spec.event_threshold = threshold;
+    } else if (is_count_metric(metric)) {
+      spec.event_op = studies::EventOp::greater;
+      spec.event_threshold = 0.0;
+    } else {
+      table.fail("aggregate", "the probability of " + metric + ", which is not a count, needs an event "
+                              "(event = \"> 0.01\", say)");
+    }
+  } else if (table.has("event")) {
+    table.fail("event", "only a probability aggregate takes an event");
+  }
+  return spec;
+}
+
 Objective read_objective_table(const StudyDocument& document, TableReader& table, const studies::Study& study,
-                               const std::vector<std::string>& evaluated, const std::vector<std::string>& metrics) {
+                               const EvaluatedScenarios& evaluated, const std::vector<std::string>& metrics) {
   Objective objective;
-  const Aggregate aggregate = read_aggregate(table, Aggregate::mean);
+  const studies::AggregateSpec aggregate = read_aggregate(table, studies::AggregateSpec{}, false, "");
   objective.reference = table.string_or("reference", "passive");
   bool known = false;
   std::string names;
@@ -48,7 +96,7 @@ Objective read_objective_table(const StudyDocument& document, TableReader& table
     term.metric = read_metric(term_table, metrics);
     term.weight = term_table.positive_or("weight", 1.0);
     term.scenarios = scenario_indices(term_table, "scenarios", evaluated);
-    term.aggregate = read_aggregate(term_table, aggregate);
+    term.aggregate = read_aggregate(term_table, aggregate, false, term.metric);
     term_table.finish();
     objective.terms.push_back(std::move(term));
   });
@@ -57,7 +105,7 @@ Objective read_objective_table(const StudyDocument& document, TableReader& table
 }
 
 Objective read_objective(const StudyDocument& document, const studies::Study& study,
-                         const std::vector<std::string>& evaluated, const std::vector<std::string>& metrics) {
+                         const EvaluatedScenarios& evaluated, const std::vector<std::string>& metrics) {
   TableReader root = TableReader::root(document);
   auto table = root.optional_table("objective");
   if (!table) throw InputError(document.name() + ": the study has no [objective] table");
@@ -66,8 +114,7 @@ Objective read_objective(const StudyDocument& document, const studies::Study& st
   return objective;
 }
 
-std::vector<Constraint> read_constraints(const StudyDocument& document,
-                                         const std::vector<std::string>& evaluated,
+std::vector<Constraint> read_constraints(const StudyDocument& document, const EvaluatedScenarios& evaluated,
                                          const std::vector<std::string>& metrics) {
   TableReader root = TableReader::root(document);
   std::vector<Constraint> constraints;
@@ -81,6 +128,9 @@ std::vector<Constraint> read_constraints(const StudyDocument& document,
     c.relative = table.boolean_or("relative", false);
     if (c.relative && !(c.value > 0.0)) table.fail("value", "a relative bound must be > 0");
     c.scenarios = scenario_indices(table, "scenarios", evaluated);
+    c.aggregate = read_aggregate(table, studies::AggregateSpec{Aggregate::worst}, true, c.metric);
+    if (c.aggregate.kind == Aggregate::probability && !(c.value >= 0.0 && c.value <= 1.0))
+      table.fail("value", "a probability bound must lie in [0, 1]");
     const char* suffix = c.op == ConstraintOp::less_equal ? "_le" : c.op == ConstraintOp::greater_equal ? "_ge" : "_eq";
     c.name = table.string_or("name", c.metric + suffix);
     if (!is_plain_name(c.name)) table.fail("name", "must be letters, digits and _");

@@ -13,10 +13,29 @@ namespace hydroride::optimize::detail {
 // A list of strings under `key`; fails naming the key when it is anything else.
 std::vector<std::string> string_list(studies::TableReader& table, std::string_view key);
 
-// Names of a `scenarios` list resolved to indices into `evaluated` (the scenarios every
-// point runs); a name outside it fails naming the key. Absent key: every index.
+// The scenarios every point runs: their names and the set (group) each came from.
+struct EvaluatedScenarios {
+  std::vector<std::string> names, groups;
+};
+
+// Names of a `scenarios` list (scenarios, or sets for all their members) resolved to
+// indices into `evaluated`; a name outside it fails naming the key. Absent key: every index.
 std::vector<int> scenario_indices(studies::TableReader& table, std::string_view key,
-                                  const std::vector<std::string>& evaluated);
+                                  const EvaluatedScenarios& evaluated);
+
+// Reads the `scenarios` key of [optimize] or [pareto] into spec.scenarios and their
+// weights; returns their names and groups.
+EvaluatedScenarios read_evaluated_scenarios(const studies::StudyDocument& document, studies::TableReader& table,
+                                            const studies::Study& study, OptimizeSpec& spec);
+// Fills spec.validation (the validation scenarios of the evaluated kinds), their weights
+// and each constraint's validation scenarios (after the constraints are read).
+void link_validation(const studies::Study& study, OptimizeSpec& spec);
+
+// The validation scenarios (positions in `validation`, indices into Study::validation)
+// of the same kind as any of the `training` scenarios (positions in `evaluated`, indices
+// into Study::scenarios): the same scenario table up to the road seed.
+std::vector<int> validation_of(const std::vector<int>& training, const std::vector<int>& evaluated,
+                               const studies::Study& study, const std::vector<int>& validation);
 
 // True for [A-Za-z0-9_]+: such a name is safe as a CSV column and a JSON key.
 bool is_plain_name(std::string_view name);
@@ -43,16 +62,18 @@ void for_each_table(const studies::StudyDocument& document, studies::TableReader
 
 // Terms, aggregate and reference of one objective table (the caller finishes it).
 Objective read_objective_table(const studies::StudyDocument& document, studies::TableReader& table,
-                               const studies::Study& study, const std::vector<std::string>& evaluated,
+                               const studies::Study& study, const EvaluatedScenarios& evaluated,
                                const std::vector<std::string>& metrics);
+// An aggregate's keys (aggregate, q, k, event) of a term or constraint table.
+studies::AggregateSpec read_aggregate(studies::TableReader& table, const studies::AggregateSpec& fallback,
+                                      bool constraint, const std::string& metric);
 
 // Readers of the sections, in the order read_optimize_spec calls them.
 std::vector<DesignVariable> read_design(const studies::StudyDocument& document, const Candidate& base,
                                         std::vector<double>& start);
 Objective read_objective(const studies::StudyDocument& document, const studies::Study& study,
-                         const std::vector<std::string>& evaluated, const std::vector<std::string>& metrics);
-std::vector<Constraint> read_constraints(const studies::StudyDocument& document,
-                                         const std::vector<std::string>& evaluated,
+                         const EvaluatedScenarios& evaluated, const std::vector<std::string>& metrics);
+std::vector<Constraint> read_constraints(const studies::StudyDocument& document, const EvaluatedScenarios& evaluated,
                                          const std::vector<std::string>& metrics);
 
 }  // namespace hydroride::optimize::detail

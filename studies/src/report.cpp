@@ -1,5 +1,6 @@
 #include "hydroride/studies/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/set_statistics.hpp"
 
 namespace hydroride::studies {
 
@@ -83,6 +85,118 @@ std::vector<std::string> metric_keys(const std::vector<RunResult>& row) {
   return {};
 }
 
+// The scenarios of the study in groups (a set's members, or a lone scenario), in order.
+struct Group {
+  std::string name;
+  std::vector<int> members;
+};
+
+std::vector<Group> groups_of(const Study& study) {
+  std::vector<Group> groups;
+  for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
+    const std::string& name = study.scenario_info.empty() ? study.scenarios[s].name : study.scenario_info[s].group;
+    Group* group = nullptr;
+    for (auto& g : groups) {
+      if (g.name == name) group = &g;
+    }
+    if (!group) group = &groups.emplace_back(Group{name, {}});
+    group->members.push_back(static_cast<int>(s));
+  }
+  return groups;
+}
+
+double weight_of(const Study& study, int s) {
+  return study.scenario_info.empty() ? 1.0 : study.scenario_info[s].weight;
+}
+
+// A controller's figures for one metric over a set: its mean and the paired improvement
+// over the baseline, with their intervals, over the members where both ran.
+struct SetFigure {
+  MeanInterval value, improvement;
+  bool has_value = false, has_improvement = false;
+  int failed = 0;  // members where the controller did not run
+};
+
+SetFigure set_figure(const Study& study, const ResultGrid& results, const Group& group, int controller,
+                     int baseline, const std::string& key) {
+  SetFigure f;
+  std::vector<double> values, weights, paired, paired_base, paired_weights;
+  bool divisible = baseline >= 0 && has_improvement(key);
+  for (const int s : group.members) {
+    const auto value = metric_of(results[s][controller], key);
+    if (!value) {
+      ++f.failed;
+      continue;
+    }
+    values.push_back(*value);
+    weights.push_back(weight_of(study, s));
+    if (baseline < 0) continue;
+    const auto base = metric_of(results[s][baseline], key);
+    if (!base) continue;
+    divisible = divisible && *base != 0.0;
+    paired.push_back(*value);
+    paired_base.push_back(*base);
+    paired_weights.push_back(weight_of(study, s));
+  }
+  if (!values.empty()) {
+    f.value = mean_interval(values, weights);
+    f.has_value = true;
+  }
+  if (divisible && !paired.empty() && controller != baseline) {
+    f.improvement = paired_improvement_interval(paired, paired_base, paired_weights);
+    f.has_improvement = true;
+  }
+  return f;
+}
+
+// The set's table: each controller's mean (95% half-width) and paired improvement.
+void set_table(std::ostringstream& md, const Study& study, const ResultGrid& results, const Group& group,
+               int passive) {
+  const int first = group.members.front();
+  md << group.members.size() << " scenarios (their per-road values are in metrics.json), first "
+     << study.scenarios[first].name << ": " << study.scenario_descriptions[first] << "\n\n";
+  md << "| metric |";
+  for (const auto& c : study.controllers) md << " " << c.name << " |";
+  md << " paper |\n|---|";
+  for (std::size_t c = 0; c < study.controllers.size(); ++c) md << "---:|";
+  md << "---|\n";
+  for (const auto& key : metric_keys(results[first])) {
+    md << "| `" << key << "` |";
+    for (std::size_t c = 0; c < study.controllers.size(); ++c) {
+      const SetFigure f = set_figure(study, results, group, static_cast<int>(c), passive, key);
+      if (!f.has_value) {
+        md << " not run |";
+        continue;
+      }
+      md << " " << number(f.value.mean, "%.4g");
+      if (f.value.defined) md << " ± " << number(f.value.half_width, "%.2g");
+      if (f.has_improvement)
+        md << " (" << number(f.improvement.mean, "%+.1f") << "% [" << number(f.improvement.low, "%+.1f") << ", "
+           << number(f.improvement.high, "%+.1f") << "])";
+      if (f.failed > 0) md << ", " << f.failed << " not run";
+      md << " |";
+    }
+    std::string paper_text;
+    for (const auto& p : study.paper_results) {
+      if (p.scenario != group.name || p.metric != key) continue;
+      paper_text += (paper_text.empty() ? "" : "; ") + p.controller + " vs " + p.baseline + " " +
+                    number(p.improvement_pct, "%+.2f") + "%";
+      const int c = controller_index(study, p.controller), b = controller_index(study, p.baseline);
+      if (c >= 0 && b >= 0) {
+        const SetFigure f = set_figure(study, results, group, c, b, key);
+        if (f.has_improvement)
+          paper_text += " (ours " + number(f.improvement.mean, "%+.1f") + "% [" + number(f.improvement.low, "%+.1f") +
+                        ", " + number(f.improvement.high, "%+.1f") + "])";
+      }
+    }
+    md << " " << paper_text << " |\n";
+  }
+  md << "\nA cell is the mean over the set ± the half-width of its 95% interval (Student's t); in brackets the "
+        "improvement over `"
+     << (passive >= 0 ? study.controllers[passive].name : std::string("passive"))
+     << "`, 100 (1 - value / baseline), paired road by road, with its 95% interval. Positive is better.\n\n";
+}
+
 }  // namespace
 
 double improvement_pct(double value, double reference) {
@@ -111,22 +225,31 @@ void write_metrics_json(const std::filesystem::path& file, const Study& study,
 void write_comparison_csv(const std::filesystem::path& file, const Study& study,
                           const ResultGrid& results) {
   auto out = open_output(file);
-  out << "scenario,metric,controller,status,value,improvement_over_passive_pct,"
-         "paper_improvement_over_passive_pct\n";
+  // One row per group (a lone scenario, or a set's members together) and controller:
+  // the mean, its 95% interval over the members, and the paired improvement's.
+  out << "scenario,metric,controller,status,value,improvement_over_passive_pct,paper_improvement_over_passive_pct,"
+         "scenarios,value_ci95_low,value_ci95_high,improvement_ci95_low_pct,improvement_ci95_high_pct\n";
   const int passive = passive_index(study);
-  for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
-    const std::string& scenario = study.scenarios[s].name;
-    for (const auto& key : metric_keys(results[s])) {
+  for (const auto& group : groups_of(study)) {
+    for (const auto& key : metric_keys(results[group.members.front()])) {
       for (std::size_t c = 0; c < study.controllers.size(); ++c) {
-        const RunResult& result = results[s][c];
-        const auto value = metric_of(result, key);
-        std::optional<double> reference;
-        if (passive >= 0 && has_improvement(key)) reference = metric_of(results[s][passive], key);
-        const auto paper = paper_figure(study, scenario, study.controllers[c].name, "passive", key);
-        out << scenario << "," << key << "," << study.controllers[c].name << ","
-            << run_status_name(result.status) << "," << (value ? number(*value, "%.10g") : "")
-            << "," << (value && reference ? number(improvement_pct(*value, *reference), "%.4f") : "")
-            << "," << (paper ? number(*paper, "%.2f") : "") << "\n";
+        const SetFigure f = set_figure(study, results, group, static_cast<int>(c), passive, key);
+        const auto paper = paper_figure(study, group.name, study.controllers[c].name, "passive", key);
+        const bool interval = f.has_value && f.value.defined;
+        const bool improvement_interval = f.has_improvement && f.improvement.defined;
+        // A lone scenario's status is its run's; a set's says whether all, some or none ran.
+        const std::string status = group.members.size() == 1 ? run_status_name(results[group.members[0]][c].status)
+                                   : f.failed == 0          ? "ok"
+                                   : f.has_value            ? "partly_run"
+                                                            : "not_run";
+        out << group.name << "," << key << "," << study.controllers[c].name << "," << status << ","
+            << (f.has_value ? number(f.value.mean, "%.10g") : "") << ","
+            << (f.has_improvement ? number(f.improvement.mean, "%.4f") : "") << ","
+            << (paper ? number(*paper, "%.2f") : "") << "," << group.members.size() << ","
+            << (interval ? number(f.value.low, "%.10g") : "") << ","
+            << (interval ? number(f.value.high, "%.10g") : "") << ","
+            << (improvement_interval ? number(f.improvement.low, "%.4f") : "") << ","
+            << (improvement_interval ? number(f.improvement.high, "%.4f") : "") << "\n";
       }
     }
   }
@@ -135,7 +258,13 @@ void write_comparison_csv(const std::filesystem::path& file, const Study& study,
 std::string comparison_markdown(const Study& study, const ResultGrid& results) {
   std::ostringstream md;
   const int passive = passive_index(study);
-  for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
+  for (const auto& group : groups_of(study)) {
+    if (group.members.size() > 1) {
+      md << "### " << group.name << "\n\n";
+      set_table(md, study, results, group, passive);
+      continue;
+    }
+    const int s = group.members.front();
     const std::string& scenario = study.scenarios[s].name;
     md << "### " << scenario << "\n\n" << study.scenario_descriptions[s] << "\n\n";
     md << "| metric |";

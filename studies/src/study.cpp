@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <set>
+#include <stdexcept>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/metrics.hpp"
 #include "hydroride/studies/road_csv.hpp"
+#include "hydroride/studies/scenario_set.hpp"
 #include "hydroride/studies/table_reader.hpp"
 #include "hydroride/studies/truck_loader.hpp"
 
@@ -88,6 +91,19 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   bool known_load = false;
   for (const auto& load : truck.load_cases) known_load = known_load || load.name == s.load_case;
   if (!known_load) table.fail("load_case", "the truck defines no such load case");
+  // The payload as a variable replaces the load case (MODEL.md 11).
+  if (table.has("payload_fraction")) {
+    s.payload_fraction = table.in_range("payload_fraction", 0.0, 2.0);
+    try {
+      (void)payload_body(truck, s.payload_fraction, 0.0);
+    } catch (const std::invalid_argument& error) {
+      table.fail("payload_fraction", error.what());
+    }
+    s.load_case = "payload=" + format(s.payload_fraction);
+  }
+  s.payload_offset_m = table.in_range_or("payload_offset_m", -2.0, 2.0, 0.0);
+  if (s.payload_offset_m != 0.0 && s.payload_fraction < 0.0)
+    table.fail("payload_offset_m", "an offset of the payload needs payload_fraction");
   s.longitudinal = read_manoeuvre(table, "longitudinal");
   s.lateral = read_manoeuvre(table, "lateral");
   s.gas_temperature_K = table.positive_or("gas_temperature_K", 0.0);
@@ -159,6 +175,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   s.road = std::make_shared<const RoadProfile>(std::move(profile));
   description += ", " + format(s.speed_mps * 3.6) + " km/h, " + format(s.duration_s) + " s, " +
                  s.load_case;
+  if (s.payload_offset_m != 0.0) description += " (offset " + format(s.payload_offset_m) + " m)";
   table.finish();
   return s;
 }
@@ -220,7 +237,8 @@ bool paper_result_runs(const PaperResult& p, const Study& study, const std::vect
       throw InputError("paper_result: controller '" + *name + "' is not defined by the study");
   }
   bool runs = false;
-  for (const auto& s : study.scenarios) runs = runs || s.name == p.scenario;
+  for (std::size_t s = 0; s < study.scenarios.size(); ++s)
+    runs = runs || study.scenarios[s].name == p.scenario || study.scenario_info[s].group == p.scenario;
   for (const auto* name : {&p.controller, &p.baseline}) {
     bool found = false;
     for (const auto& c : study.controllers) found = found || c.name == *name;
@@ -229,13 +247,219 @@ bool paper_result_runs(const PaperResult& p, const Study& study, const std::vect
   return runs;
 }
 
+// A member read into a scenario, with its info; errors name the member.
+void read_member(const StudyDocument& document, const ScenarioMember& member, const TruckParams& truck,
+                 ScenarioList& out) {
+  std::string description;
+  try {
+    out.scenarios.push_back(
+        read_scenario(TableReader(document, member.table, member.path), member.name, truck, document, description));
+  } catch (const InputError& error) {
+    if (member.path == "scenario." + member.name) throw;
+    throw InputError(std::string(error.what()) + " (in member " + member.name + " of [" + member.path + "])");
+  }
+  ScenarioInfo info;
+  info.group = member.group;
+  info.weight = member.weight;
+  info.identity = scenario_table_text(member.table, true);
+  info.road = scenario_table_text(member.table, false);
+  const auto* road = member.table.get_as<std::string>("road");
+  info.random_road = !road || road->get() == "iso8608";
+  out.descriptions.push_back(description);
+  out.info.push_back(std::move(info));
+}
+
+void check_unique_names(const ScenarioList& list, const std::string& key) {
+  std::set<std::string> names;
+  for (const auto& s : list.scenarios) {
+    if (!names.insert(s.name).second)
+      throw InputError(key + ": the scenario '" + s.name + "' comes twice (from two sets or entries)");
+  }
+}
+
+// The scenarios the study runs: its [study] scenarios list (or every scenario and set),
+// each set expanded into its members.
+ScenarioList read_scenario_entries(const StudyDocument& document, TableReader& root,
+                                   const std::vector<std::string>& order, const TruckParams& truck) {
+  std::vector<std::string> names = order;
+  if (names.empty()) {
+    for (const char* section : {"scenario", "scenario_set"}) {
+      if (!root.has(section)) continue;
+      const auto section_names = root.table(section).keys();
+      names.insert(names.end(), section_names.begin(), section_names.end());
+    }
+    std::stable_partition(names.begin(), names.end(), [&](const std::string& n) {
+      return root.table("scenario").has(n);
+    });
+  }
+  // Every set is checked, run or not: a bad one is an error where it is written.
+  if (root.has("scenario_set")) {
+    for (const auto& name : root.table("scenario_set").keys()) (void)expand_scenario_entry(document, name);
+  }
+  ScenarioList list;
+  for (const auto& name : names) {
+    const bool defined = (root.has("scenario") && root.table("scenario").has(name)) ||
+                         (root.has("scenario_set") && root.table("scenario_set").has(name));
+    if (!defined)
+      throw InputError("study.scenarios: '" + name + "' has no [scenario." + name + "] or [scenario_set." + name +
+                       "] table");
+    for (const auto& member : expand_scenario_entry(document, name)) read_member(document, member, truck, list);
+  }
+  check_unique_names(list, "study.scenarios");
+  return list;
+}
+
+// The held-out validation scenarios: given, or the training scenarios on random roads
+// again on other seeds. Scenarios on deterministic roads (the long slope) have no other
+// realization: they join as they are, so every objective term has its scenarios.
+ScenarioList read_validation(const StudyDocument& document, TableReader table, Study& study) {
+  ScenarioList list;
+  const bool has_seeds = table.has("seeds"), has_scenarios = table.has("scenarios");
+  if (has_seeds == has_scenarios)
+    table.fail_table("give either seeds = \"a..b\" (the training scenarios on other roads) or scenarios = [...]");
+  std::vector<ScenarioMember> training;
+  // The training members again, as tables (the expansion is deterministic).
+  std::vector<std::string> entries;
+  for (const auto& info : study.scenario_info) {
+    if (entries.empty() || entries.back() != info.group) entries.push_back(info.group);
+  }
+  for (const auto& entry : entries) {
+    for (auto& member : expand_scenario_entry(document, entry)) training.push_back(std::move(member));
+  }
+  if (has_seeds) {
+    table.skip("seeds");
+    std::vector<std::int64_t> seeds;
+    const toml::node* node = table.node("seeds");
+    if (const auto* text = node->as_string()) {
+      long long first = 0, last = 0;
+      char rest = 0;
+      if (std::sscanf(text->get().c_str(), "%lld..%lld%c", &first, &last, &rest) != 2 || first < 0)
+        table.fail("seeds", "expected a range of road seeds \"a..b\" or a list of them");
+      if (last < first) table.fail("seeds", "a range with no members (a..b needs a <= b)");
+      if (last - first >= 10000) table.fail("seeds", "more than 10000 validation seeds");
+      for (long long v = first; v <= last; ++v) seeds.push_back(v);
+    } else if (const auto* array = node->as_array(); array && !array->empty()) {
+      for (const auto& item : *array) {
+        const auto* i = item.as_integer();
+        if (!i || i->get() < 0) table.fail("seeds", "expected a list of road seeds (integers >= 0)");
+        seeds.push_back(i->get());
+      }
+    } else {
+      table.fail("seeds", "expected a range of road seeds \"a..b\" or a non-empty list of them");
+    }
+    // One group of validation roads per distinct training scenario (up to its seed).
+    std::vector<std::string> done;
+    for (std::size_t k = 0; k < training.size(); ++k) {
+      const ScenarioInfo& info = study.scenario_info[k];
+      if (std::find(done.begin(), done.end(), info.identity) != done.end()) continue;
+      done.push_back(info.identity);
+      if (!info.random_road) {
+        read_member(document, training[k], study.truck, list);
+        continue;
+      }
+      double group_weight = 0.0;
+      for (const auto& other : study.scenario_info) {
+        if (other.identity == info.identity) group_weight += other.weight;
+      }
+      for (const auto seed : seeds) {
+        ScenarioMember m = training[k];
+        m.table.insert_or_assign("seed", seed);
+        m.weight = group_weight / static_cast<double>(seeds.size());
+        const auto at = m.name.find("/seed=");
+        const std::string tag = "/seed=" + std::to_string(seed);
+        if (at == std::string::npos) {
+          m.name += tag;
+        } else {
+          const auto end = m.name.find('/', at + 1);
+          m.name = m.name.substr(0, at) + tag + (end == std::string::npos ? "" : m.name.substr(end));
+        }
+        m.name = "validation:" + m.name;
+        read_member(document, m, study.truck, list);
+      }
+    }
+  } else {
+    std::vector<std::string> names;
+    table.skip("scenarios");
+    const auto* array = table.node("scenarios")->as_array();
+    if (!array || array->empty()) table.fail("scenarios", "expected a non-empty list of scenario or set names");
+    for (const auto& item : *array) {
+      if (!item.is_string()) table.fail("scenarios", "expected a list of scenario or set names (strings)");
+      names.push_back(*item.value<std::string>());
+    }
+    TableReader root = TableReader::root(document);
+    for (const auto& name : names) {
+      const bool defined = (root.has("scenario") && root.table("scenario").has(name)) ||
+                           (root.has("scenario_set") && root.table("scenario_set").has(name));
+      if (!defined) table.fail("scenarios", "'" + name + "' has no [scenario." + name + "] or [scenario_set." + name +
+                                                "] table");
+      for (const auto& member : expand_scenario_entry(document, name)) read_member(document, member, study.truck, list);
+    }
+    // Deterministic training roads join as they are (see above).
+    for (std::size_t k = 0; k < training.size(); ++k) {
+      const ScenarioInfo& info = study.scenario_info[k];
+      if (info.random_road) continue;
+      bool present = false;
+      for (const auto& v : list.info) present = present || v.identity == info.identity;
+      if (!present) read_member(document, training[k], study.truck, list);
+    }
+  }
+  table.finish();
+  check_unique_names(list, "validation");
+  // A name shared with training must be the same scenario (a deterministic road).
+  for (std::size_t v = 0; v < list.scenarios.size(); ++v) {
+    for (std::size_t k = 0; k < study.scenarios.size(); ++k) {
+      if (list.scenarios[v].name == study.scenarios[k].name && list.info[v].road != study.scenario_info[k].road)
+        throw InputError("validation: the scenario '" + list.scenarios[v].name +
+                         "' is also a training scenario, with other values; name it apart");
+    }
+  }
+  // Warnings: validation roads that the training already drives, and training scenarios
+  // on random roads with no validation road of their kind.
+  for (std::size_t v = 0; v < list.info.size(); ++v) {
+    if (!list.info[v].random_road) continue;
+    for (std::size_t k = 0; k < study.scenario_info.size(); ++k) {
+      if (list.info[v].road == study.scenario_info[k].road)
+        study.warnings.push_back("validation scenario " + list.scenarios[v].name + " drives the same road as training "
+                                 "scenario " + study.scenarios[k].name + ": it is not held out");
+    }
+  }
+  for (std::size_t k = 0; k < study.scenario_info.size(); ++k) {
+    if (!study.scenario_info[k].random_road) continue;
+    bool matched = false;
+    for (const auto& v : list.info) matched = matched || v.identity == study.scenario_info[k].identity;
+    if (!matched)
+      study.warnings.push_back("training scenario " + study.scenarios[k].name +
+                               " has no validation scenario of its kind (the same table up to its seed)");
+  }
+  return list;
+}
+
 }  // namespace
+
+std::vector<int> select_scenarios(const std::vector<std::string>& names, const std::vector<Scenario>& scenarios,
+                                  const std::vector<ScenarioInfo>& info, const std::string& key) {
+  std::vector<int> indices;
+  for (const auto& name : names) {
+    bool found = false;
+    for (std::size_t s = 0; s < scenarios.size(); ++s) {
+      if (scenarios[s].name == name || info[s].group == name) {
+        found = true;
+        if (std::find(indices.begin(), indices.end(), static_cast<int>(s)) != indices.end())
+          throw InputError(key + ": '" + name + "' is listed twice (or is a member of a set listed too)");
+        indices.push_back(static_cast<int>(s));
+      }
+    }
+    if (!found) throw InputError(key + ": '" + name + "' is not a scenario or set of the study");
+  }
+  return indices;
+}
 
 Study load_study(const StudyDocument& document) {
   Study study;
   study.truck = read_truck(document);
   TableReader root = TableReader::root(document);
-  for (const char* section : {"truck", "strut", "design", "objective", "constraint", "optimize", "pareto"})
+  for (const char* section : {"truck", "strut", "design", "objective", "constraint", "optimize", "pareto", "scenario",
+                              "scenario_set", "validation"})
     root.skip(section);
   std::vector<std::string> controller_order, scenario_order;
   if (auto info = root.optional_table("study")) {
@@ -250,15 +474,14 @@ Study load_study(const StudyDocument& document) {
       study.controllers.push_back(read_controller(controllers->table(name), name));
     controllers->finish();
   }
-  if (auto scenarios = root.optional_table("scenario")) {
-    for (const auto& name : ordered(*scenarios, scenario_order, "study.scenarios")) {
-      std::string description;
-      study.scenarios.push_back(
-          read_scenario(scenarios->table(name), name, study.truck, document, description));
-      study.scenario_descriptions.push_back(description);
-    }
-    scenarios->finish();
+  {
+    ScenarioList list = read_scenario_entries(document, root, scenario_order, study.truck);
+    study.scenarios = std::move(list.scenarios);
+    study.scenario_descriptions = std::move(list.descriptions);
+    study.scenario_info = std::move(list.info);
   }
+  if (auto validation = root.optional_table("validation"))
+    study.validation = read_validation(document, *validation, study);
   root.skip("paper_result");
   if (const auto* results = document.root().get("paper_result")) {
     const auto* array = results->as_array();
@@ -271,7 +494,10 @@ Study load_study(const StudyDocument& document) {
     }
   }
   std::vector<PaperResult> running;
-  const auto defined_scenarios = root.has("scenario") ? root.table("scenario").keys() : std::vector<std::string>{};
+  auto defined_scenarios = root.has("scenario") ? root.table("scenario").keys() : std::vector<std::string>{};
+  if (root.has("scenario_set")) {
+    for (const auto& name : root.table("scenario_set").keys()) defined_scenarios.push_back(name);
+  }
   const auto defined_controllers = root.has("controller") ? root.table("controller").keys() : std::vector<std::string>{};
   for (const auto& p : study.paper_results) {
     if (paper_result_runs(p, study, defined_scenarios, defined_controllers)) running.push_back(p);

@@ -36,6 +36,11 @@ struct Scenario {
   double dt_s = 1e-3;
   double warmup_s = 5.0;                    // metrics cover [warmup, duration)
   std::string load_case = "loaded";
+  // The payload as a variable (MODEL.md 11): a fraction >= 0 of the rated payload
+  // replaces load_case with a body between the truck's "empty" (0) and "loaded" (1)
+  // cases; negative: use load_case. The offset moves the payload's CG left (+).
+  double payload_fraction = -1.0;
+  double payload_offset_m = 0.0;
   Manoeuvre longitudinal;                   // a_x(t): braking < 0
   Manoeuvre lateral;                        // a_y(t): a left turn > 0
   double gas_temperature_K = 0.0;           // <= 0: the precharge temperature

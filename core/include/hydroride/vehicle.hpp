@@ -69,4 +69,22 @@ double cg_to_rear_axle_m(const TruckParams& truck, const LoadCase& load);
 // Static load on one strut of the axle: front m_s g b / (2L), rear m_s g a / (2L).
 double static_strut_load_N(const LoadCase& load, Axle axle);
 
+// The sprung body with the payload as a variable (MODEL.md 11): the truck's "empty" and
+// "loaded" load cases define the payload as a second body; `fraction` scales it (0 =
+// empty, 1 = rated, above 1 overload) and `offset_m` moves its CG left (+) of the
+// centreline. The body's CG then sits `cg_lateral_m` left of the centreline.
+struct PayloadBody {
+  LoadCase load;              // mass, axle share, inertias and CG height of the whole body
+  double cg_lateral_m = 0.0;  // y_cg, left +
+};
+// Throws std::invalid_argument naming the load cases when the truck lacks "empty" or
+// "loaded", when they are inconsistent (the payload's own inertia comes out negative, or
+// it has no mass), or when fraction < 0. Fractions 0 and 1 give the two cases exactly.
+PayloadBody payload_body(const TruckParams& truck, double fraction, double offset_m);
+
+// Static load on one corner's strut when the CG sits `cg_lateral_m` left of the
+// centreline: the axle's share split by the lever rule, left (t/2 + y_cg)/t, right
+// (t/2 - y_cg)/t with t the axle's strut spacing (the plain half when y_cg = 0).
+double static_corner_load_N(const TruckParams& truck, const LoadCase& load, int corner, double cg_lateral_m);
+
 }  // namespace hydroride

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "hydroride/optimize/design_problem.hpp"
 #include "hydroride/optimize/evaluation_log.hpp"
+#include "hydroride/optimize/score.hpp"
 #include "hydroride/optimize/optimize_spec.hpp"
 #include "hydroride/optimize/search.hpp"
 #include "hydroride/studies/study.hpp"
@@ -31,6 +33,22 @@ struct SearchReport {
   int evaluations = 0;  // rows of this search
 };
 
+// What the run evaluates once the searches are done (not logged: a resumed run
+// evaluates it again, with the same numbers).
+struct EndEvaluations {
+  // The best design's hardware with the valve held at the passive opening (the passive
+  // controller of the study): how the truck rides when the controller fails. Only when
+  // the design changes hardware (a variable outside controller.*) and the study runs a
+  // passive controller.
+  bool has_failsafe = false;
+  PointResult failsafe;             // on the training scenarios
+  // The best design and the reference designs on the validation scenarios (empty
+  // without [validation]), scored there.
+  bool validated = false;
+  PointResult best, reference, passive, failsafe_validation;
+  Score best_score, reference_score;
+};
+
 struct OptimizeRun {
   std::vector<LoggedEvaluation> evaluations;  // every row, sorted by (search, eval)
   int best = -1;                              // index of the best design (searches only)
@@ -41,7 +59,14 @@ struct OptimizeRun {
   double session_time_s = 0.0;  // this session
   int session_evaluations = 0;  // rows this session evaluated
   int replayed_evaluations = 0; // rows taken from an earlier session
+  EndEvaluations end;
+  double cpu_time_s = 0.0;      // this process's CPU time (all threads), this session
 };
+
+// The candidate of `values` with its valve held at the study's passive opening, or
+// nothing (false) when the design changes no hardware or the study runs no passive law.
+bool failsafe_candidate(const studies::Study& study, const OptimizeSpec& spec, const Candidate& design,
+                        Candidate& failsafe);
 
 // The fingerprint of a study document: a resumed run must come from the same one.
 std::string study_fingerprint(const studies::StudyDocument& document);

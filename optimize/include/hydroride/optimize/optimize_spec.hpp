@@ -17,7 +17,10 @@
 //     { metric = "rms_roll_acc_radps2", weight = 1.0, scenarios = ["class_c_50kmh"],
 //       aggregate = "worst" },
 //   ]
-//   aggregate = "mean"              default aggregation of the terms: "mean" or "worst"
+//   aggregate = "mean"              default aggregation of the terms over their scenarios
+//                                   (weighted by the sets' weights): "mean", "worst",
+//                                   "quantile" (q = 0.9), "cvar" (q = 0.9: the mean of the
+//                                   worst 1 - q share), "mean_plus_k_std" (k = 1)
 //   reference = "passive"           a controller of the study, on the study's truck; the
 //                                   reference design scores sum_k weight_k
 //
@@ -26,12 +29,22 @@
 //   op = "<="                       "<=", ">=" or "=="
 //   value = 0.95
 //   relative = false                true: value is a ratio to the reference's metric
-//   scenarios = ["class_c_50kmh"]   optional; default: every evaluated scenario
+//   scenarios = ["class_c_50kmh"]   optional; default: every evaluated scenario (a set's
+//                                   name stands for all its members)
 //   name = "stroke"                 optional; default "<metric>_le|ge|eq"
+//   aggregate = "worst"             default: it must hold on each scenario; or any of the
+//                                   terms' aggregates of the metric over the scenarios, or
+//   aggregate = "probability"       the (weighted) share of scenarios where the event holds:
+//   event = "> 0"                   P(bumpstop_hits > 0) <= value. A count metric
+//                                   (bumpstop_hits) defaults to "> 0"; others need an event.
 //
 //   [optimize]
 //   controller = "compensated_skyhook"   the controller of the study being designed
-//   scenarios = ["class_c_50kmh", ...]   evaluated at every point (default: the study's)
+//   scenarios = ["class_c_50kmh", ...]   evaluated at every point (default: the study's);
+//                                   names of scenarios or of sets
+//
+//   [validation]                    held-out roads (study.hpp): the best design is run on
+//                                   them at the end and reported beside the training roads
 //   algorithms = ["GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "GN_MLSL_LDS"]
 //   local = "LN_BOBYQA"             polish of each search's best, and MLSL's local
 //                                   search; "none" for no polish
@@ -71,22 +84,23 @@
 #include <vector>
 
 #include "hydroride/design_space.hpp"
+#include "hydroride/studies/set_statistics.hpp"
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/study_document.hpp"
 
 namespace hydroride::optimize {
 
-enum class Aggregate { mean, worst };
+// How a term or constraint reduces its scenarios (a set's members) to one number.
+using Aggregate = studies::AggregateKind;
 enum class ConstraintOp { less_equal, greater_equal, equal };
 
-const char* aggregate_name(Aggregate aggregate);
 const char* constraint_op_text(ConstraintOp op);  // "<=", ">=", "=="
 
 struct ObjectiveTerm {
   std::string metric;
   double weight = 1.0;
   std::vector<int> scenarios;  // indices into OptimizeSpec::scenarios' order
-  Aggregate aggregate = Aggregate::mean;
+  studies::AggregateSpec aggregate;
 };
 
 struct Objective {
@@ -101,6 +115,9 @@ struct Constraint {
   double value = 0.0;
   bool relative = false;
   std::vector<int> scenarios;  // indices into OptimizeSpec::scenarios' order
+  // worst: must hold on each scenario (the default); any other aggregate bounds the
+  // aggregate of the scenarios' values (probability: of an event over them).
+  studies::AggregateSpec aggregate{studies::AggregateKind::worst};
 };
 
 struct SearchSettings {
@@ -125,6 +142,12 @@ struct OptimizeSpec {
   std::vector<DesignVariable> variables;  // sorted by name (the [design] tables' order)
   std::vector<double> start;              // physical start value per variable, in bounds
   std::vector<int> scenarios;             // indices into Study::scenarios, evaluated per point
+  std::vector<double> scenario_weights;   // per evaluated scenario: its weight in the aggregates
+  // Held-out validation: indices into Study::validation, and for each term and
+  // constraint the validation scenarios of its kind (indices into `validation`).
+  std::vector<int> validation;
+  std::vector<double> validation_weights;
+  std::vector<std::vector<int>> validation_terms, validation_constraints;
   Objective objective;
   std::vector<Constraint> constraints;
   SearchSettings settings;

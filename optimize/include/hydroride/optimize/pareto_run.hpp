@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "hydroride/optimize/design_problem.hpp"
 #include "hydroride/optimize/evaluation_log.hpp"
 #include "hydroride/optimize/pareto_method.hpp"
 #include "hydroride/optimize/pareto_spec.hpp"
@@ -53,6 +54,16 @@ struct PeerReport {
   FrontQuality front;
 };
 
+// The front points and the marker designs on the held-out validation scenarios, scored
+// there with the same objectives and constraints (empty without [validation]).
+struct ParetoValidation {
+  bool ran = false;
+  std::vector<PointResult> points, markers;     // parallel to front.points and markers
+  std::vector<MultiScore> point_scores, marker_scores;
+  std::vector<std::string> metric_names, scenario_names, groups;
+  std::vector<double> weights;
+};
+
 struct ParetoRun {
   std::vector<LoggedEvaluation> evaluations;  // every row, by (search, eval)
   FrontQuality front;                         // the method's archive
@@ -62,6 +73,8 @@ struct ParetoRun {
   PeerReport peer;
   double total_time_s = 0.0, session_time_s = 0.0;
   int session_evaluations = 0;
+  std::vector<std::string> metric_names;      // of the results' metrics
+  ParetoValidation validation;
 };
 
 // Runs the study into options.out. Throws InputError for a bad output directory, a log

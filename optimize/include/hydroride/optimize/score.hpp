@@ -2,12 +2,16 @@
 // design's. What the optimiser minimises, and how two points are ranked.
 //
 // Objective: sum_k weight_k * agg_{s in S_k} metric_k(x, s) / metric_k(ref, s), agg the
-// mean or the worst (largest) over the term's scenarios; the reference scores
-// sum_k weight_k. Constraint values are normalised so that <= 0 holds:
+// term's aggregate over its scenarios with their weights (studies/set_statistics.hpp:
+// mean, worst, quantile, CVaR, mean + k std); the reference, whose ratios are all 1,
+// scores sum_k weight_k. Constraint values are normalised so that
+// <= 0 holds:
 //   <=: (m - v) / |v|,  >=: (v - m) / |v|,  ==: |m - v| / |v|   (|v| read as 1 when v = 0)
-// with m the metric (or its ratio to the reference's when relative), worst over the
-// constraint's scenarios. A point that does not run on every scenario scores the
-// failure objective and +1 on every constraint: the optimiser sees it as infeasible.
+// with m the metric (or its ratio to the reference's when relative): by default the
+// worst over the constraint's scenarios (it must hold on each), else the constraint's
+// aggregate of them (for a probability, the weighted share of scenarios where its event
+// holds). A point that does not run on every scenario scores the failure objective and
+// +1 on every constraint: the optimiser sees it as infeasible.
 #pragma once
 
 #include <string>
@@ -45,11 +49,23 @@ class Scorer {
   double term_value(int term, const PointResult& point) const;
 
  private:
-  struct Term { int metric; double weight; std::vector<int> scenarios; Aggregate aggregate; };
-  struct Bound { int metric; ConstraintOp op; double value; bool relative; std::vector<int> scenarios; };
+  struct Term { int metric; double weight; std::vector<int> scenarios; studies::AggregateSpec aggregate; };
+  struct Bound {
+    int metric;
+    ConstraintOp op;
+    double value;
+    bool relative;
+    std::vector<int> scenarios;
+    studies::AggregateSpec aggregate;
+  };
+  // The values of `metric` (ratios to the reference's when `relative`) and the weights
+  // of `scenarios`.
+  void gather(int metric, bool relative, const std::vector<int>& scenarios, const PointResult& point,
+              std::vector<double>& values, std::vector<double>& weights) const;
   std::vector<Term> terms_;
   std::vector<Bound> bounds_;
   std::vector<std::vector<double>> reference_;  // [scenario][metric]
+  std::vector<double> weights_;                 // [scenario]
   double reference_objective_ = 0.0;
   double failure_objective_ = 0.0;
 };

@@ -3,6 +3,10 @@
 //
 //   [controller.<name>]   law = "skyhook" (default: the table's name), gains ...
 //   [scenario.<name>]     road = "iso8608" | "long_slope" | "csv" | "flat", speed_kmh, ...
+//   [scenario_set.<name>] many scenarios from a template (scenario_set.hpp)
+//   [validation]          held-out roads: seeds = "101..116" (every training scenario on a
+//                         random road again on these seeds; deterministic roads as they
+//                         are), or scenarios = ["<set or scenario>", ...]
 //   [[paper_result]]      a published improvement to print beside ours
 #pragma once
 
@@ -23,14 +27,41 @@ struct PaperResult {
   double improvement_pct = 0.0;
 };
 
+// Where a scenario of the study came from, and what it shares with others.
+struct ScenarioInfo {
+  std::string group;     // the entry of the study's scenario list: a set's name, or its own
+  double weight = 1.0;   // share of operating time in the aggregates (a set's weights)
+  std::string identity;  // its table without the road seed: equal for members that differ
+                         // only in the realization of their random road
+  std::string road;      // its whole table: equal for members that drive the same road
+  bool random_road = false;  // an ISO 8608 road, whose figures depend on the seed
+};
+
+// Scenarios with what the reports and aggregates need to know of each.
+struct ScenarioList {
+  std::vector<Scenario> scenarios;
+  std::vector<std::string> descriptions;  // one line each, for reports
+  std::vector<ScenarioInfo> info;
+};
+
 struct Study {
   std::string name;
   TruckParams truck;
   std::vector<ControllerParams> controllers;
   std::vector<Scenario> scenarios;
   std::vector<std::string> scenario_descriptions;  // one line each, for reports
+  std::vector<ScenarioInfo> scenario_info;         // one each, parallel to scenarios
   std::vector<PaperResult> paper_results;
+  // Held-out validation scenarios ([validation]): roads the searches never see; empty
+  // when the study has no [validation] table.
+  ScenarioList validation;
+  std::vector<std::string> warnings;  // to print and report (e.g. validation overlapping training)
 };
+
+// The scenarios (indices into `info`) that the names select: a scenario's own name, or a
+// group's (a set) for all its members. Throws InputError naming `key` for an unknown name.
+std::vector<int> select_scenarios(const std::vector<std::string>& names, const std::vector<Scenario>& scenarios,
+                                  const std::vector<ScenarioInfo>& info, const std::string& key);
 
 // The study file (none: just the embedded reference truck) layered over the embedded
 // reference truck, with `overrides` ("key=value") applied.

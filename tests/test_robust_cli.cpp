@@ -1,0 +1,235 @@
+// Statistically honest studies end to end: `simulate` over a set reports means with
+// intervals, `--design` gives only the designed controller the design (the passive
+// column stays bit for bit), and `optimize` reports its best design on held-out
+// validation roads, with the overfitting warning when it falls short there.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "scratch_dir.hpp"
+#include "sim_fixtures.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kDir = fixtures::scratch_dir("hydroride_test_robust_cli");
+
+const char* kStudy = R"(
+[study]
+controllers = ["passive", "compensated_skyhook"]
+scenarios = ["roads"]
+[controller.passive]
+[controller.compensated_skyhook]
+[scenario.short_c]
+road_class = "C"
+speed_kmh = 50
+duration_s = 3.0
+warmup_s = 1.0
+[scenario_set.roads]
+template = "short_c"
+grid = { seed = "1..4" }
+)";
+
+std::string write(const std::string& name, const std::string& text) {
+  fs::create_directories(kDir);
+  std::ofstream(kDir / name) << text;
+  return (kDir / name).string();
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("simulate over a set reports each road, and the set's mean with its interval") {
+  int code = -1;
+  const std::string study = write("set.toml", kStudy);
+  const std::string output =
+      fixtures::run_command("simulate " + study + " --out " + (kDir / "set").string(), code);
+  INFO(output);
+  REQUIRE(code == 0);
+  const auto metrics = read_json(kDir / "set" / "metrics.json");
+  CHECK(metrics.size() == 4);
+  CHECK(metrics.contains("short_c/seed=3"));
+  std::ifstream csv(kDir / "set" / "comparison.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  CHECK_THAT(header, Catch::Contains("scenarios,value_ci95_low,value_ci95_high,improvement_ci95_low_pct"));
+  bool found = false;
+  while (std::getline(csv, row)) {
+    if (row.rfind("roads,rms_heave_acc_mps2,compensated_skyhook,ok,", 0) != 0) continue;
+    found = true;
+    // The mean is the mean of the four roads' values.
+    double sum = 0.0;
+    for (int seed = 1; seed <= 4; ++seed)
+      sum += metrics.at("short_c/seed=" + std::to_string(seed)).at("compensated_skyhook").at("rms_heave_acc_mps2").get<double>();
+    std::stringstream fields(row);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    REQUIRE(cells.size() == 12);
+    CHECK(std::stod(cells[4]) == Approx(sum / 4.0).epsilon(1e-9));
+    CHECK(cells[7] == "4");
+    CHECK(std::stod(cells[8]) < std::stod(cells[4]));
+    CHECK(std::stod(cells[9]) > std::stod(cells[4]));
+  }
+  CHECK(found);
+  CHECK_THAT(output, Catch::Contains("### roads") && Catch::Contains(" ± "));
+}
+
+TEST_CASE("--design gives the designed controller the design and leaves passive bit for bit") {
+  const std::string study = write("design.toml", kStudy);
+  write("best.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5,
+                                     "strut.front.precharge_Pa": 3.2e6,
+                                     "strut.rear.orifice_diameter_m": 0.004},
+                          "controller": "compensated_skyhook"})");
+  int code = -1;
+  std::string output = fixtures::run_command("simulate " + study + " --out " + (kDir / "plain").string(), code);
+  REQUIRE(code == 0);
+  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "designed").string() + " --design " +
+                                     (kDir / "best.json").string(),
+                                 code);
+  INFO(output);
+  REQUIRE(code == 0);
+  const auto plain = read_json(kDir / "plain" / "metrics.json");
+  const auto designed = read_json(kDir / "designed" / "metrics.json");
+  for (const auto& [scenario, controllers] : plain.items()) {
+    // The dump of a double is its shortest round-trip text: equal text, equal bits.
+    CHECK(controllers.at("passive").dump() == designed.at(scenario).at("passive").dump());
+    CHECK(controllers.at("compensated_skyhook").dump() != designed.at(scenario).at("compensated_skyhook").dump());
+    // The design changes hardware: its struts with the valve at the passive opening.
+    const auto& failsafe = designed.at(scenario).at("compensated_skyhook_failsafe");
+    CHECK(failsafe.at("status") == "ok");
+    CHECK(failsafe.dump() != controllers.at("passive").dump());
+  }
+  // Gains alone change no hardware: no failsafe column.
+  write("gains.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5}, "controller": "compensated_skyhook"})");
+  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "gains").string() + " --design " +
+                                     (kDir / "gains.json").string(),
+                                 code);
+  REQUIRE(code == 0);
+  CHECK_FALSE(read_json(kDir / "gains" / "metrics.json").at("short_c/seed=1").contains("compensated_skyhook_failsafe"));
+  write("nameless.json", R"({"design": {"strut.front.precharge_Pa": 3.2e6}})");
+  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "x").string() + " --design " +
+                                     (kDir / "nameless.json").string(),
+                                 code);
+  CHECK(code == 2);
+  CHECK_THAT(output, Catch::Contains("nameless.json") && Catch::Contains("\"controller\""));
+}
+
+TEST_CASE("bad sets and aggregates are one line naming the key, exit 2") {
+  const std::string base = kStudy;
+  const std::string tail = R"(
+[design.k_roll]
+key = "controller.compensated_skyhook.k_roll"
+lower = 0.0
+upper = 2.0
+[optimize]
+controller = "compensated_skyhook"
+algorithms = ["GN_DIRECT_L"]
+max_evaluations = 4
+local = "none"
+)";
+  struct Case { std::string text, command, expected; };
+  const Case cases[] = {
+      {base + "[scenario_set.empty]\ntemplate = \"short_c\"\n", "simulate", "scenario_set.empty]: an empty set"},
+      {base + "[scenario_set.none]\ntemplate = \"short_c\"\ngrid = { seed = \"4..1\" }\n", "simulate",
+       "scenario_set.none.grid.seed = \"4..1\": a range with no members"},
+      {base + tail + "[objective]\nterms = [{ metric = \"rms_roll_acc_radps2\", aggregate = \"quantile\", q = 1.5 }]\n",
+       "optimize", "q = 1.5: a quantile level must lie in (0, 1)"},
+      {base + tail + "[objective]\nterms = [{ metric = \"rms_roll_acc_radps2\" }]\n[[constraint]]\n"
+                     "metric = \"wheel_lift_fraction\"\naggregate = \"probability\"\nvalue = 0.1\n",
+       "optimize", "needs an event"},
+      {base + tail + "[objective]\nterms = [{ metric = \"rms_roll_acc_radps2\" }]\n[[constraint]]\n"
+                     "metric = \"bumpstop_hits\"\naggregate = \"probability\"\nvalue = 1.5\n",
+       "optimize", "a probability bound must lie in [0, 1]"},
+      {base + tail + "[objective]\nterms = [{ metric = \"rms_roll_acc_radps2\", scenarios = [\"nope\"] }]\n",
+       "optimize", "'nope' is not among the evaluated scenarios or sets"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.text);
+    const std::string study = write("bad.toml", c.text);
+    int code = -1;
+    const std::string output =
+        fixtures::run_command(c.command + " " + study + " --out " + (kDir / "bad").string(), code);
+    CHECK(code == 2);
+    CHECK_THAT(output, Catch::StartsWith("hydroride: error: ") && Catch::Contains(c.expected));
+    CHECK(std::count(output.begin(), output.end(), '\n') == 1);
+    fs::remove_all(kDir / "bad");
+  }
+}
+
+TEST_CASE("a design tuned on one road is validated on others, with a warning where it falls short") {
+  // Tuned on one short road, the search fits that road's realization; on 12 others its
+  // improvement is smaller, and the summary says so.
+  const std::string study = write("overfit.toml", R"(
+[study]
+controllers = ["passive", "compensated_skyhook"]
+scenarios = ["one_road"]
+[controller.passive]
+[controller.compensated_skyhook]
+[scenario.one_road]
+road_class = "D"
+speed_kmh = 50
+duration_s = 2.5
+warmup_s = 0.5
+seed = 5
+[validation]
+seeds = "201..212"
+[design.c_sky_front]
+key = "controller.compensated_skyhook.c_sky_front_Nspm"
+lower = 3.0e4
+upper = 1.0e7
+scale = "log"
+[design.c_sky_rear]
+key = "controller.compensated_skyhook.c_sky_rear_Nspm"
+lower = 3.0e4
+upper = 1.0e7
+scale = "log"
+[design.k_roll]
+key = "controller.compensated_skyhook.k_roll"
+lower = 0.0
+upper = 3.0
+[design.orifice_rear]
+key = "strut.rear.orifice_diameter_m"
+lower = 0.0005
+upper = 0.006
+scale = "log"
+[objective]
+terms = [{ metric = "peak_roll_acc_radps2" }]
+[optimize]
+controller = "compensated_skyhook"
+algorithms = ["GN_CRS2_LM"]
+searches = 2
+max_evaluations = 150
+local = "none"
+)");
+  int code = -1;
+  const std::string output =
+      fixtures::run_command("optimize " + study + " --out " + (kDir / "overfit").string(), code);
+  INFO(output);
+  REQUIRE(code == 0);
+  const auto best = read_json(kDir / "overfit" / "best.json");
+  REQUIRE(best.contains("validation"));
+  const auto& validation = best.at("validation");
+  CHECK(validation.at("metrics").size() == 12);
+  const auto& train = best.at("training").at("one_road").at("peak_roll_acc_radps2").at("improvement_pct");
+  const auto& held = validation.at("statistics").at("one_road").at("peak_roll_acc_radps2").at("improvement_pct");
+  const double trained = train.at("mean").get<double>();
+  const double high = held.at("ci95")[1].get<double>();
+  std::ifstream in(kDir / "overfit" / "summary.md");
+  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(summary, Catch::Contains("## Validation (roads the searches never saw)") &&
+                          Catch::Contains("### Training against validation"));
+  // The warning is there exactly when the training improvement lies above the
+  // validation interval, and this study is built so that it does.
+  CHECK(trained > high);
+  CHECK(validation.at("warnings").size() == 1);
+  CHECK_THAT(summary, Catch::Contains("**Warning:** peak_roll_acc_radps2 on one_road") &&
+                          Catch::Contains("(overfitting)"));
+}
