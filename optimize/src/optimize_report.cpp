@@ -328,9 +328,6 @@ void write_best_json(const std::filesystem::path& file, const studies::Study& st
     validation["baseline_metrics"] = metrics_json(vnames, vbase);
     root["validation"] = std::move(validation);
   }
-  root["cost"] = {{"evaluations", run.evaluations.size()},
-                  {"wall_time_s", run.total_time_s},
-                  {"session_cpu_time_s", run.cpu_time_s}};
   open_output(file) << root.dump(2) << "\n";
 }
 
@@ -451,9 +448,10 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
     md << "\n## Validation\n\nThe study has no `[validation]` table: every figure above is about the roads "
           "the search was tuned on, and may not hold on others.\n";
   }
-  md << "\n## Cost\n\n" << rows << " evaluations (each a design on all " << names.scenarios.size()
-     << " training scenarios), " << fmt(run.total_time_s, "%.1f") << " s wall time in all; this session "
-     << fmt(run.session_time_s, "%.1f") << " s wall, " << fmt(run.cpu_time_s, "%.1f") << " s CPU.\n";
+  md << "\n## Cost\n\n" << rows << " evaluations, each a design on all " << names.scenarios.size()
+     << " training scenarios; " << fmt(run.total_time_s, "%.1f") << " s in all (last session "
+     << fmt(run.session_time_s, "%.1f") << " s); CPU time of the last session " << fmt(run.cpu_time_s, "%.1f")
+     << " s (this process, every thread).\n";
 
   md << "\n## Searches\n\n| search | algorithm | seed | evaluations | best objective | feasible | NLopt result |\n"
         "|---:|---|---:|---:|---:|---|---|\n";

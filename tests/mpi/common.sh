@@ -14,7 +14,7 @@ fail() {
 
 # The content of an output file with its wall-clock fields removed: those differ between
 # any two runs, MPI or not. evaluations.csv: its last column, time_s. summary.md: the
-# "... s in all (last session ... s)" phrase. Every other byte must be identical.
+# "... s in all (last session ... s)" phrase and the CPU time. Every other byte must be identical.
 # (A new command whose files hold times adds its rule here.)
 without_times() {
   local file=$1
@@ -22,7 +22,8 @@ without_times() {
     *.csv)
       if head -n 1 "$file" | grep -q ',time_s$'; then sed 's/,[^,]*$//' "$file"; else cat "$file"; fi ;;
     *summary.md)
-      sed -E 's/[0-9.]+ s in all \(last session [0-9.]+ s\)/<time>/' "$file" ;;
+      sed -E -e 's/[0-9.]+ s in all \(last session [0-9.]+ s\)/<time>/' \
+        -e 's/CPU time of the last session [0-9.]+ s/<cpu time>/' "$file" ;;
     *)
       cat "$file" ;;
   esac
