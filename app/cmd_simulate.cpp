@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "design_file.hpp"
 #include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/simulate.hpp"
@@ -28,30 +29,6 @@ struct SimulateOptions {
   int record_every = 1;
   int threads = 0;
 };
-
-// A design file (optimize's best.json: {"design": {"<key>": value, ...}}) as overrides,
-// applied before the command line's own --set values.
-std::vector<std::string> design_overrides(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open the design file");
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(file + ": not valid JSON");
-  }
-  if (!json.is_object() || !json.contains("design") || !json["design"].is_object())
-    throw InputError(file + ": expected an object with a \"design\" object of key: value pairs");
-  std::vector<std::string> overrides;
-  for (const auto& [key, value] : json["design"].items()) {
-    if (!value.is_number())
-      throw InputError(file + ": design." + key + " = " + value.dump() + ": expected a number");
-    char text[64];
-    std::snprintf(text, sizeof text, "%.17g", value.get<double>());
-    overrides.push_back(key + "=" + text);
-  }
-  return overrides;
-}
 
 void run_simulate(const SimulateOptions& options) {
   std::vector<std::string> overrides;

@@ -24,6 +24,7 @@ int run_command_line(int argc, char** argv) {
   hydroride::app::register_pareto_command(app);
   hydroride::app::register_fit_command(app);
   hydroride::app::register_bench_data_command(app);
+  hydroride::app::register_modes_command(app);
   hydroride::app::register_bench_command(app);
   try {
     app.parse(argc, argv);

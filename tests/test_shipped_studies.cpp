@@ -12,13 +12,13 @@ using namespace hydroride;
 
 TEST_CASE("the shipped studies read and validate") {
   const auto dir = std::filesystem::path(HYDRORIDE_SOURCE_DIR) / "studies";
-  for (const char* name : {"paper", "tune_gains", "size_orifices", "precharge", "full_design"}) {
+  for (const char* name : {"paper", "tune_gains", "size_orifices", "precharge", "full_design", "modes"}) {
     INFO(name);
     const auto document = studies::study_document(dir / (std::string(name) + ".toml"), {});
     const studies::Study study = studies::load_study(document);
     CHECK(!study.scenarios.empty());
     CHECK(!study.controllers.empty());
-    if (std::string(name) != "paper") {
+    if (std::string(name) != "paper" && std::string(name) != "modes") {
       const auto spec = optimize::read_optimize_spec(document, study);
       CHECK(spec.variables.size() >= 2);
       CHECK(spec.controller == "compensated_skyhook");

@@ -69,7 +69,8 @@ std::string format(double value) {
 
 // Reads a scenario and samples its road, from x = -L - lead-in to beyond the run's end.
 Scenario read_scenario(TableReader table, const std::string& name, const TruckParams& truck,
-                       const StudyDocument& document, std::string& description) {
+                       const StudyDocument& document, std::string& description,
+                       std::optional<RoadSpectrum>& spectrum) {
   Scenario s;
   s.name = name;
   const bool has_kmh = table.has("speed_kmh");
@@ -118,6 +119,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
     profile = method == "harmonic" ? iso8608_harmonic(p, x_start, length, dx, seed)
                                    : iso8608_filtered_noise(p, x_start, length, dx, seed);
     description = "ISO 8608 class " + road_class + " (" + method + ", seed " + std::to_string(seed) + ")";
+    spectrum = RoadSpectrum{p, method == "filtered_noise", dx, 0.0};
   } else if (road == "long_slope") {
     const double height = table.positive_or("bump_height_m", 0.12);
     const double wavelength = table.positive_or("bump_length_m", 4.0);
@@ -154,6 +156,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   if (road != "flat") {
     const double envelope = table.non_negative_or("tyre_envelope_m", 0.0);
     if (envelope > 0.0) apply_tyre_envelope(profile, envelope);
+    if (spectrum) spectrum->tyre_envelope_m = envelope;
     blend_in(profile, kLeadIn_m);
   }
   s.road = std::make_shared<const RoadProfile>(std::move(profile));
@@ -253,9 +256,11 @@ Study load_study(const StudyDocument& document) {
   if (auto scenarios = root.optional_table("scenario")) {
     for (const auto& name : ordered(*scenarios, scenario_order, "study.scenarios")) {
       std::string description;
+      std::optional<RoadSpectrum> spectrum;
       study.scenarios.push_back(
-          read_scenario(scenarios->table(name), name, study.truck, document, description));
+          read_scenario(scenarios->table(name), name, study.truck, document, description, spectrum));
       study.scenario_descriptions.push_back(description);
+      study.road_spectra.push_back(spectrum);
     }
     scenarios->finish();
   }

@@ -11,6 +11,7 @@
 // precondition; user input is validated where it enters (command line, study file).
 #pragma once
 
+#include <array>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -123,6 +124,26 @@ Iso8608Harmonics iso8608_harmonics(const Iso8608Params& p, double length_m, doub
 // iso8608_harmonics(p, length, dx, seed). Needs n_max < 1 / (2 dx) (no aliasing).
 RoadProfile iso8608_harmonic(const Iso8608Params& p, double x_start_m, double length_m,
                              double dx_m, std::uint64_t seed);
+// What the spectral analysis needs to know of an ISO 8608 road: its parameters, how
+// it was generated (the harmonic profile carries the class PSD over the band [n_min,
+// n_max] with coherence gamma(n); the filtered noise the spectrum
+// G_d(n0) n0^2 / (n^2 + n00^2) at every n, up to the sampling's Nyquist 1 / (2 dx), with
+// the constant track correlation), and the tyre envelope applied to it (0: none).
+struct RoadSpectrum {
+  Iso8608Params params;
+  bool filtered_noise = false;
+  double dx_m = 0.02;
+  double tyre_envelope_m = 0.0;
+};
+// One-sided PSD of either track at n (m^3), zero outside the generated band; the tyre
+// envelope enters as the power response of its moving average, sinc^2(n l).
+double road_spectrum_psd_m3(const RoadSpectrum& road, double n_cycles_per_m);
+// Coherence of the two tracks at n (real: the construction has no phase shift).
+double road_spectrum_coherence(const RoadSpectrum& road, double n_cycles_per_m);
+// The band [lo, hi] (cycles/m) outside which the PSD is zero (filtered noise: down to
+// n00 / 1000, where it has long been flat, up to 1 / (2 dx)).
+std::array<double, 2> road_spectrum_band(const RoadSpectrum& road);
+
 // Filtered white noise, n00 = 0.011 cycles/m, exact discretisation.
 // dz/dx = -2 pi n00 z + 2 pi n0 sqrt(G_d(n0)) w(x), w of one-sided PSD 1, sampled exactly
 // as an Ornstein-Uhlenbeck process started from its stationary law, so the variance is

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct Study {
   std::vector<ControllerParams> controllers;
   std::vector<Scenario> scenarios;
   std::vector<std::string> scenario_descriptions;  // one line each, for reports
+  // Per scenario: the spectrum of its road when that is an ISO 8608 random road (the
+  // spectral analysis works from it, not from the samples), else empty.
+  std::vector<std::optional<RoadSpectrum>> road_spectra;
   std::vector<PaperResult> paper_results;
 };
 

@@ -1,0 +1,171 @@
+// `hydroride modes`: the linear analysis of a study's designs. Each (ISO 8608 scenario,
+// controller) pair is an operating point: the truck linearised about its static state
+// under the scenario's load case, its orifice dampers statistically linearised on the
+// scenario's road. Writes the modes, the frequency responses and the spectral RMS; no
+// time simulation.
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "design_file.hpp"
+#include "hydroride/input_error.hpp"
+#include "hydroride/studies/study.hpp"
+#include "modes_compare.hpp"
+#include "modes_report.hpp"
+
+namespace hydroride::app {
+
+namespace {
+
+struct ModesOptions {
+  std::string study;
+  std::string out = "results/modes";
+  std::vector<std::string> overrides;
+  std::string design;
+  std::vector<std::string> scenarios;
+  FrequencyGrid grid;
+  int compare_seeds = 0;
+};
+
+std::string road_text(const RoadSpectrum& r) {
+  const char* level = road_level_name(r.params.level);
+  return std::string("ISO 8608 class ") + r.params.road_class + " (" + level + ", " +
+         (r.filtered_noise ? "filtered noise" : "harmonic") + ")";
+}
+
+struct ChosenScenario {
+  const Scenario* scenario;
+  RoadSpectrum road;
+};
+
+// The study's scenarios to analyse: those named (each must be an ISO 8608 road), or
+// every ISO 8608 scenario of the study.
+std::vector<ChosenScenario> chosen_scenarios(const studies::Study& study, const ModesOptions& options) {
+  std::vector<ChosenScenario> chosen;
+  if (options.scenarios.empty()) {
+    for (std::size_t k = 0; k < study.scenarios.size(); ++k) {
+      if (study.road_spectra[k]) chosen.push_back({&study.scenarios[k], *study.road_spectra[k]});
+      else std::cout << "Scenario " << study.scenarios[k].name << " skipped: its road is not an ISO 8608 random road.\n";
+    }
+    if (chosen.empty())
+      throw InputError(options.study + ": no ISO 8608 scenario ([scenario.<name>] road = \"iso8608\") to "
+                       "linearise on; the spectral analysis needs a road spectrum");
+    return chosen;
+  }
+  for (const auto& name : options.scenarios) {
+    std::size_t k = 0;
+    while (k < study.scenarios.size() && study.scenarios[k].name != name) ++k;
+    if (k == study.scenarios.size())
+      throw InputError("--scenario " + name + ": the study defines no such scenario");
+    if (!study.road_spectra[k])
+      throw InputError("--scenario " + name + ": its road is not road = \"iso8608\"; the spectral "
+                       "analysis needs an ISO 8608 road spectrum");
+    chosen.push_back({&study.scenarios[k], *study.road_spectra[k]});
+  }
+  return chosen;
+}
+
+void run_modes(const ModesOptions& options) {
+  const FrequencyGrid& grid = options.grid;
+  if (!(grid.min_Hz > 0.0))
+    throw InputError("--f-min-Hz = " + std::to_string(grid.min_Hz) + ": must be > 0");
+  if (!(grid.max_Hz > grid.min_Hz))
+    throw InputError("--f-max-Hz = " + std::to_string(grid.max_Hz) + ": must exceed --f-min-Hz = " +
+                     std::to_string(grid.min_Hz) + " (the frequency range is empty)");
+  std::vector<std::string> overrides;
+  if (!options.design.empty()) overrides = design_overrides(options.design);
+  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+  const studies::Study study = studies::load_study(options.study, overrides);
+  if (study.controllers.empty())
+    throw InputError(options.study + ": the study defines no [controller.<name>] table");
+
+  std::vector<OperatingPoint> points;
+  for (const auto& [scenario, road] : chosen_scenarios(study, options)) {
+    if (!(scenario->speed_mps > 0.0))
+      throw InputError("scenario." + scenario->name + ": speed 0: the road spectrum needs a moving truck");
+    for (const auto& controller : study.controllers) {
+      if (controller.law == ControlLaw::skyhook_onoff) {
+        std::cout << "Controller " << controller.name
+                  << " skipped: skyhook_onoff switches the valve between its ends and has no linear form.\n";
+        continue;
+      }
+      OperatingPoint p;
+      p.scenario = scenario->name;
+      p.controller = controller.name;
+      p.speed_mps = scenario->speed_mps;
+      p.road = road_text(road);
+      p.spectrum = road;
+      p.truck = linear_truck({study.truck, controller}, scenario->load_case, scenario->gas_temperature_K);
+      if (!p.truck.feasible)
+        throw InputError("scenario " + scenario->name + ", controller " + controller.name +
+                         ": infeasible design (no static state to linearise about): " + p.truck.reason);
+      p.linear = equivalent_linear_system(p.truck, road, scenario->speed_mps);
+      p.modes = linear_modes(p.linear.system);
+      points.push_back(std::move(p));
+    }
+  }
+  if (points.empty()) throw InputError(options.study + ": no controller with a linear form to analyse");
+
+  const std::filesystem::path out(options.out);
+  write_modes_json(out / "modes.json", study.name, points);
+  const std::string md = modes_markdown(study.name, points);
+  {
+    std::filesystem::create_directories(out);
+    std::ofstream file(out / "modes.md");
+    file << md;
+  }
+  write_spectral_json(out / "spectral.json", points);
+  write_frequency_response_csv(out / "frequency_response.csv", points, grid);
+  std::cout << md << "\nWrote " << (out / "modes.json").string()
+            << ", modes.md, spectral.json and frequency_response.csv (plot: /usr/bin/python3 "
+               "scripts/plot_modes.py "
+            << out.string() << ").\n";
+  if (options.compare_seeds > 0)
+    std::cout << "\n" << compare_with_simulation(options.study, overrides, points, options.compare_seeds, out);
+}
+
+}  // namespace
+
+void register_modes_command(CLI::App& app) {
+  auto options = std::make_shared<ModesOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "modes",
+      "Linear and spectral analysis of a study's designs, with no time simulation.\n"
+      "Each ISO 8608 scenario and controller is linearised about the static state of the\n"
+      "scenario's load case (gas spring rates, tyres, the tilted weight's moments); the\n"
+      "orifice dampers at the passive opening get an equivalent damping by statistical\n"
+      "linearisation on the scenario's road, skyhook-type laws enter as their ideal linear\n"
+      "(active) force, linear struts as they are. Writes DIR/modes.json and modes.md (each\n"
+      "mode's frequency, damping ratio and energy shares), DIR/frequency_response.csv\n"
+      "(per metre of road: in phase, left/right anti-phase and the front left wheel alone;\n"
+      "the rear wheels L/u behind on a road) and DIR/spectral.json (the RMS metrics from\n"
+      "the road's two-track spectrum). Plot with scripts/plot_modes.py DIR.");
+  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
+  cmd->add_option("--set", options->overrides,
+                  "Override a study value, e.g. --set strut.front.precharge_Pa=3.1e6 (repeatable)");
+  cmd->add_option("--design", options->design,
+                  "Apply a design file (optimize's best.json) before the --set overrides")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", options->scenarios,
+                  "Analyse only this scenario (repeatable; it must be an ISO 8608 road). Default: "
+                  "every ISO 8608 scenario of the study");
+  cmd->add_option("--f-min-Hz", options->grid.min_Hz, "Lowest frequency of the responses (Hz)")
+      ->capture_default_str();
+  cmd->add_option("--f-max-Hz", options->grid.max_Hz, "Highest frequency of the responses (Hz)")
+      ->capture_default_str();
+  cmd->add_option("--points", options->grid.points, "Log-spaced frequencies of the responses")
+      ->check(CLI::Range(2, 100000))->capture_default_str();
+  cmd->add_option("--compare-seeds", options->compare_seeds,
+                  "Also simulate each passive operating point on seeds 1..N of its road (with the "
+                  "real dampers, and with equivalent linear struts) and compare the mean with the "
+                  "spectral RMS: DIR/time_domain_comparison.json and .md")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->callback([options] { run_modes(*options); });
+}
+
+}  // namespace hydroride::app

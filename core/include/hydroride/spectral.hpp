@@ -1,0 +1,102 @@
+// Frequency responses of the linear truck (linear_model.hpp), the RMS responses to a
+// two-track ISO 8608 road from its spectrum alone (MODEL.md 13: no time simulation, no
+// seed), and the statistical linearisation of the orifice damper iterated with them.
+//
+// Road to wheels: both axles run in the same two tracks; the rear wheels see what the
+// front wheels saw L / u earlier. For an output with responses H_FL..H_RR per unit road
+// height at each wheel, the tracks' combined responses are H_left = H_FL + H_RL e^(-i w L/u)
+// and H_right = H_FR + H_RR e^(-i w L/u), and at f = u n
+//   S_y(f) = G_d(n) / u * (|H_left|^2 + |H_right|^2 + 2 gamma(n) Re(H_left conj(H_right))),
+// the one-sided PSD, which is MODEL.md 13's double sum written per track.
+// RMS^2 = integral of S_y over f, by the trapezoid rule in log f over the road's band.
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <complex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hydroride/linear_model.hpp"
+#include "hydroride/road.hpp"
+
+namespace hydroride {
+
+// One output's response to a unit road height at each wheel (FL, FR, RL, RR).
+using WheelResponse = Eigen::Matrix<std::complex<double>, 1, kCorners>;
+
+// Every output of the analysis at one frequency, per metre of road height at each wheel.
+struct FrequencyResponse {
+  double frequency_Hz = 0;
+  WheelResponse heave_acc, pitch_acc, roll_acc;  // (m/s^2)/m, (rad/s^2)/m
+  std::array<WheelResponse, kCorners> travel;       // strut compression d_i, m/m
+  std::array<WheelResponse, kCorners> travel_rate;  // d_i', (m/s)/m
+  std::array<WheelResponse, kCorners> tyre_load;    // dF_tyre,i, N/m
+  // Per body point: vertical, lateral (-h phi''), longitudinal (h theta'') acceleration.
+  std::vector<std::array<WheelResponse, 3>> point_acc;
+};
+// Throws std::invalid_argument unless f > 0.
+FrequencyResponse frequency_response(const LinearTruck& truck, const LinearSystem& system,
+                                     double frequency_Hz);
+
+// The response to a pattern of wheel inputs: sum_i weight_i H_i e^(-i w tau_i), with the
+// rear wheels delayed by `rear_delay_s` (L / u for a road; 0 for a shaker rig).
+std::complex<double> pattern_response(const WheelResponse& response,
+                                      const std::array<double, kCorners>& weight,
+                                      double rear_delay_s, double frequency_Hz);
+
+// One-sided PSD of an output at f on the road at speed u (see the top of the file).
+double road_output_psd(const WheelResponse& response, const RoadSpectrum& road,
+                       double wheelbase_m, double speed_mps, double frequency_Hz);
+
+struct SpectralRms {
+  double heave_acc_mps2 = 0, pitch_acc_radps2 = 0, roll_acc_radps2 = 0;
+  double wk_heave_acc_mps2 = 0;  // ISO 2631-1 Wk-weighted (wk_magnitude of iso2631.hpp)
+  std::array<double, kCorners> travel_m{}, travel_rate_mps{}, tyre_load_ratio{};
+  struct Point {
+    double wk_vertical_mps2 = 0, vertical_mps2 = 0, lateral_mps2 = 0, longitudinal_mps2 = 0;
+  };
+  std::vector<Point> points;
+};
+
+// Log-spaced frequency grid for the RMS integrals (points per decade of the road band).
+inline constexpr int kSpectralPointsPerDecade = 400;
+
+// RMS responses on the road at speed u > 0 (throws std::invalid_argument otherwise).
+SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system,
+                         const RoadSpectrum& road, double speed_mps,
+                         int points_per_decade = kSpectralPointsPerDecade);
+
+// The spectral RMS under the simulator's metric keys (metrics.hpp): the body
+// accelerations, the Wk-weighted heave, the worst strut's travel and the worst wheel's
+// dynamic tyre load ratio, then each body point's four metrics.
+std::vector<std::pair<std::string, double>> spectral_metrics(const LinearTruck& truck,
+                                                             const SpectralRms& rms);
+
+// Statistical (Gaussian) linearisation of the strut's damper at a fixed valve opening:
+// c_eq = E[F(v) v] / E[v^2] for v ~ N(0, sigma^2), by quadrature of the strut's own force
+// law (orifices, check valves, relief cap, laminar and friction terms). For the pure
+// square law F = k_c v|v| (compression), k_r v|v| (rebound) it is
+// sqrt(2/pi) (k_c + k_r) sigma (MODEL.md 13).
+double statistical_damping_Nspm(const StrutModel& strut, double opening, double sigma_v_mps);
+
+// The linear system whose statistical dampers agree with the velocities they produce.
+struct EquivalentLinearSystem {
+  LinearSystem system;
+  SpectralRms rms;                               // of `system` on the road
+  std::array<double, kCorners> damper_Nspm{};    // c per strut (0 for ideal_active)
+  int iterations = 0;                            // 0: nothing to iterate
+  double last_change = 0;                        // max relative change of c_eq, last step
+  bool converged = true;
+};
+inline constexpr double kLinearisationTolerance = 1e-6;  // relative, every c_eq
+// Fixed point c = c_eq(sigma_v(c)), from sigma_v = 0.1 m/s, each step moving c to the
+// geometric mean of c and c_eq(sigma_v(c)) (the plain step overshoots: c_eq grows as
+// sigma_v, which falls roughly as c^-1/2), until no c changes by more than `tolerance`.
+EquivalentLinearSystem equivalent_linear_system(const LinearTruck& truck, const RoadSpectrum& road,
+                                                double speed_mps,
+                                                double tolerance = kLinearisationTolerance,
+                                                int max_iterations = 200);
+
+}  // namespace hydroride
