@@ -77,14 +77,17 @@ TEST_CASE("frequency responses: the quarter car's transmissibility and the wheel
     const std::complex<double> det = (spring - w * w * ms) * (spring + kt - w * w * mu) - spring * spring;
     const std::complex<double> body = kt * spring / det;       // zs / w
     const std::complex<double> wheel = kt * (spring - w * w * ms) / det;  // zu / w
+    // Both front wheels together (the body cannot warp, so one wheel alone is no quarter car).
     const FrequencyResponse r = frequency_response(lin, s, f);
-    const std::complex<double> acc = r.point_acc.at(0)[0][front_left];
+    const std::array<double, kCorners> front = {1, 1, 0, 0};
+    const std::complex<double> acc = pattern_response(r.point_acc.at(0)[0], front, 0.0, f);
     CHECK(std::abs(acc - (-w * w * body)) < 1e-9 * std::abs(w * w * body));
-    CHECK(std::abs(r.point_acc[0][0][front_right]) < 1e-9 * std::abs(w * w * body));  // corners apart
-    const std::complex<double> travel = r.travel[front_left][front_left];
+    const std::complex<double> travel = pattern_response(r.travel[front_left], front, 0.0, f);
     CHECK(std::abs(travel - (wheel - body)) < 1e-9 * std::abs(wheel - body));
-    const std::complex<double> tyre = r.tyre_load[front_left][front_left];
+    const std::complex<double> tyre = pattern_response(r.tyre_load[front_left], front, 0.0, f);
     CHECK(std::abs(tyre - kt * (1.0 - wheel)) < 1e-9 * std::abs(kt * (1.0 - wheel)));
+    // I_yy = m a b: the rear axle does not feel the front one.
+    CHECK(std::abs(pattern_response(r.travel[rear_left], front, 0.0, f)) < 1e-9 * std::abs(wheel - body));
   }
   // In phase on all four wheels, the rear L / u behind: the heave is the mean of the axles'
   // bounce, |H| |cos(w L / 2u)|, which vanishes where the wheelbase is half a wavelength.
@@ -92,7 +95,7 @@ TEST_CASE("frequency responses: the quarter car's transmissibility and the wheel
   const double f_null = 1.0 / (2.0 * delay_s);
   for (const double f : {0.7 * f_null, f_null, 1.6 * f_null}) {
     const FrequencyResponse r = frequency_response(lin, s, f);
-    const double corner = std::abs(r.point_acc[0][0][front_left]);
+    const double corner = std::abs(pattern_response(r.point_acc[0][0], {1, 1, 0, 0}, 0.0, f));
     const double heave = std::abs(pattern_response(r.heave_acc, {1, 1, 1, 1}, delay_s, f));
     CHECK(heave == Approx(corner * std::abs(std::cos(kPi * f * delay_s))).margin(1e-9 * corner));
   }
