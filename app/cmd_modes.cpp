@@ -44,12 +44,15 @@ struct ChosenScenario {
 
 // The study's scenarios to analyse: those named (each must be an ISO 8608 road), or
 // every ISO 8608 scenario of the study.
-std::vector<ChosenScenario> chosen_scenarios(const studies::Study& study, const ModesOptions& options) {
+// Scenarios left out are noted in `notes`, printed once the analysis has succeeded (an
+// error stays one line).
+std::vector<ChosenScenario> chosen_scenarios(const studies::Study& study, const ModesOptions& options,
+                                             std::vector<std::string>& notes) {
   std::vector<ChosenScenario> chosen;
   if (options.scenarios.empty()) {
     for (std::size_t k = 0; k < study.scenarios.size(); ++k) {
       if (study.road_spectra[k]) chosen.push_back({&study.scenarios[k], *study.road_spectra[k]});
-      else std::cout << "Scenario " << study.scenarios[k].name << " skipped: its road is not an ISO 8608 random road.\n";
+      else notes.push_back("Scenario " + study.scenarios[k].name + " skipped: its road is not an ISO 8608 random road.");
     }
     if (chosen.empty())
       throw InputError(options.study + ": no ISO 8608 scenario ([scenario.<name>] road = \"iso8608\") to "
@@ -84,13 +87,14 @@ void run_modes(const ModesOptions& options) {
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
 
   std::vector<OperatingPoint> points;
-  for (const auto& [scenario, road] : chosen_scenarios(study, options)) {
+  std::vector<std::string> notes;
+  for (const auto& [scenario, road] : chosen_scenarios(study, options, notes)) {
     if (!(scenario->speed_mps > 0.0))
       throw InputError("scenario." + scenario->name + ": speed 0: the road spectrum needs a moving truck");
     for (const auto& controller : study.controllers) {
       if (controller.law == ControlLaw::skyhook_onoff) {
-        std::cout << "Controller " << controller.name
-                  << " skipped: skyhook_onoff switches the valve between its ends and has no linear form.\n";
+        notes.push_back("Controller " + controller.name +
+                        " skipped: skyhook_onoff switches the valve between its ends and has no linear form.");
         continue;
       }
       OperatingPoint p;
@@ -120,7 +124,9 @@ void run_modes(const ModesOptions& options) {
   }
   write_spectral_json(out / "spectral.json", points);
   write_frequency_response_csv(out / "frequency_response.csv", points, grid);
-  std::cout << md << "\nWrote " << (out / "modes.json").string()
+  std::cout << md << "\n";
+  for (const auto& note : notes) std::cout << note << "\n";
+  std::cout << "Wrote " << (out / "modes.json").string()
             << ", modes.md, spectral.json and frequency_response.csv (plot: /usr/bin/python3 "
                "scripts/plot_modes.py "
             << out.string() << ").\n";
