@@ -63,9 +63,12 @@ def main():
         nrows = (len(chosen) + cols - 1) // cols
         fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.0 * nrows), squeeze=False)
         for ax, (column, label) in zip(axes.flat, chosen):
+            # A symmetric input leaves the antisymmetric outputs at round-off; leave those
+            # points out (below 1e-9 of the panel's largest value) rather than plot 1e-30.
+            top = max(float(r[column]) for series in inputs.values() for r in series)
             for name, series in inputs.items():
                 f = [float(r["frequency_Hz"]) for r in series]
-                y = [max(float(r[column]), 1e-300) for r in series]
+                y = [float(r[column]) if float(r[column]) > 1e-9 * top else float("nan") for r in series]
                 ax.loglog(f, y, label=name.replace("_", " "))
             for mode in modes.get((scenario, controller), []):
                 if mode["frequency_Hz"] > 0 and not mode["real_eigenvalue"]:
