@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "design_file.hpp"
 #include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/simulate.hpp"
@@ -28,41 +29,6 @@ struct SimulateOptions {
   int record_every = 1;
   int threads = 0;
 };
-
-// A design file (optimize's best.json: {"design": {"<key>": value, ...}, "controller":
-// "<name>"}) as overrides, applied before the command line's own --set values, and the
-// controller it designs.
-struct DesignFile {
-  std::vector<std::string> overrides;
-  std::string controller;
-  bool hardware = false;  // it sets a value outside controller.*
-};
-
-DesignFile read_design_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open the design file");
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(file + ": not valid JSON");
-  }
-  if (!json.is_object() || !json.contains("design") || !json["design"].is_object())
-    throw InputError(file + ": expected an object with a \"design\" object of key: value pairs");
-  if (!json.contains("controller") || !json["controller"].is_string())
-    throw InputError(file + ": expected a \"controller\" naming the designed controller (as optimize's best.json has)");
-  DesignFile design;
-  design.controller = json["controller"].get<std::string>();
-  for (const auto& [key, value] : json["design"].items()) {
-    if (!value.is_number())
-      throw InputError(file + ": design." + key + " = " + value.dump() + ": expected a number");
-    char text[64];
-    std::snprintf(text, sizeof text, "%.17g", value.get<double>());
-    design.overrides.push_back(key + "=" + text);
-    design.hardware = design.hardware || key.rfind("controller.", 0) != 0;
-  }
-  return design;
-}
 
 const ControllerParams* passive_of(const studies::Study& study) {
   for (const auto& c : study.controllers) {
@@ -85,6 +51,9 @@ std::vector<Candidate> study_candidates(studies::Study& study, const SimulateOpt
     return candidates;
   }
   const DesignFile design = read_design_file(options.design);
+  if (design.controller.empty())
+    throw InputError(options.design + ": expected a \"controller\" naming the designed controller (as optimize's "
+                     "best.json has)");
   std::vector<std::string> overrides = design.overrides;
   overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
   const studies::Study designed = studies::load_study(options.study, overrides);

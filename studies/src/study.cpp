@@ -72,7 +72,8 @@ std::string format(double value) {
 
 // Reads a scenario and samples its road, from x = -L - lead-in to beyond the run's end.
 Scenario read_scenario(TableReader table, const std::string& name, const TruckParams& truck,
-                       const StudyDocument& document, std::string& description) {
+                       const StudyDocument& document, std::string& description,
+                       std::optional<RoadSpectrum>& spectrum) {
   Scenario s;
   s.name = name;
   const bool has_kmh = table.has("speed_kmh");
@@ -134,6 +135,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
     profile = method == "harmonic" ? iso8608_harmonic(p, x_start, length, dx, seed)
                                    : iso8608_filtered_noise(p, x_start, length, dx, seed);
     description = "ISO 8608 class " + road_class + " (" + method + ", seed " + std::to_string(seed) + ")";
+    spectrum = RoadSpectrum{p, method == "filtered_noise", dx, 0.0};
   } else if (road == "long_slope") {
     const double height = table.positive_or("bump_height_m", 0.12);
     const double wavelength = table.positive_or("bump_length_m", 4.0);
@@ -170,6 +172,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   if (road != "flat") {
     const double envelope = table.non_negative_or("tyre_envelope_m", 0.0);
     if (envelope > 0.0) apply_tyre_envelope(profile, envelope);
+    if (spectrum) spectrum->tyre_envelope_m = envelope;
     blend_in(profile, kLeadIn_m);
   }
   s.road = std::make_shared<const RoadProfile>(std::move(profile));
@@ -251,9 +254,10 @@ bool paper_result_runs(const PaperResult& p, const Study& study, const std::vect
 void read_member(const StudyDocument& document, const ScenarioMember& member, const TruckParams& truck,
                  ScenarioList& out) {
   std::string description;
+  std::optional<RoadSpectrum> spectrum;
   try {
-    out.scenarios.push_back(
-        read_scenario(TableReader(document, member.table, member.path), member.name, truck, document, description));
+    out.scenarios.push_back(read_scenario(TableReader(document, member.table, member.path), member.name, truck,
+                                          document, description, spectrum));
   } catch (const InputError& error) {
     if (member.path == "scenario." + member.name) throw;
     throw InputError(std::string(error.what()) + " (in member " + member.name + " of [" + member.path + "])");
@@ -267,6 +271,7 @@ void read_member(const StudyDocument& document, const ScenarioMember& member, co
   info.random_road = !road || road->get() == "iso8608";
   out.descriptions.push_back(description);
   out.info.push_back(std::move(info));
+  out.road_spectra.push_back(spectrum);
 }
 
 void check_unique_names(const ScenarioList& list, const std::string& key) {
@@ -479,6 +484,7 @@ Study load_study(const StudyDocument& document) {
     study.scenarios = std::move(list.scenarios);
     study.scenario_descriptions = std::move(list.descriptions);
     study.scenario_info = std::move(list.info);
+    study.road_spectra = std::move(list.road_spectra);
   }
   if (auto validation = root.optional_table("validation"))
     study.validation = read_validation(document, *validation, study);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,7 @@ struct ScenarioList {
   std::vector<Scenario> scenarios;
   std::vector<std::string> descriptions;  // one line each, for reports
   std::vector<ScenarioInfo> info;
+  std::vector<std::optional<RoadSpectrum>> road_spectra;  // as Study::road_spectra
 };
 
 struct Study {
@@ -51,6 +53,9 @@ struct Study {
   std::vector<Scenario> scenarios;
   std::vector<std::string> scenario_descriptions;  // one line each, for reports
   std::vector<ScenarioInfo> scenario_info;         // one each, parallel to scenarios
+  // Per scenario: the spectrum of its road when that is an ISO 8608 random road (the
+  // spectral analysis works from it, not from the samples), else empty.
+  std::vector<std::optional<RoadSpectrum>> road_spectra;
   std::vector<PaperResult> paper_results;
   // Held-out validation scenarios ([validation]): roads the searches never see; empty
   // when the study has no [validation] table.
