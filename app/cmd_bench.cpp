@@ -17,6 +17,8 @@
 #include "commands.hpp"
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -144,6 +146,7 @@ void progress(const std::string& text) {
 }
 
 void run_bench(const BenchOptions& options) {
+  const studies::RunDirectoryLock lock(options.out, "bench");
   auto document = studies::StudyDocument::from_string(kReferenceScenario, "<bench scenario>");
   document.merge_under(studies::StudyDocument::embedded_reference_truck());
   const auto road_start = Clock::now();
@@ -197,9 +200,8 @@ void run_bench(const BenchOptions& options) {
       {"cost_against_candidates", by_count},
       {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()}}},
   };
-  std::filesystem::create_directories(options.out);
   const auto file = std::filesystem::path(options.out) / "bench.json";
-  std::ofstream(file) << result.dump(2) << "\n";
+  studies::write_file_atomically(file, result.dump(2) + "\n");
   std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
 }
 
@@ -212,7 +214,9 @@ void register_bench_command(CLI::App& app) {
       "Time the batched evaluator on the reference scenario (class C, 50 km/h, 40 s at\n"
       "dt 1 ms, loaded reference truck, compensated skyhook, every metric): evaluations per\n"
       "second on one and on all threads, a lone candidate's time, the parallel efficiency,\n"
-      "and the cost at three run lengths and three batch sizes. Writes DIR/bench.json.");
+      "and the cost at three run lengths and three batch sizes. Writes DIR/bench.json (whole\n"
+      "or not at all) and holds DIR/hydroride.lock while it runs, so a second command on\n"
+      "DIR stops at once (exit code 2).");
   cmd->add_option("--threads", options->threads, "Threads for the parallel runs (0: all cores)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--candidates", options->candidates, "Candidates in the batch")

@@ -23,6 +23,7 @@ struct BenchDataOptions {
   std::vector<std::string> overrides;
   std::string axle;
   optimize::BenchSweep sweep;
+  std::string convention = "compression-positive";
   std::string out;
 };
 
@@ -49,6 +50,7 @@ void check_sweep(const optimize::BenchSweep& sweep) {
 
 void run_bench_data(const BenchDataOptions& options) {
   check_sweep(options.sweep);
+  const auto convention = optimize::parse_sign_convention(options.convention, "--convention");
   const optimize::TruckSource source = optimize::load_truck_source(options.strut_file, options.overrides);
   const Axle axle = options.axle == "rear" ? Axle::rear : Axle::front;
   const StrutParams& params = source.truck.strut(axle);
@@ -71,9 +73,10 @@ void run_bench_data(const BenchDataOptions& options) {
   const auto truth = optimize::coefficients_of(params);
   for (std::size_t k = 0; k < optimize::kCoefficients; ++k)
     comment.push_back("  " + std::string(optimize::coefficient_info(k).key) + " = " + format("%.10g", truth[k]));
-  optimize::write_bench_csv(options.out, data, comment);
+  optimize::write_bench_csv(options.out, data, comment, convention);
   std::cout << "Wrote " << data.size() << " bench samples (" << options.sweep.openings.size()
-            << " openings) of strut." << axle_name(axle) << " of " << source.name << " to " << options.out << "\n";
+            << " openings) of strut." << axle_name(axle) << " of " << source.name << " to " << options.out << " ("
+            << options.convention << ")\n";
 }
 
 }  // namespace
@@ -86,7 +89,10 @@ void register_bench_data_command(CLI::App& app) {
       "velocity_m_per_s (> 0 in compression), valve_opening (x_e), force_N. At each opening\n"
       "the velocity sweeps -v..v evenly; the force is the strut's damper force plus Gaussian\n"
       "noise; then a share of the samples, drawn at random, gets a gross error of either\n"
-      "sign, 10-30% of the largest force. The strut's coefficients head the file as comments.");
+      "sign, 10-30% of the largest force. The strut's coefficients head the file as comments.\n"
+      "--convention rebound-positive writes v > 0 and F > 0 in rebound (both columns negated)\n"
+      "with a `# convention = rebound-positive` line that `fit` reads. The file is written\n"
+      "whole or not at all (a temporary file renamed over the old one).");
   command->add_option("--strut", options->strut_file,
                       "Truck or strut file (TOML, layered over the embedded reference truck); "
                       "default: the reference truck")
@@ -107,6 +113,8 @@ void register_bench_data_command(CLI::App& app) {
   command->add_option("--outliers", options->sweep.outlier_fraction, "Share of samples with a gross error, [0, 1)")
       ->capture_default_str();
   command->add_option("--seed", options->sweep.seed, "Random seed")->capture_default_str();
+  command->add_option("--convention", options->convention, "compression-positive or rebound-positive")
+      ->capture_default_str();
   command->add_option("--out", options->out, "CSV file to write")->required();
   command->callback([options] { run_bench_data(*options); });
 }

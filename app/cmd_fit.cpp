@@ -16,13 +16,14 @@
 #include "hydroride/optimize/damper_fit.hpp"
 #include "hydroride/optimize/damper_fit_output.hpp"
 #include "hydroride/optimize/damper_fit_truck.hpp"
+#include "hydroride/studies/run_lock.hpp"
 
 namespace hydroride::app {
 
 namespace {
 
 struct FitCommandOptions {
-  std::string bench;
+  std::vector<std::string> benches;
   std::string strut_file;
   std::vector<std::string> overrides;
   std::string axle;
@@ -30,7 +31,9 @@ struct FitCommandOptions {
   std::vector<std::string> free, fix;
   std::string loss = "none";
   bool skip_bad_rows = false;
-  double opening = 0.5;
+  std::vector<double> openings{0.5};
+  std::vector<double> temperatures_K;
+  std::string convention;
   bool single_start = false;
   int max_iterations = 200;
   std::string out = "results/fit";
@@ -67,9 +70,53 @@ void print_summary(const optimize::DamperFit& fit, const optimize::BenchData& da
   for (const auto& warning : fit.warnings) std::cerr << "hydroride: warning: " << warning << "\n";
 }
 
+// The value of a per-file option for file `k`: the one value given, or the k-th.
+double per_file(const std::vector<double>& values, std::size_t k) { return values.size() == 1 ? values[0] : values[k]; }
+
+void check_per_file(const std::vector<double>& values, std::size_t files, const char* option) {
+  if (values.size() > 1 && values.size() != files)
+    throw InputError(std::string(option) + ": " + std::to_string(values.size()) + " values for " +
+                     std::to_string(files) + " bench files; give one for all, or one per file");
+}
+
+// Each bench file with its own opening and temperature (when it has no such column),
+// read in the convention the command line or the file gives, then as one data set.
+optimize::BenchData read_bench_files(const FitCommandOptions& options, optimize::FitProvenance& from) {
+  check_per_file(options.openings, options.benches.size(), "--opening");
+  check_per_file(options.temperatures_K, options.benches.size(), "--temperature-K");
+  for (const double x : options.openings) {
+    if (!(x >= 0.0 && x <= 1.0)) throw InputError("--opening " + format("%g", x) + ": must be within [0, 1]");
+  }
+  for (const double t : options.temperatures_K) {
+    if (!(t > 0.0 && std::isfinite(t)))
+      throw InputError("--temperature-K " + format("%g", t) + ": must be > 0 K (absolute temperature)");
+  }
+  std::vector<optimize::BenchData> parts;
+  for (std::size_t k = 0; k < options.benches.size(); ++k) {
+    optimize::BenchReadOptions read;
+    read.skip_bad_rows = options.skip_bad_rows;
+    read.opening_when_absent = per_file(options.openings, k);
+    if (!options.temperatures_K.empty()) read.temperature_when_absent_K = per_file(options.temperatures_K, k);
+    if (!options.convention.empty())
+      read.convention = optimize::parse_sign_convention(options.convention, "--convention");
+    parts.push_back(optimize::read_bench_csv(options.benches[k], read));
+    if (k > 0 && parts[k].convention != parts[0].convention)
+      throw InputError(options.benches[k] + ": convention " + optimize::sign_convention_name(parts[k].convention) +
+                       ", but " + options.benches[0] + " is " + optimize::sign_convention_name(parts[0].convention) +
+                       ": say each file's convention in it (# convention = ...) or give --convention");
+    optimize::FitProvenance::BenchFile file;
+    file.file = options.benches[k];
+    file.samples = parts[k].size();
+    if (!parts[k].opening_measured) file.opening = read.opening_when_absent;
+    if (read.temperature_when_absent_K && parts[k].temperature_K.size() == parts[k].size())
+      file.temperature_K = *read.temperature_when_absent_K;
+    from.bench_files.push_back(file);
+    from.bench_file += (k ? " + " : "") + options.benches[k];
+  }
+  return optimize::merge_bench_data(parts);
+}
+
 void run_fit(const FitCommandOptions& options) {
-  if (!(options.opening >= 0.0 && options.opening <= 1.0))
-    throw InputError("--opening " + format("%g", options.opening) + ": must be within [0, 1]");
   if (options.max_iterations < 1)
     throw InputError("--max-iterations " + std::to_string(options.max_iterations) + ": must be >= 1");
 
@@ -83,22 +130,22 @@ void run_fit(const FitCommandOptions& options) {
 
   optimize::TruckSource source = optimize::load_truck_source(options.strut_file, options.overrides);
   const Axle axle = options.axle == "rear" ? Axle::rear : Axle::front;
-  optimize::BenchReadOptions read;
-  read.skip_bad_rows = options.skip_bad_rows;
-  read.opening_when_absent = options.opening;
-  const optimize::BenchData data = optimize::read_bench_csv(options.bench, read);
-
-  const optimize::DamperFit fit = optimize::fit_damper(source.truck.strut(axle), data, fit_options);
+  optimize::FitProvenance from{"", {}, source.name, axle_name(axle)};
+  const optimize::BenchData data = read_bench_files(options, from);
 
   const std::filesystem::path out(options.out);
+  const studies::RunDirectoryLock lock(out, "fit");
+  optimize::DamperFit fit = optimize::fit_damper(source.truck.strut(axle), data, fit_options);
+  optimize::check_sign_convention(source.truck.strut(axle), data, fit_options, fit);
+
   const std::string table = std::string("strut.") + axle_name(axle);
-  optimize::write_fit_json(out / "fit.json", fit, {options.bench, source.name, axle_name(axle)});
+  optimize::write_fit_json(out / "fit.json", fit, from);
   TruckParams fitted_truck = source.truck;
   (axle == Axle::front ? fitted_truck.strut_front : fitted_truck.strut_rear) = fit.fitted;
   optimize::write_fitted_truck_toml(
       out / "fitted_strut.toml", source.document, fitted_truck,
       {"Written by `hydroride fit`: " + table + " of " + source.name + " with its damper fitted to " +
-           options.bench + " (model " + fit.model_name + ", loss " + fit.loss + "; see fit.json).",
+           from.bench_file + " (model " + fit.model_name + ", loss " + fit.loss + "; see fit.json).",
        "The whole truck, so `hydroride strut --truck` reads it and a study can include it."});
   optimize::write_fit_samples_csv(out / "fit_samples.csv", data, fit);
 
@@ -108,8 +155,8 @@ void run_fit(const FitCommandOptions& options) {
                           fit.fitted.precharge_temperature_K);
   optimize::write_fit_curve_csv(out / "fit_curve.csv", fitted, optimize::curve_openings(data), velocity_max_mps, 401);
 
-  std::cout << table << " of " << source.name << " fitted to " << data.size() << " samples of " << options.bench
-            << " (model " << fit.model_name << ", loss " << fit.loss << ")\n";
+  std::cout << table << " of " << source.name << " fitted to " << data.size() << " samples of " << from.bench_file
+            << " (model " << fit.model_name << ", loss " << fit.loss << ", " << fit.convention << ")\n";
   print_summary(fit, data);
   std::cout << "Wrote " << (out / "fit.json").string() << ", fitted_strut.toml, fit_samples.csv and fit_curve.csv;"
             << " plot them with /usr/bin/python3 scripts/plot_fit.py " << out.string() << "\n";
@@ -123,8 +170,14 @@ void register_fit_command(CLI::App& app) {
       "fit",
       "Fit one axle's damper coefficients (MODEL.md 3.2, 8) to bench data with Ceres.\n"
       "The bench CSV has a header with velocity_m_per_s (or velocity_mm_per_s), force_N (or\n"
-      "force_kN) and optionally valve_opening (x_e, 0..1), stroke_m, temperature_K; v > 0 in\n"
-      "compression. The geometry comes from the strut file; the model says which\n"
+      "force_kN) and optionally valve_opening (x_e, 0..1), stroke_m, temperature_K.\n"
+      "Signs: compression-positive (v > 0 and F > 0 in compression, hydroride's) unless the\n"
+      "file has a line `# convention = rebound-positive` or --convention says so (v > 0 and\n"
+      "F > 0 in rebound, as many dynamometers record); such data are negated on reading.\n"
+      "The fit is repeated on the mirrored data, and when that fits markedly better a warning\n"
+      "(and fit.json's \"mirrored\") asks whether the table is in the other convention.\n"
+      "Several bench files (openings or temperatures measured apart) are fitted together;\n"
+      "--opening and --temperature-K take one value for all or one per file. The geometry comes from the strut file; the model says which\n"
       "coefficients are free: orifice = orifice_discharge_coeff, check_discharge_coeff,\n"
       "valve_discharge_coeff; full = those and flow_exponent, laminar_damping_Nspm,\n"
       "friction_force_N, relief_pressure_Pa. Writes DIR/fit.json (value, std_error and ci95\n"
@@ -132,8 +185,12 @@ void register_fit_command(CLI::App& app) {
       "termination, the solver's report, correlations, warnings), DIR/fitted_strut.toml (the\n"
       "truck with the fitted strut: `strut --truck` and studies accept it), and\n"
       "DIR/fit_samples.csv, DIR/fit_curve.csv for scripts/plot_fit.py. Coefficients the data\n"
-      "cannot determine or tell apart are named in a warning on stderr.");
-  command->add_option("bench", options->bench, "Bench CSV file")->required()->check(CLI::ExistingFile);
+      "cannot determine or tell apart are named in a warning on stderr. Every file is written\n"
+      "whole or not at all (a temporary file renamed over the old one), and DIR/hydroride.lock\n"
+      "is held while the fit runs: a second command on DIR stops at once (exit code 2).");
+  command->add_option("bench", options->benches, "Bench CSV files, fitted together")
+      ->required()
+      ->check(CLI::ExistingFile);
   command->add_option("--strut", options->strut_file,
                       "Truck or strut file (TOML, layered over the embedded reference truck); "
                       "default: the reference truck")
@@ -156,9 +213,18 @@ void register_fit_command(CLI::App& app) {
   command->add_flag("--skip-bad-rows", options->skip_bad_rows,
                     "Leave out rows with a bad, missing or non-finite cell (counted in the report) "
                     "instead of stopping");
-  command->add_option("--opening", options->opening,
-                      "Valve opening x_e of every sample when the CSV has no valve_opening column")
+  command->add_option("--opening", options->openings,
+                      "Valve opening x_e of the samples of a file without a valve_opening column: one "
+                      "value, or one per bench file (comma separated)")
+      ->delimiter(',')
       ->capture_default_str();
+  command->add_option("--temperature-K", options->temperatures_K,
+                      "Oil temperature of a file without a temperature_K column, one value or one per file "
+                      "(recorded in fit.json; the orifice model does not depend on it)")
+      ->delimiter(',');
+  command->add_option("--convention", options->convention,
+                      "Sign convention of the bench files: compression-positive (the default, unless a file "
+                      "says `# convention = ...`) or rebound-positive");
   command->add_flag("--single-start", options->single_start,
                     "One start from the strut file's values instead of several");
   command->add_option("--max-iterations", options->max_iterations, "Solver iterations per start")

@@ -11,6 +11,7 @@
 #include "hydroride/optimize/optimize_run.hpp"
 #include "hydroride/optimize/optimize_spec.hpp"
 #include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -32,6 +33,7 @@ void run_optimize(const OptimizeOptions& options) {
   const optimize::OptimizeSpec spec = optimize::read_optimize_spec(document, study);
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("results/optimize") / study.name
                                                         : std::filesystem::path(options.out);
+  const studies::RunDirectoryLock lock(out, "optimize");
   optimize::RunOptions run_options;
   run_options.out = out;
   run_options.resume = options.resume;
@@ -65,7 +67,11 @@ void register_optimize_command(CLI::App& app) {
       "[optimize] the controller, scenarios, NLopt algorithms and budget (see\n"
       "studies/tune_gains.toml). Writes DIR/evaluations.csv as it goes (one row per\n"
       "evaluation), then DIR/best.json (apply it with simulate --design), DIR/summary.md\n"
-      "and DIR/convergence.svg. The result depends only on the study, not on --threads.");
+      "and DIR/convergence.svg. The result depends only on the study, not on --threads.\n"
+      "Every result file is written whole or not at all (to a temporary file, flushed, then\n"
+      "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
+      "command on DIR stops at once with exit code 2 and the pid that holds it.\n"
+      "evaluations.csv is append-only: a row torn by a kill is cut off by --resume.");
   cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Output directory (default: results/optimize/<study name>)");
   cmd->add_flag("--resume", options->resume,

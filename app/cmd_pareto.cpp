@@ -12,6 +12,7 @@
 #include "hydroride/optimize/pareto_run.hpp"
 #include "hydroride/optimize/pareto_spec.hpp"
 #include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -33,6 +34,7 @@ void run_pareto_command(const ParetoOptions& options) {
   const optimize::ParetoSpec spec = optimize::read_pareto_spec(document, study);
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("results/pareto") / study.name
                                                         : std::filesystem::path(options.out);
+  const studies::RunDirectoryLock lock(out, "pareto");
   optimize::ParetoRunOptions run_options;
   run_options.out = out;
   run_options.resume = options.resume;
@@ -65,7 +67,10 @@ void register_pareto_command(CLI::App& app) {
       "NSGA-II (pagmo2) run on the same budget as the peer to beat (see\n"
       "studies/pareto_ride_attitude.toml). Writes DIR/evaluations.csv as it goes, then\n"
       "DIR/front.csv, DIR/front.json and DIR/summary.md. The result depends only on the\n"
-      "study, not on --threads.");
+      "study, not on --threads.\n"
+      "Every result file is written whole or not at all (to a temporary file, flushed, then\n"
+      "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
+      "command on DIR stops at once with exit code 2 and the pid that holds it.");
   cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Output directory (default: results/pareto/<study name>)");
   cmd->add_flag("--resume", options->resume,

@@ -2,7 +2,14 @@
 // metrics.json, comparison.md / .csv and, on request, one time series per run.
 #include <omp.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <fstream>
 #include <iostream>
 
@@ -12,7 +19,10 @@
 #include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/simulate.hpp"
+#include "hydroride/optimize/progress_line.hpp"
 #include "hydroride/studies/report.hpp"
+#include "hydroride/studies/run_lock.hpp"
+#include "hydroride/studies/scenario_limits.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -53,6 +63,85 @@ std::vector<std::string> design_overrides(const std::string& file) {
   return overrides;
 }
 
+// A recorded run holds every step in memory until it is written (48 columns of doubles
+// and a row's own allocation), and each thread holds one run.
+constexpr double kSeriesBytesPerStep = 48 * sizeof(double) + 40;
+constexpr double kMaxSeriesBytes = 4e9;
+
+void check_timeseries_memory(const studies::Study& study, int team) {
+  for (const auto& scenario : study.scenarios) {
+    const double bytes = studies::run_steps(scenario) * kSeriesBytesPerStep * team;
+    if (bytes > kMaxSeriesBytes) {
+      char text[320];
+      std::snprintf(text, sizeof text,
+                    "--timeseries: scenario.%s.duration_s = %g at dt_s = %g s records %.3g steps a run, %.3g GB "
+                    "in memory on %d threads (every step is held until its run is written); at most %.0f GB: "
+                    "shorten the scenario, use fewer --threads or run without --timeseries",
+                    scenario.name.c_str(), scenario.duration_s, scenario.dt_s, studies::run_steps(scenario),
+                    bytes / 1e9, team, kMaxSeriesBytes / 1e9);
+      throw InputError(text);
+    }
+  }
+}
+
+// The command's time, estimated from the step count (scenario_limits.hpp): a cell of up
+// to kBlockSize candidates costs about one lone run, the cells share the threads.
+double estimated_time_s(const studies::Study& study, std::size_t candidates, int team, bool timeseries) {
+  double step_cost_s = 0.0;
+  std::size_t jobs = 0;
+  for (const auto& scenario : study.scenarios) {
+    const std::size_t per_scenario =
+        timeseries ? candidates : (candidates + kBlockSize - 1) / static_cast<std::size_t>(kBlockSize);
+    step_cost_s += studies::run_steps(scenario) * static_cast<double>(per_scenario) * studies::kEstimatedStepCost_s;
+    jobs += per_scenario;
+  }
+  return step_cost_s / static_cast<double>(std::max<std::size_t>(1, std::min<std::size_t>(jobs, team)));
+}
+
+// Elapsed time against the estimate, redrawn on a terminal while the runs go on.
+class SimulateProgress {
+ public:
+  SimulateProgress(bool enabled, double estimate_s, int runs)
+      : line_(enabled), estimate_s_(estimate_s), runs_(runs), start_(std::chrono::steady_clock::now()) {
+    if (enabled) ticker_ = std::thread([this] { tick(); });
+  }
+  ~SimulateProgress() { stop(); }
+  void run_finished() { ++finished_; }
+  // Ends the line before the results are printed.
+  void stop() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    if (ticker_.joinable()) ticker_.join();
+    line_.finish();
+  }
+
+ private:
+  void tick() {
+    std::unique_lock lock(mutex_);
+    while (!wake_.wait_for(lock, std::chrono::milliseconds(500), [this] { return done_; })) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      char text[200];
+      std::snprintf(text, sizeof text, "simulate: %d/%d runs done, %s elapsed, about %s left (estimated)",
+                    finished_.load(), runs_, optimize::format_duration(elapsed).c_str(),
+                    elapsed < estimate_s_ ? optimize::format_duration(estimate_s_ - elapsed).c_str() : "?");
+      line_.update(text);
+    }
+  }
+
+  optimize::ProgressLine line_;
+  double estimate_s_;
+  int runs_;
+  std::atomic<int> finished_{0};
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread ticker_;
+};
+
 void run_simulate(const SimulateOptions& options) {
   std::vector<std::string> overrides;
   if (!options.design.empty()) overrides = design_overrides(options.design);
@@ -63,27 +152,44 @@ void run_simulate(const SimulateOptions& options) {
   if (study.scenarios.empty())
     throw InputError(options.study + ": the study defines no [scenario.<name>] table");
   const std::filesystem::path out(options.out);
+  const studies::RunDirectoryLock lock(out, "simulate");
   studies::ResultGrid results(study.scenarios.size());
   std::vector<Candidate> candidates;
   for (const auto& controller : study.controllers) candidates.push_back({study.truck, controller});
+  const int runs = static_cast<int>(study.scenarios.size() * candidates.size());
+  const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
+  if (options.timeseries) check_timeseries_memory(study, std::min(team, runs));
+  const double estimate_s = estimated_time_s(study, candidates.size(), team, options.timeseries);
+  if (estimate_s > 60.0)
+    std::fprintf(stderr, "hydroride: simulate: %d runs, about %s on %d threads (estimated at %g us a step)\n", runs,
+                 optimize::format_duration(estimate_s).c_str(), team, studies::kEstimatedStepCost_s * 1e6);
+  SimulateProgress progress(optimize::ProgressLine::stderr_is_terminal() && estimate_s > 5.0, estimate_s, runs);
 
   if (options.timeseries) {
-    const int runs = static_cast<int>(study.scenarios.size() * candidates.size());
     for (auto& row : results) row.resize(candidates.size());
-    const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
+    // An exception must not leave an OpenMP region: the first one is kept and rethrown.
+    std::exception_ptr failure;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(team)
     for (int run = 0; run < runs; ++run) {
       const std::size_t s = run / candidates.size(), c = run % candidates.size();
-      TimeSeries series;
-      results[s][c] = simulate(study.scenarios[s], candidates[c], &series);
-      studies::write_timeseries_csv(
-          out / study.scenarios[s].name / (study.controllers[c].name + ".csv"), series,
-          options.record_every);
+      try {
+        TimeSeries series;
+        results[s][c] = simulate(study.scenarios[s], candidates[c], &series);
+        studies::write_timeseries_csv(
+            out / study.scenarios[s].name / (study.controllers[c].name + ".csv"), series,
+            options.record_every);
+        progress.run_finished();
+      } catch (...) {
+#pragma omp critical(simulate_failure)
+        if (!failure) failure = std::current_exception();
+      }
     }
+    if (failure) std::rethrow_exception(failure);
   } else {
     // Through the cell executor: spread over the ranks under mpirun, the same numbers.
     results = cluster::evaluate_grid(study.scenarios, candidates, options.threads);
   }
+  progress.stop();
   studies::write_metrics_json(out / "metrics.json", study, results);
   studies::write_comparison_csv(out / "comparison.csv", study, results);
   studies::write_comparison_markdown(out / "comparison.md", study, results);
@@ -102,7 +208,13 @@ void register_simulate_command(CLI::App& app) {
       "The study is layered over the embedded reference truck, so it needs to give only\n"
       "what differs (see studies/paper.toml). Writes DIR/metrics.json, DIR/comparison.md\n"
       "and DIR/comparison.csv (improvements over `passive` in percent, the paper's figures\n"
-      "beside them) and, with --timeseries, DIR/<scenario>/<controller>.csv.");
+      "beside them) and, with --timeseries, DIR/<scenario>/<controller>.csv.\n"
+      "Every result file is written whole or not at all (to a temporary file, flushed, then\n"
+      "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
+      "command on DIR stops at once with exit code 2 and the pid that holds it.\n"
+      "A scenario beyond what a run can do (dt_s < 1e-6 s, over 1e9 steps, a road over 1e8\n"
+      "samples) is an input error; a run estimated at over a minute says so before it starts,\n"
+      "and on a terminal shows its progress.");
   cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
   cmd->add_option("--set", options->overrides,

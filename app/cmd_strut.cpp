@@ -13,6 +13,7 @@
 #include "hydroride/constants.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/strut.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/studies/truck_loader.hpp"
 #include "hydroride/vehicle.hpp"
@@ -99,15 +100,13 @@ void run_strut(const StrutOptions& options) {
   // The curve: for the chosen load case (the gas law of a polytropic strut is taken
   // through that load's static state; the damper does not depend on the load).
   const StrutModel curve_strut(params, static_strut_load_N(*chosen, axle), params.precharge_temperature_K);
-  std::ofstream csv(options.out);
-  if (!csv) throw InputError("--out " + options.out + ": cannot open the file for writing");
+  studies::AtomicFile csv(options.out);
   if (options.curve == "force-velocity") {
-    write_force_velocity(csv, curve_strut, options);
+    write_force_velocity(csv.stream(), curve_strut, options);
   } else {
-    write_force_stroke(csv, curve_strut, options);
+    write_force_stroke(csv.stream(), curve_strut, options);
   }
-  csv.close();
-  if (!csv) throw InputError("--out " + options.out + ": writing the file failed");
+  csv.commit();
 
   std::cout << table << " of " << document.name() << ": " << options.curve << " curve ("
             << options.load_case << ") written to " << options.out << "\n";
@@ -162,7 +161,8 @@ void register_strut_command(CLI::App& app) {
       "sqrt(k/m)/(2 pi) [Hz] (m = static load / g), on the strut alone and with the tyre\n"
       "in series, or why the strut cannot sit inside its stroke. The CSV is always\n"
       "written; the exit status is non-zero only when the strut is infeasible in every\n"
-      "load case.");
+      "load case. The CSV is written whole or not at all (a temporary file renamed over the\n"
+      "old one); a failed write names the file and the reason, exit code 2.");
   command->add_option("--truck", options->truck_file,
                       "Truck file (TOML with [truck] and [strut.*]); default: the embedded "
                       "reference truck")

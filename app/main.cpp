@@ -1,5 +1,6 @@
 // hydroride: design the semi-active hydro-pneumatic suspension of a mining truck.
 // Every error a user can cause ends here as one line on stderr and a non-zero exit.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -42,4 +43,9 @@ int run_command_line(int argc, char** argv) {
 }  // namespace
 
 // Under mpirun the command runs on rank 0 and the other ranks serve its evaluations.
-int main(int argc, char** argv) { return hydroride::cluster::run_main(argc, argv, run_command_line); }
+int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which the writers
+  // report naming the file, instead of killing the process with no word.
+  std::signal(SIGXFSZ, SIG_IGN);
+  return hydroride::cluster::run_main(argc, argv, run_command_line);
+}

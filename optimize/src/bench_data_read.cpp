@@ -101,6 +101,31 @@ std::string number_text(double value) {
   return buffer;
 }
 
+struct ConventionLine {
+  SignConvention convention;
+  std::size_t line_number;
+};
+
+// A comment line `# convention = rebound-positive` (or `: `) anywhere in the file.
+std::optional<ConventionLine> convention_line(std::string_view text, const std::string& source) {
+  std::size_t line_number = 0;
+  while (!text.empty()) {
+    const auto newline = text.find('\n');
+    std::string_view line = trim(text.substr(0, newline));
+    text.remove_prefix(newline == std::string_view::npos ? text.size() : newline + 1);
+    ++line_number;
+    if (line.empty() || line.front() != '#') continue;
+    line = trim(line.substr(1));
+    constexpr std::string_view kKey = "convention";
+    if (line.substr(0, kKey.size()) != kKey) continue;
+    line = trim(line.substr(kKey.size()));
+    if (line.empty() || (line.front() != '=' && line.front() != ':')) continue;
+    const std::string where = source + ": row " + std::to_string(line_number) + ": convention";
+    return ConventionLine{parse_sign_convention(trim(line.substr(1)), where), line_number};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 BenchData parse_bench_csv(std::string_view text, std::string source, const BenchReadOptions& options) {
@@ -120,6 +145,19 @@ BenchData parse_bench_csv(std::string_view text, std::string source, const Bench
 
   BenchData data;
   data.source = source;
+  data.files = {source};
+  const auto stated = convention_line(text, source);
+  if (stated && options.convention && *options.convention != stated->convention)
+    throw InputError(source + ": row " + std::to_string(stated->line_number) + ": the file says convention = " +
+                     sign_convention_name(stated->convention) + ", --convention says " +
+                     sign_convention_name(*options.convention) + "; keep one");
+  data.convention = options.convention ? *options.convention
+                    : stated           ? stated->convention
+                                       : SignConvention::compression_positive;
+  // Rebound-positive: v > 0 and F > 0 in rebound, the negatives of ours.
+  const double sign = data.convention == SignConvention::rebound_positive ? -1.0 : 1.0;
+  if (sign < 0.0)
+    data.notes.push_back(source + ": rebound-positive, velocity and force negated to compression-positive");
   data.rejected_rows = table.skipped_rows;
   data.first_rejection = table.first_skip_reason;
   data.opening_measured = table.has("valve_opening");
@@ -149,12 +187,14 @@ BenchData parse_bench_csv(std::string_view text, std::string source, const Bench
       if (data.rejected_rows++ == 0) data.first_rejection = problem;
       continue;
     }
-    data.velocity_mps.push_back(v[r] * velocity.to_si);
-    data.force_N.push_back(f[r] * force.to_si);
+    data.velocity_mps.push_back(sign * v[r] * velocity.to_si);
+    data.force_N.push_back(sign * f[r] * force.to_si);
     data.opening.push_back(opening ? (*opening)[r] : options.opening_when_absent);
     data.line_numbers.push_back(table.line_numbers[r]);
     if (stroke) data.stroke_m.push_back((*stroke)[r]);
     if (temperature) data.temperature_K.push_back((*temperature)[r]);
+    else if (options.temperature_when_absent_K) data.temperature_K.push_back(*options.temperature_when_absent_K);
+    data.file_index.push_back(0);
   }
   if (data.size() == 0) {
     throw InputError(source + ": no valid data rows (" + std::to_string(data.rejected_rows) +

@@ -10,6 +10,7 @@
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/bench_data.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 
 namespace hydroride::optimize {
 
@@ -52,23 +53,20 @@ BenchData synthesize_bench_data(const StrutModel& strut, const BenchSweep& sweep
 }
 
 void write_bench_csv(const std::filesystem::path& path, const BenchData& data,
-                     const std::vector<std::string>& comment) {
-  if (path.has_parent_path()) {
-    std::error_code ignored;
-    std::filesystem::create_directories(path.parent_path(), ignored);
-  }
-  std::ofstream out(path);
-  if (!out) throw InputError(path.string() + ": cannot open the file for writing");
+                     const std::vector<std::string>& comment, SignConvention convention) {
+  studies::AtomicFile file(path);
+  std::ostream& out = file.stream();
   for (const auto& line : comment) out << "# " << line << "\n";
+  const double sign = convention == SignConvention::rebound_positive ? -1.0 : 1.0;
+  if (sign < 0.0) out << "# convention = rebound-positive\n";
   out << "velocity_m_per_s,valve_opening,force_N\n";
   char row[128];
   for (std::size_t i = 0; i < data.size(); ++i) {
-    std::snprintf(row, sizeof row, "%.12g,%.12g,%.12g\n", data.velocity_mps[i], data.opening[i],
-                  data.force_N[i]);
+    std::snprintf(row, sizeof row, "%.12g,%.12g,%.12g\n", sign * data.velocity_mps[i], data.opening[i],
+                  sign * data.force_N[i]);
     out << row;
   }
-  out.close();
-  if (!out) throw InputError(path.string() + ": writing the file failed");
+  file.commit();
 }
 
 }  // namespace hydroride::optimize

@@ -11,6 +11,7 @@
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/optimize_report.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 
 namespace hydroride::optimize {
 
@@ -93,9 +94,7 @@ void write_convergence_svg(const std::filesystem::path& file, const OptimizeRun&
         << num(kWidth - kRight + 55) << "\" y=\"" << num(ly + 4) << "\">" << curves[k].label << "</text>\n";
   }
   svg << "</svg>\n";
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot write the file");
-  out << svg.str();
+  studies::write_file_atomically(file, svg.str());
 }
 
 }  // namespace hydroride::optimize

@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 
 namespace hydroride::optimize {
 
@@ -21,21 +22,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json number_or_null(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
-
-std::ofstream open_for_writing(const std::filesystem::path& file) {
-  if (file.has_parent_path()) {
-    std::error_code ignored;
-    std::filesystem::create_directories(file.parent_path(), ignored);
-  }
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot open the file for writing");
-  return out;
-}
-
-void finish(std::ofstream& out, const std::filesystem::path& file) {
-  out.close();
-  if (!out) throw InputError(file.string() + ": writing the file failed");
-}
 
 Json coefficients_json(const DamperCoefficients<double>& c) {
   Json out = Json::object();
@@ -134,9 +120,18 @@ void write_fit_json(const std::filesystem::path& file, const DamperFit& fit, con
   root["correlation"] = {{"keys", fit.correlation_keys}, {"matrix", fit.correlation}};
   root["warnings"] = fit.warnings;
   root["notes"] = fit.notes;
-  std::ofstream out = open_for_writing(file);
-  out << root.dump(2) << "\n";
-  finish(out, file);
+  root["convention"] = fit.convention;
+  root["mirrored"] = {{"r2", number_or_null(fit.r2_mirrored)},
+                      {"rmse_N", number_or_null(fit.rmse_mirrored_N)},
+                      {"fits_better", fit.mirrored_fits_better}};
+  Json files = Json::array();
+  for (const auto& bench : from.bench_files)
+    files.push_back({{"file", bench.file},
+                     {"samples", bench.samples},
+                     {"opening", number_or_null(bench.opening)},
+                     {"temperature_K", number_or_null(bench.temperature_K)}});
+  root["bench_files"] = files;
+  studies::write_file_atomically(file, root.dump(2) + "\n");
 }
 
 std::string strut_toml(const StrutParams& p) {
@@ -190,32 +185,36 @@ std::string strut_toml(const StrutParams& p) {
 
 void write_fitted_truck_toml(const std::filesystem::path& file, const studies::StudyDocument& document,
                              const TruckParams& truck, const std::vector<std::string>& comment) {
-  std::ofstream out = open_for_writing(file);
+  studies::AtomicFile file_out(file);
+  std::ostream& out = file_out.stream();
   for (const auto& line : comment) out << "# " << line << "\n";
   out << "\n";
   if (const auto* truck_table = document.root().get_as<toml::table>("truck"))
     write_toml_table(out, *truck_table, "truck");
   out << "[strut.front]\n" << strut_toml(truck.strut_front) << "\n";
   out << "[strut.rear]\n" << strut_toml(truck.strut_rear);
-  finish(out, file);
+  file_out.commit();
 }
 
 void write_fit_samples_csv(const std::filesystem::path& file, const BenchData& data, const DamperFit& fit) {
-  std::ofstream out = open_for_writing(file);
-  out << "velocity_m_per_s,valve_opening,force_N,model_force_N,residual_N,outlier\n";
+  studies::AtomicFile file_out(file);
+  std::ostream& out = file_out.stream();
+  out << "velocity_m_per_s,valve_opening,force_N,model_force_N,residual_N,outlier,bench_file\n";
   char row[192];
   for (std::size_t i = 0; i < data.size(); ++i) {
     const bool outlier = std::abs(fit.residual_N[i]) > 3.0 * fit.residual_sigma_N;
-    std::snprintf(row, sizeof row, "%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", data.velocity_mps[i], data.opening[i],
-                  data.force_N[i], fit.model_force_N[i], fit.residual_N[i], outlier ? 1 : 0);
+    const std::size_t file = i < data.file_index.size() ? data.file_index[i] : 0;
+    std::snprintf(row, sizeof row, "%.10g,%.10g,%.10g,%.10g,%.10g,%d,%zu\n", data.velocity_mps[i], data.opening[i],
+                  data.force_N[i], fit.model_force_N[i], fit.residual_N[i], outlier ? 1 : 0, file);
     out << row;
   }
-  finish(out, file);
+  file_out.commit();
 }
 
 void write_fit_curve_csv(const std::filesystem::path& file, const StrutModel& fitted,
                          const std::vector<double>& openings, double velocity_max_mps, int points) {
-  std::ofstream out = open_for_writing(file);
+  studies::AtomicFile file_out(file);
+  std::ostream& out = file_out.stream();
   out << "velocity_m_per_s";
   char cell[64];
   for (const double x : openings) {
@@ -233,7 +232,7 @@ void write_fit_curve_csv(const std::filesystem::path& file, const StrutModel& fi
     }
     out << "\n";
   }
-  finish(out, file);
+  file_out.commit();
 }
 
 std::vector<double> curve_openings(const BenchData& data) {

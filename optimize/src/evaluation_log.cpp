@@ -46,6 +46,20 @@ RunStatus parse_status(const std::string& text, bool& known) {
   return RunStatus::ok;
 }
 
+// Writes all of `text`; 0, or the errno of the write that failed (a short write is
+// followed by one that says why: EFBIG at the file-size limit, ENOSPC on a full disk).
+int write_all(int fd, const std::string& text) {
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    if (n == 0) return EIO;
+    written += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::vector<std::string> split_csv_line(std::string_view line) {
@@ -181,9 +195,8 @@ LoggedEvaluation EvaluationLog::parse(std::string_view line, std::size_t line_nu
 void EvaluationLog::create() {
   fd_ = ::open(file_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_EXCL, 0644);
   if (fd_ < 0) throw InputError(file_.string() + ": cannot create the file (" + std::strerror(errno) + ")");
-  const std::string line = header() + "\n";
-  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
-    throw InputError(file_.string() + ": cannot write (" + std::strerror(errno) + ")");
+  if (const int error = write_all(fd_, header() + "\n"))
+    throw InputError(file_.string() + ": cannot write (" + std::strerror(error) + ")");
 }
 
 std::vector<LoggedEvaluation> EvaluationLog::resume() {
@@ -231,13 +244,9 @@ std::vector<LoggedEvaluation> EvaluationLog::resume() {
 void EvaluationLog::append(const LoggedEvaluation& row) {
   const std::string line = format(row) + "\n";
   std::lock_guard lock(mutex_);
-  std::size_t written = 0;
-  while (written < line.size()) {
-    const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error(file_.string() + ": cannot append a row (" + std::strerror(errno) + ")");
-    written += static_cast<std::size_t>(n);
-  }
+  // A full disk or a file-size limit is the user's to fix, like a bad input: exit code 2.
+  if (const int error = write_all(fd_, line))
+    throw InputError(file_.string() + ": cannot append a row (" + std::strerror(error) + ")");
 }
 
 }  // namespace hydroride::optimize

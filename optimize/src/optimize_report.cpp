@@ -11,6 +11,7 @@
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/score.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/report.hpp"
 #include "report_writing.hpp"
 
@@ -21,7 +22,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 using detail::fmt;
-using detail::open_output;
+using studies::write_file_atomically;
 
 struct Names {
   std::vector<std::string> scenarios, descriptions, metrics;
@@ -130,7 +131,7 @@ void write_best_json(const std::filesystem::path& file, const studies::Study& st
     root["improvement_over_reference_pct"] = improvements(names, best.result, run.evaluations[run.reference].result);
   if (run.passive >= 0 && run.passive != run.reference)
     root["improvement_over_passive_pct"] = improvements(names, best.result, run.evaluations[run.passive].result);
-  open_output(file) << root.dump(2) << "\n";
+  write_file_atomically(file, root.dump(2) + "\n");
 }
 
 std::string summary_markdown(const studies::Study& study, const OptimizeSpec& spec, const OptimizeRun& run) {
@@ -243,7 +244,7 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
 
 void write_summary_markdown(const std::filesystem::path& file, const studies::Study& study,
                             const OptimizeSpec& spec, const OptimizeRun& run) {
-  open_output(file) << summary_markdown(study, spec, run);
+  write_file_atomically(file, summary_markdown(study, spec, run));
 }
 
 void write_optimize_outputs(const std::filesystem::path& dir, const studies::Study& study,

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 #include "spec_reading.hpp"
 #include "report_writing.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 using detail::fmt;
-using detail::open_output;
+using studies::write_file_atomically;
 
 // JSON has no NaN: a missing number is null.
 Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
@@ -75,7 +76,8 @@ std::string method_label(const ParetoMethodSettings& m) {
 }  // namespace
 
 void write_front_csv(const std::filesystem::path& file, const ParetoSpec& spec, const ParetoRun& run) {
-  std::ofstream out = open_output(file);
+  studies::AtomicFile file_out(file);
+  std::ostream& out = file_out.stream();
   std::vector<std::string> header;
   for (const auto& v : spec.design.variables) header.push_back(v.name);
   for (const auto& o : spec.objectives) header.push_back("obj_" + o.name);
@@ -91,6 +93,7 @@ void write_front_csv(const std::filesystem::path& file, const ParetoSpec& spec, 
     fields.push_back(row.phase);
     out << join(fields) << "\n";
   }
+  file_out.commit();
 }
 
 void write_front_json(const std::filesystem::path& file, const studies::Study& study, const ParetoSpec& spec,
@@ -157,7 +160,7 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
     peer.update(quality_json(run.peer.front));
     json["peer"] = peer;
   }
-  open_output(file) << json.dump(2) << "\n";
+  write_file_atomically(file, json.dump(2) + "\n");
 }
 
 std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpec& spec, const ParetoRun& run) {
@@ -192,7 +195,7 @@ void write_pareto_outputs(const std::filesystem::path& dir, const studies::Study
                           const ParetoRun& run) {
   write_front_csv(dir / "front.csv", spec, run);
   write_front_json(dir / "front.json", study, spec, run);
-  open_output(dir / "summary.md") << pareto_summary_markdown(study, spec, run);
+  write_file_atomically(dir / "summary.md", pareto_summary_markdown(study, spec, run));
 }
 
 }  // namespace hydroride::optimize

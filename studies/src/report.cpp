@@ -9,17 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 
 namespace hydroride::studies {
 
 namespace {
-
-std::ofstream open_output(const std::filesystem::path& file) {
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot write the file");
-  return out;
-}
 
 std::string number(double value, const char* format = "%.6g") {
   if (!std::isfinite(value)) return "";
@@ -105,12 +99,13 @@ void write_metrics_json(const std::filesystem::path& file, const Study& study,
     }
     root[study.scenarios[s].name] = std::move(scenario);
   }
-  open_output(file) << root.dump(2) << "\n";
+  write_file_atomically(file, root.dump(2) + "\n");
 }
 
 void write_comparison_csv(const std::filesystem::path& file, const Study& study,
                           const ResultGrid& results) {
-  auto out = open_output(file);
+  AtomicFile file_out(file);
+  std::ostream& out = file_out.stream();
   out << "scenario,metric,controller,status,value,improvement_over_passive_pct,"
          "paper_improvement_over_passive_pct\n";
   const int passive = passive_index(study);
@@ -130,6 +125,7 @@ void write_comparison_csv(const std::filesystem::path& file, const Study& study,
       }
     }
   }
+  file_out.commit();
 }
 
 std::string comparison_markdown(const Study& study, const ResultGrid& results) {
@@ -184,12 +180,12 @@ std::string comparison_markdown(const Study& study, const ResultGrid& results) {
 
 void write_comparison_markdown(const std::filesystem::path& file, const Study& study,
                                const ResultGrid& results) {
-  open_output(file) << "# " << study.name << ": controller comparison\n\n"
-                    << comparison_markdown(study, results);
+  write_file_atomically(file, "# " + study.name + ": controller comparison\n\n" + comparison_markdown(study, results));
 }
 
 void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& series, int every) {
-  auto out = open_output(file);
+  AtomicFile file_out(file);
+  std::ostream& out = file_out.stream();
   for (std::size_t k = 0; k < series.columns.size(); ++k)
     out << (k ? "," : "") << series.columns[k];
   out << "\n";
@@ -198,6 +194,7 @@ void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& s
     for (std::size_t k = 0; k < row.size(); ++k) out << (k ? "," : "") << number(row[k], "%.9g");
     out << "\n";
   }
+  file_out.commit();
 }
 
 }  // namespace hydroride::studies

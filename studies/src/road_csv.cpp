@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/csv_table.hpp"
 
 namespace hydroride::studies {
@@ -49,17 +50,19 @@ RoadProfile read_road_csv(const std::filesystem::path& path, double dx_m) {
 }
 
 void write_road_csv(const std::filesystem::path& path, const RoadProfile& profile) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path.string() + ": cannot write the file");
+  AtomicFile out(path);
   std::string text = "x_m,z_left_m,z_right_m\n";
   for (std::size_t k = 0; k < profile.z_left_m.size(); ++k) {
     const double x_m = profile.x_start_m + static_cast<double>(k) * profile.dx_m;
     text += number_text(x_m) + ',' + number_text(profile.z_left_m[k]) + ',' +
             number_text(profile.z_right_m[k]) + '\n';
+    if (text.size() >= (1u << 20)) {  // a long road: a megabyte at a time, not all at once
+      out.stream() << text;
+      text.clear();
+    }
   }
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string() + ": cannot write the file");
+  out.stream() << text;
+  out.commit();
 }
 
 }  // namespace hydroride::studies

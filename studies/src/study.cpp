@@ -8,6 +8,7 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/metrics.hpp"
 #include "hydroride/studies/road_csv.hpp"
+#include "hydroride/studies/scenario_limits.hpp"
 #include "hydroride/studies/table_reader.hpp"
 #include "hydroride/studies/truck_loader.hpp"
 
@@ -81,6 +82,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   // The wheel modes (4-7 Hz) and the 100 Hz band limit of the Wk weighting need a fine step.
   if (s.dt_s > 0.002) table.fail("dt_s", "must be <= 0.002 s");
   if (s.dt_s > s.duration_s) table.fail("dt_s", "must be shorter than duration_s");
+  check_run_steps(table, s.duration_s, s.dt_s);  // scenario_limits.hpp
   s.warmup_s = table.non_negative_or("warmup_s", 0.0);
   if (s.warmup_s >= s.duration_s)
     table.fail("warmup_s", "must be shorter than duration_s = " + format(s.duration_s) + " s");
@@ -96,6 +98,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   const double x_start = -truck.wheelbase_m - kLeadIn_m;
   const double length = scenario_road_length_m(s.speed_mps, s.duration_s, s.longitudinal) - x_start;
   const std::string road = table.choice_or("road", {"iso8608", "long_slope", "csv", "flat"}, "iso8608");
+  check_road_samples(table, road, length, dx);
   RoadProfile profile;
   description = road;
   if (road == "iso8608") {

@@ -113,6 +113,13 @@ struct DamperFit {
   std::vector<std::string> warnings;              // what a user must read before trusting it
   std::vector<std::string> notes;                 // what was done on the user's behalf
 
+  // The sign convention the data were read in, and the same fit of the data mirrored
+  // (velocity and force negated; check_sign_convention): NaN until checked.
+  std::string convention = "compression-positive";
+  double r2_mirrored = kNotAvailable;
+  double rmse_mirrored_N = kNotAvailable;
+  bool mirrored_fits_better = false;
+
   const CoefficientEstimate& coefficient(std::string_view key) const;
 };
 
@@ -120,5 +127,14 @@ struct DamperFit {
 // the strut is linear, no coefficient is free, or there are too few samples in motion
 // for the free coefficients (the message says how many are needed).
 DamperFit fit_damper(const StrutParams& strut, const BenchData& data, const FitOptions& options);
+
+// Fits the mirrored data with the same options and records its R^2 and RMSE in `fit`.
+// When the mirror fits markedly better (its unexplained variance 1 - R^2 under half of
+// the fit's and R^2 higher by at least 0.01), the data are most likely in the other sign
+// convention: a warning says so ("the data fit R^2 0.99 mirrored ...: is the table
+// rebound-positive?"). A damper as stiff in rebound as in compression fits both ways
+// alike and gets no warning.
+void check_sign_convention(const StrutParams& strut, const BenchData& data, const FitOptions& options,
+                           DamperFit& fit);
 
 }  // namespace hydroride::optimize

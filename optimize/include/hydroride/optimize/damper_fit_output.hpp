@@ -17,7 +17,16 @@ namespace hydroride::optimize {
 
 // Where a fit came from, for the reports.
 struct FitProvenance {
-  std::string bench_file;
+  std::string bench_file;  // every bench file, " + " between them
+  // One entry per bench file: its samples, and the opening and temperature given for it
+  // on the command line (NaN: from the file's column, or none).
+  struct BenchFile {
+    std::string file;
+    std::size_t samples = 0;
+    double opening = kNotAvailable;
+    double temperature_K = kNotAvailable;
+  };
+  std::vector<BenchFile> bench_files;
   std::string strut_file;  // "<embedded reference truck>" when none was given
   std::string axle;        // "front" or "rear"
 };
@@ -30,7 +39,9 @@ struct FitProvenance {
 //                            "ci95": [lo, hi], "at_bound" } },      (null where none)
 //   "rmse_N", "rmse_inliers_N", "r2", "max_residual_N", "residual_sigma_N", "samples_used",
 //   "samples_rejected", "outliers", "termination", "converged", "solver_report",
-//   "starts": [...], "best_start" (index into starts), "correlation": { "keys", "matrix" }, "warnings", "notes" }
+//   "starts": [...], "best_start" (index into starts), "correlation": { "keys", "matrix" }, "warnings", "notes",
+//   "convention", "mirrored": { "r2", "rmse_N", "fits_better" },
+//   "bench_files": [ { "file", "samples", "opening", "temperature_K" } ] }
 void write_fit_json(const std::filesystem::path& file, const DamperFit& fit, const FitProvenance& from);
 
 // The whole truck of `document` ([truck] as it is) with both struts written key by key
@@ -41,8 +52,9 @@ void write_fitted_truck_toml(const std::filesystem::path& file, const studies::S
 // One strut as TOML lines ("key = value"), every key the loader reads.
 std::string strut_toml(const StrutParams& strut);
 
-// Per sample: velocity_m_per_s, valve_opening, force_N, model_force_N, residual_N,
-// outlier (1 when |residual| > 3 s).
+// Per sample: velocity_m_per_s, valve_opening, force_N (compression-positive whatever
+// the file's convention), model_force_N, residual_N, outlier (1 when |residual| > 3 s),
+// bench_file (the index of its file in fit.json's bench_files).
 void write_fit_samples_csv(const std::filesystem::path& file, const BenchData& data, const DamperFit& fit);
 // The fitted damper over -v..v at each opening (StrutModel::damper_force_N):
 // velocity_m_per_s, force_N_opening_<x>...
