@@ -15,3 +15,6 @@ foreach(source ${HYDRORIDE_TEST_SOURCES})
   add_dependencies(${name} hydroride)
   catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
 endforeach()
+# Every writing command under a file-size limit: one line naming the file, exit code 2.
+add_test(NAME full_disk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:hydroride> ${PROJECT_SOURCE_DIR})
+set_tests_properties(full_disk PROPERTIES TIMEOUT 600)

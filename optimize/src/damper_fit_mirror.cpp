@@ -36,7 +36,7 @@ void check_sign_convention(const StrutParams& strut, const BenchData& data, cons
                                                     ? SignConvention::compression_positive
                                                     : SignConvention::rebound_positive);
   fit.warnings.push_back("the data fit R^2 " + text("%.3f", other.r2) + " mirrored (velocity and force negated) "
-                         "against R^2 " + text("%.3f", fit.r2) + " as read " + fit.convention + ": is the table " +
+                         "against R^2 " + text("%.3f", fit.r2) + " as read (" + fit.convention + "): is the table " +
                          other_name + "? If so, fit it with --convention " + other_name);
 }
 
