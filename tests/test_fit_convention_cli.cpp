@@ -64,11 +64,12 @@ const std::vector<Row>& curve() {
 // only when `with_opening`.
 std::string write_table(const std::string& name, double sign, const std::string& head = "",
                         bool (*keep)(double) = nullptr, bool with_opening = true) {
+  const std::vector<Row>& rows = curve();  // makes kDir too
   const fs::path path = kDir / name;
   std::ofstream out(path);
   out << head << (with_opening ? "velocity_m_per_s,valve_opening,force_N\n" : "velocity_m_per_s,force_N\n");
   char text[128];
-  for (const Row& row : curve()) {
+  for (const Row& row : rows) {
     if (keep && !keep(row.opening)) continue;
     if (with_opening)
       std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g\n", sign * row.velocity_mps, row.opening, sign * row.force_N);
