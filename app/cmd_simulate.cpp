@@ -84,15 +84,19 @@ void check_timeseries_memory(const studies::Study& study, int team) {
   }
 }
 
-// The command's time, estimated from the step count (scenario_limits.hpp): a cell of up
-// to kBlockSize candidates costs about one lone run, the cells share the threads.
+// The command's time, estimated from the step counts (scenario_limits.hpp): a recorded
+// run per candidate, or a cell of up to kBlockSize candidates that costs a block's step
+// however few lanes it uses; the runs or cells share the threads.
 double estimated_time_s(const studies::Study& study, std::size_t candidates, int team, bool timeseries) {
   double step_cost_s = 0.0;
   std::size_t jobs = 0;
+  const double cost = timeseries         ? studies::kEstimatedRecordedStepCost_s
+                      : candidates == 1 ? studies::kEstimatedStepCost_s
+                                        : studies::kEstimatedBlockStepCost_s;
   for (const auto& scenario : study.scenarios) {
     const std::size_t per_scenario =
         timeseries ? candidates : (candidates + kBlockSize - 1) / static_cast<std::size_t>(kBlockSize);
-    step_cost_s += studies::run_steps(scenario) * static_cast<double>(per_scenario) * studies::kEstimatedStepCost_s;
+    step_cost_s += studies::run_steps(scenario) * static_cast<double>(per_scenario) * cost;
     jobs += per_scenario;
   }
   return step_cost_s / static_cast<double>(std::max<std::size_t>(1, std::min<std::size_t>(jobs, team)));
@@ -161,8 +165,8 @@ void run_simulate(const SimulateOptions& options) {
   if (options.timeseries) check_timeseries_memory(study, std::min(team, runs));
   const double estimate_s = estimated_time_s(study, candidates.size(), team, options.timeseries);
   if (estimate_s > 60.0)
-    std::fprintf(stderr, "hydroride: simulate: %d runs, about %s on %d threads (estimated at %g us a step)\n", runs,
-                 optimize::format_duration(estimate_s).c_str(), team, studies::kEstimatedStepCost_s * 1e6);
+    std::fprintf(stderr, "hydroride: simulate: %d runs, about %s on %d threads (estimated from the step counts)\n",
+                 runs, optimize::format_duration(estimate_s).c_str(), team);
   SimulateProgress progress(optimize::ProgressLine::stderr_is_terminal() && estimate_s > 5.0, estimate_s, runs);
 
   if (options.timeseries) {

@@ -26,9 +26,13 @@ namespace hydroride::studies {
 inline constexpr double kMinStep_s = 1e-6;
 inline constexpr double kMaxRunSteps = 1e9;
 inline constexpr double kMaxRoadSamples = 1e8;
-// For estimates of a run's time only (never to decide a result): seconds of one core per
-// step of one candidate, rounded up from `hydroride bench`'s lone candidate.
+// For estimates of a run's time only (never to decide a result), seconds of one core per
+// step, measured on this project's 2-core VM: a lone candidate (`hydroride bench`: 7 ms
+// for 40 000 steps, rounded up); a block of 2..16 candidates run together (0.4-0.6 us,
+// whatever the lanes used); a run that records its time series (0.8 us).
 inline constexpr double kEstimatedStepCost_s = 2e-7;
+inline constexpr double kEstimatedBlockStepCost_s = 6e-7;
+inline constexpr double kEstimatedRecordedStepCost_s = 1e-6;
 
 // Throws InputError through `table` naming dt_s or duration_s when the step is too fine
 // or the run has too many steps.
