@@ -13,6 +13,7 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/score.hpp"
 #include "hydroride/optimize/validation.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/report.hpp"
 #include "report_writing.hpp"
 
@@ -23,7 +24,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 using detail::fmt;
-using detail::open_output;
+using studies::write_file_atomically;
 
 struct Names {
   std::vector<std::string> scenarios, descriptions, metrics, groups;
@@ -328,7 +329,7 @@ void write_best_json(const std::filesystem::path& file, const studies::Study& st
     validation["baseline_metrics"] = metrics_json(vnames, vbase);
     root["validation"] = std::move(validation);
   }
-  open_output(file) << root.dump(2) << "\n";
+  write_file_atomically(file, root.dump(2) + "\n");
 }
 
 std::string summary_markdown(const studies::Study& study, const OptimizeSpec& spec, const OptimizeRun& run) {
@@ -471,7 +472,7 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
 
 void write_summary_markdown(const std::filesystem::path& file, const studies::Study& study,
                             const OptimizeSpec& spec, const OptimizeRun& run) {
-  open_output(file) << summary_markdown(study, spec, run);
+  write_file_atomically(file, summary_markdown(study, spec, run));
 }
 
 void write_optimize_outputs(const std::filesystem::path& dir, const studies::Study& study,
