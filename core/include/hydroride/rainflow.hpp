@@ -1,0 +1,114 @@
+// Rainflow cycle counting (ASTM E1049-85, section 5.4.4: the rainflow method, the residue
+// counted as half cycles) and the fatigue sums built on it (MODEL.md 12). Pure: no files,
+// no truck; a signal in, cycles or damage sums out.
+//
+// Turning points are the signal's sample-level extrema (no hysteresis filter); the first
+// and the last sample count as turning points, as the standard's example has it. A run of
+// equal samples is one point. Counts are exact (each cycle's range as it is, no bins);
+// bin_cycles() makes a range-mean matrix only when one is asked for.
+//
+// Counter works incrementally, one sample at a time, so a simulation can count as it runs.
+// It keeps (a) the last sample and the slope's sign, (b) the residue: the turning points
+// that have not closed a cycle yet, and (c) one running sum of n S^m per Wöhler exponent.
+// Memory is the residue alone: ranges along it decrease (a larger one closes the smaller
+// ones), so for a stationary random signal it stays at a few dozen points whatever the run
+// length; only a signal whose swings keep shrinking (a free decay) grows it, by one point a
+// swing. Cycles are recorded one by one only when asked (the offline count_cycles()).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace hydroride::rainflow {
+
+struct Cycle {
+  double range;  // |peak - valley|, in the signal's unit
+  double mean;   // (peak + valley) / 2
+  double count;  // 1 (a closed cycle) or 0.5 (a half cycle)
+};
+
+// S^m; integer exponents up to 8 by repeated products (faster than pow, and the same
+// bits on every path that counts).
+double range_power(double range, double exponent);
+
+// One sample through turning-point detection: true when the previous sample (`last` on
+// entry) was an extremum, i.e. the signal turned; `last` and `slope` move on. Inline and
+// branch-free, so the batched kernel runs it over a block's lanes in vectors.
+inline bool passes_turn(double sample, double& last, double& slope) {
+  const double step = sample - last;
+  const bool turned = step * slope < 0.0;
+  slope = step != 0.0 ? step : slope;  // a plateau keeps the slope it had
+  last = sample;
+  return turned;
+}
+
+class Counter {
+ public:
+  // `exponents`: the Wöhler exponents whose sums n S^m are kept (each > 0). With
+  // `record`, every cycle is also kept (for the offline count and the matrix).
+  explicit Counter(std::vector<double> exponents = {}, bool record = false);
+
+  // The next sample.
+  void add(double sample) {
+    if (!started_) {
+      start(sample);
+      return;
+    }
+    const double previous = last_;
+    if (passes_turn(sample, last_, slope_)) push(previous);
+  }
+
+  // The pieces of add() for a caller that detects the turns itself (the batched kernel):
+  // the first sample, each turning point, and the detection's state at the end.
+  void start(double first_sample);
+  void push(double turning_point);  // 5.4.4 steps 2-5: closes what the new point closes
+  void set_tail(double last_sample, double slope) {
+    last_ = last_sample;
+    slope_ = slope;
+  }
+
+  // sum n S^m over the cycles closed so far, then (as if the signal ended at the last
+  // sample) what the end point closes and the residue's half cycles. Counting can go on.
+  double damage_sum(std::size_t exponent_index) const;
+  // The same cycles one by one (needs `record`): closed ones, then the residue's halves.
+  std::vector<Cycle> cycles() const;
+  // Turning points not closed yet (the standard's starting point first).
+  std::size_t residue_size() const { return stack_.size(); }
+
+ private:
+  Counter ended() const;  // a copy with the last sample pushed as the end point
+  void close(double a, double b, double count);
+
+  std::vector<double> exponents_;
+  std::vector<double> sums_;
+  bool record_;
+  bool started_ = false;
+  double last_ = 0.0, slope_ = 0.0;
+  std::vector<double> stack_;  // the residue: stack_[0] is the standard's starting point S
+  std::vector<Cycle> closed_;
+};
+
+// The offline count of a whole signal: its closed cycles, then its residue's half cycles.
+std::vector<Cycle> count_cycles(const std::vector<double>& signal);
+// The signal's turning points (first and last sample included, plateaus merged).
+std::vector<double> turning_points(const std::vector<double>& signal);
+
+// sum_j n_j S_j^m over the cycles.
+double damage_sum(const std::vector<Cycle>& cycles, double exponent);
+// Damage-equivalent load: the constant range that, repeated reference_cycles times, does
+// the damage of the cycles: (sum_j n_j S_j^m / N_ref)^(1/m).
+double damage_equivalent_load(double damage_sum, double exponent, double reference_cycles);
+// Miner damage against an S-N curve through (reference_range, reference_cycles) with
+// slope m: sum_j n_j (S_j / S_ref)^m / N_S.
+double miner_damage(double damage_sum, double exponent, double reference_range, double reference_cycles);
+
+// A range-mean matrix: counts[r][k] sums the counts of the cycles whose range falls in the
+// r-th of range_bins equal bins of [0, max range] and whose mean falls in the k-th of
+// mean_bins equal bins of [min mean, max mean] (a top edge belongs to the last bin).
+struct Matrix {
+  double range_max = 0.0, mean_min = 0.0, mean_max = 0.0;
+  std::vector<std::vector<double>> counts;  // [range bin][mean bin]
+};
+Matrix bin_cycles(const std::vector<Cycle>& cycles, int range_bins, int mean_bins);
+
+}  // namespace hydroride::rainflow
