@@ -28,6 +28,7 @@ struct BenchOptions {
   int candidates = 256;
   int repeats = 3;
   std::string out = "results/bench";
+  bool frame_cost = false;  // time the frame metrics' cost instead (bench_frame_metrics.json)
 };
 
 constexpr const char* kReferenceScenario = R"(
@@ -203,6 +204,71 @@ void run_bench(const BenchOptions& options) {
   std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
 }
 
+// The frame metrics' cost (MODEL.md 12: twist, rainflow, DEL): the same batch with them
+// and without them (truck.fatigue.enabled = false), on one and on all threads, the two
+// taking turns (which goes first alternates) so both see the same spells of the host.
+void run_frame_cost(const BenchOptions& options) {
+  auto document = studies::StudyDocument::from_string(kReferenceScenario, "<bench scenario>");
+  document.merge_under(studies::StudyDocument::embedded_reference_truck());
+  const studies::Study study = studies::load_study(document);
+  const Scenario& scenario = study.scenarios.front();
+  const int all_threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const auto with = spread_candidates(study, options.candidates);
+  auto without = with;
+  for (Candidate& c : without) c.truck.fatigue.enabled = false;
+  nlohmann::ordered_json runs = nlohmann::ordered_json::object();
+  for (const int threads : {1, all_threads}) {
+    std::vector<double> on_wall, off_wall, on_cpu, off_cpu, cost_wall, cost_cpu;
+    for (int r = 0; r < options.repeats; ++r) {
+      progress("frame metrics on and off, " + std::to_string(threads) + " thread(s), turn " + std::to_string(r + 1));
+      Timing on{}, off{};
+      if (r % 2 == 0) {
+        on = time_once(scenario, with, threads);
+        off = time_once(scenario, without, threads);
+      } else {
+        off = time_once(scenario, without, threads);
+        on = time_once(scenario, with, threads);
+      }
+      on_wall.push_back(on.wall_s);
+      off_wall.push_back(off.wall_s);
+      on_cpu.push_back(on.cpu_s);
+      off_cpu.push_back(off.cpu_s);
+      cost_wall.push_back(100.0 * (on.wall_s / off.wall_s - 1.0));
+      cost_cpu.push_back(100.0 * (on.cpu_s / off.cpu_s - 1.0));
+    }
+    const double n = options.candidates;
+    auto range = [](const std::vector<double>& v) {
+      return nlohmann::ordered_json::array({*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())});
+    };
+    runs[std::to_string(threads) + "_thread" + (threads > 1 ? "s" : "")] = {
+        {"evals_per_s_with_frame_metrics", n / median(on_wall)},
+        {"evals_per_s_without_frame_metrics", n / median(off_wall)},
+        {"cpu_ms_per_eval_with", median(on_cpu) / n * 1e3},
+        {"cpu_ms_per_eval_without", median(off_cpu) / n * 1e3},
+        {"cost_pct_wall_median", median(cost_wall)},
+        {"cost_pct_wall_range", range(cost_wall)},
+        {"cost_pct_cpu_median", median(cost_cpu)},
+        {"cost_pct_cpu_range", range(cost_cpu)},
+        {"cost_pct_wall_per_turn", cost_wall},
+    };
+  }
+  nlohmann::ordered_json result = {
+      {"what", "cost of the frame metrics (twist, rainflow of 5 force channels, DEL, damage): the batch "
+               "with them against the same batch with truck.fatigue.enabled = false, in turns"},
+      {"scenario", "class C (mean), 50 km/h, 40 s, dt 1 ms, loaded reference truck, compensated_skyhook"},
+      {"candidates", options.candidates},
+      {"repeats", options.repeats},
+      {"threads", all_threads},
+      {"block_size", kBlockSize},
+      {"runs", runs},
+      {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()}}},
+  };
+  std::filesystem::create_directories(options.out);
+  const auto file = std::filesystem::path(options.out) / "bench_frame_metrics.json";
+  std::ofstream(file) << result.dump(2) << "\n";
+  std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
+}
+
 }  // namespace
 
 void register_bench_command(CLI::App& app) {
@@ -220,7 +286,16 @@ void register_bench_command(CLI::App& app) {
   cmd->add_option("--repeats", options->repeats, "Repeats of each timing (the median is reported)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
-  cmd->callback([options] { run_bench(*options); });
+  cmd->add_flag("--frame-cost", options->frame_cost,
+                "Instead: time the batch with and without the frame metrics (twist, rainflow,\n"
+                "DEL; truck.fatigue.enabled), in turns, and write DIR/bench_frame_metrics.json");
+  cmd->callback([options] {
+    if (options->frame_cost) {
+      run_frame_cost(*options);
+    } else {
+      run_bench(*options);
+    }
+  });
 }
 
 }  // namespace hydroride::app

@@ -150,12 +150,16 @@ StrutParams decode_strut(ByteReader& in) {
 HYDRORIDE_CODEC_SIZE(AxleParams, 32);
 HYDRORIDE_CODEC_SIZE(LoadCase, 72);
 HYDRORIDE_CODEC_SIZE(BodyPoint, 56);
-HYDRORIDE_CODEC_SIZE(TruckParams, 688);
+HYDRORIDE_CODEC_SIZE(SnCurve, 24);
+HYDRORIDE_CODEC_SIZE(FatigueParams, 136);
+HYDRORIDE_CODEC_SIZE(TruckParams, 824);
 [[maybe_unused]] void truck_field_count(const TruckParams& t) {
   [[maybe_unused]] const auto& [a1, a2, a3, a4] = t.front;
   [[maybe_unused]] const auto& [l1, l2, l3, l4, l5, l6] = t.load_cases.front();
   [[maybe_unused]] const auto& [p1, p2, p3, p4] = t.points.front();
-  [[maybe_unused]] const auto& [t1, t2, t3, t4, t5, t6, t7, t8, t9, t10] = t;
+  [[maybe_unused]] const auto& [f1, f2, f3] = t.fatigue;
+  [[maybe_unused]] const auto& [n1, n2, n3] = t.fatigue.channels.front();
+  [[maybe_unused]] const auto& [t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11] = t;
 }
 
 void encode_truck(ByteWriter& out, const TruckParams& t) {
@@ -177,6 +181,11 @@ void encode_truck(ByteWriter& out, const TruckParams& t) {
   for (const BodyPoint& p : t.points) {
     out.str(p.name);
     for (const double v : {p.x_behind_front_axle_m, p.y_left_m, p.height_m}) out.f64(v);
+  }
+  out.i32(t.fatigue.enabled ? 1 : 0);
+  out.f64(t.fatigue.del_reference_cycles_per_hour);
+  for (const SnCurve& n : t.fatigue.channels) {
+    for (const double v : {n.wohler_exponent, n.reference_range_N, n.reference_cycles}) out.f64(v);
   }
 }
 
@@ -209,6 +218,11 @@ TruckParams decode_truck(ByteReader& in) {
     p.name = in.str();
     for (double* v : {&p.x_behind_front_axle_m, &p.y_left_m, &p.height_m}) *v = in.f64();
   }
+  t.fatigue.enabled = in.i32() != 0;
+  t.fatigue.del_reference_cycles_per_hour = in.f64();
+  for (SnCurve& n : t.fatigue.channels) {
+    for (double* v : {&n.wohler_exponent, &n.reference_range_N, &n.reference_cycles}) *v = in.f64();
+  }
   return t;
 }
 
@@ -239,7 +253,7 @@ ControllerParams decode_controller(ByteReader& in) {
   return c;
 }
 
-HYDRORIDE_CODEC_SIZE(Candidate, 816);
+HYDRORIDE_CODEC_SIZE(Candidate, 952);
 [[maybe_unused]] void candidate_field_count(const Candidate& c) {
   [[maybe_unused]] const auto& [truck, controller] = c;
 }

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -78,6 +79,19 @@ struct alignas(kLaneAlignment) BlockMetrics {
       min_use[l] = std::numeric_limits<double>::infinity();
     }
   }
+};
+
+// The frame loads of a block (MODEL.md 12), lane by lane: the twist sums, and each fatigue
+// channel's turning-point detection (rainflow::passes_turn over the lanes in vectors). Only
+// a lane whose channel turned hands the point to its rainflow counter, one by one: the
+// counting is branchy, its turns rare (a force turns every few tens of steps).
+template <int W>
+struct alignas(kLaneAlignment) BlockFrame {
+  using Lanes = double[W];
+  Lanes sum_twist2{}, peak_twist{}, sum_moment2{}, peak_moment{};
+  double last[kFatigueChannels][W]{}, slope[kFatigueChannels][W]{};
+  double sum_road2 = 0, peak_road = 0, window_start_x_m = 0;  // the road's, shared
+  bool started = false;
 };
 
 template <int W>
@@ -171,6 +185,13 @@ class BlockKernel {
       }
     }
     for (int l = 0; l < count; ++l) has_points_ = has_points_ || !lanes[l].config.points.empty();
+    for (int l = 0; l < W; ++l) {
+      const bool counted = l < count && lanes[l].config.fatigue.enabled;
+      frame_on_ = frame_on_ || counted;
+      for (int k = 0; k < kFatigueChannels; ++k)
+        counter_[k][l] = counted ? &lanes[l].acc.frame.counters[k] : nullptr;
+      if (counted) counted_lanes_ |= std::uint64_t{1} << l;
+    }
     wheelbase_ = lanes[0].config.wheelbase_m;
     for (int l = 1; l < count; ++l) {
       if (lanes[l].config.wheelbase_m != wheelbase_)
@@ -305,8 +326,16 @@ class BlockKernel {
   // The metrics of every lane at once (everything but the body points).
   void accumulate_lanes(const BlockRate<W>& k1, const BlockForces<W>& f, const WkFilter& wk,
                         double dt, bool in_window);
-  // Hands the block's sums to a lane's accumulator, for finish_metrics().
-  void store_metrics(int l, Accumulator& a) const;
+  // The frame loads of every lane at once, from the first stage's forces and the road
+  // under the corners, the front axle at x_m.
+  void accumulate_frame_lanes(const BlockForces<W>& f, const BlockRoad& road, double x_m);
+  template <bool kFirst>
+  void frame_pass(const BlockForces<W>& f);
+  // Hands the turning points waiting in pending_ to their counters, in the order they came.
+  void flush_turns();
+  // Hands the block's sums to a lane's accumulator, for finish_metrics(); the window ended
+  // with the front axle at end_x_m.
+  void store_metrics(int l, Accumulator& a, double end_x_m) const;
   // The control law of one lane through StrutModel (struts of any kind).
   void control_lane(int l, const BlockForces<W>& forces, const Drive& d);
   // One row of the time series (lane 0).
@@ -319,6 +348,19 @@ class BlockKernel {
   BlockArrays<W> a_;
   BlockState<W> state_;
   BlockMetrics<W> metrics_;
+  BlockFrame<W> frame_;
+  rainflow::Counter* counter_[kFatigueChannels][W];  // a lane's counters; null: not counted
+  bool frame_on_ = false;  // some lane counts its frame loads
+  std::uint64_t counted_lanes_ = 0;  // bit l: lane l counts them
+  struct PendingTurn {
+    double point;
+    rainflow::Counter* counter;
+  };
+  static constexpr int kPendingTurns = 1024;  // flushed when a full step of turns might not fit
+  static_assert(kPendingTurns > 2 * kFatigueChannels * W);
+  PendingTurn pending_[kPendingTurns];
+  int pending_count_ = 0;
+  static_assert(W <= 64, "a block's lanes are bits of one word");
   alignas(kLaneAlignment) double x_cmd_[kCorners][W];
   double wheelbase_ = 0.0;
   bool has_points_ = false;
@@ -681,8 +723,116 @@ void BlockKernel<W, kFast>::accumulate_lanes(const BlockRate<W>& k1, const Block
 }
 
 template <int W, bool kFast>
-void BlockKernel<W, kFast>::store_metrics(int l, Accumulator& a) const {
+void BlockKernel<W, kFast>::accumulate_frame_lanes(const BlockForces<W>& f, const BlockRoad& road, double x_m) {
+  BlockFrame<W>& m = frame_;
+  const double road_twist = road_twist_m(road.height);
+  m.sum_road2 = std::fma(road_twist, road_twist, m.sum_road2);
+  m.peak_road = std::max(m.peak_road, std::abs(road_twist));
+  if (!m.started) {
+    m.started = true;
+    m.window_start_x_m = x_m;
+    frame_pass<true>(f);
+  } else {
+    frame_pass<false>(f);
+  }
+}
+
+template <int W, bool kFast>
+template <bool kFirst>
+void BlockKernel<W, kFast>::frame_pass(const BlockForces<W>& __restrict f) {
+  BlockFrame<W>& __restrict m = frame_;
+  // The twist and its sums over the lanes (it vectorises).
+  constexpr int kAll = kFatigueChannels * W;
+  alignas(kLaneAlignment) double twist_N[W];
+  for (int l = 0; l < W; ++l) {
+    double dev[kCorners], y[kCorners];
+#pragma GCC unroll 4
+    for (int i = 0; i < kCorners; ++i) {
+      dev[i] = f.strut[i][l] - a_.strut_static[i][l];
+      y[i] = a_.y[i][l];
+    }
+    const double twist = twist_load_N(dev), moment = twist_moment_Nm(y, dev);
+    twist_N[l] = twist;
+    m.sum_twist2[l] = std::fma(twist, twist, m.sum_twist2[l]);
+    m.peak_twist[l] = std::max(m.peak_twist[l], std::abs(twist));
+    m.sum_moment2[l] = std::fma(moment, moment, m.sum_moment2[l]);
+    m.peak_moment[l] = std::max(m.peak_moment[l], std::abs(moment));
+  }
+  // The channels' samples (frame_channels()): the strut forces as they lie in f, then the
+  // twist, so the turning-point test reads them without a copy.
+  static_assert(kTwistChannel == kCorners, "the strut forces, then the twist");
+  const double* __restrict strut_samples = &f.strut[0][0];
+  auto sample = [&](int j) { return j < kCorners * W ? strut_samples[j] : twist_N[j - kCorners * W]; };
+  double* __restrict last = &m.last[0][0];
+  double* __restrict slope = &m.slope[0][0];
+  if constexpr (kFirst) {  // the window's first sample starts every count (Counter::start)
+    for (int j = 0; j < kAll; ++j) {
+      last[j] = sample(j);
+      slope[j] = 0.0;
+    }
+    for (int k = 0; k < kFatigueChannels; ++k) {
+      for (int l = 0; l < W; ++l) {
+        if (counter_[k][l]) counter_[k][l]->start(last[k * W + l]);
+      }
+    }
+    return;
+  }
+  // Every channel of every lane through rainflow::passes_turn, in flat loops.
+  alignas(kLaneAlignment) double point[kAll];
+  alignas(kLaneAlignment) std::int64_t turned[kAll];
+  std::int64_t any[kFatigueChannels] = {};  // integer ORs: a sum of doubles would not vectorise
+  auto test = [&](int j, double x) {
+    double at = last[j], rate = slope[j];
+    point[j] = at;
+    turned[j] = rainflow::passes_turn(x, at, rate) ? 1 : 0;
+    last[j] = at;
+    slope[j] = rate;
+    return turned[j];
+  };
+  for (int k = 0; k < kCorners; ++k) {
+    std::int64_t turns = 0;
+    for (int l = 0; l < W; ++l) turns |= test(k * W + l, strut_samples[k * W + l]);
+    any[k] = turns;
+  }
+  for (int l = 0; l < W; ++l) any[kTwistChannel] |= test(kCorners * W + l, twist_N[l]);
+  // The points wait in one short list (written in order, so it stays in cache) and go to
+  // their counters in a batch: each counter is heap memory of its own lane, and reaching
+  // one in the middle of the step's work missed the cache at nearly every turn.
+  for (int k = 0; k < kFatigueChannels; ++k) {
+    if (any[k] == 0) continue;  // most steps, most channels: no lane turned
+    std::uint64_t bits = 0;
+    for (int l = 0; l < W; ++l) bits |= static_cast<std::uint64_t>(turned[k * W + l]) << l;
+    for (bits &= counted_lanes_; bits != 0; bits &= bits - 1) {
+      const int l = __builtin_ctzll(bits);
+      pending_[pending_count_++] = {point[k * W + l], counter_[k][l]};
+    }
+  }
+  if (pending_count_ > kPendingTurns - kAll) flush_turns();
+}
+
+template <int W, bool kFast>
+void BlockKernel<W, kFast>::flush_turns() {
+  for (int n = 0; n < pending_count_; ++n) pending_[n].counter->push(pending_[n].point);
+  pending_count_ = 0;
+}
+
+template <int W, bool kFast>
+void BlockKernel<W, kFast>::store_metrics(int l, Accumulator& a, double end_x_m) const {
   const BlockMetrics<W>& m = metrics_;
+  const BlockFrame<W>& frame = frame_;
+  Accumulator::Frame& af = a.frame;
+  af.sum_twist2 = frame.sum_twist2[l];
+  af.peak_twist = frame.peak_twist[l];
+  af.sum_moment2 = frame.sum_moment2[l];
+  af.peak_moment = frame.peak_moment[l];
+  af.sum_road2 = frame.sum_road2;
+  af.peak_road = frame.peak_road;
+  af.started = frame.started;
+  af.window_start_x_m = frame.window_start_x_m;
+  af.window_end_x_m = end_x_m;
+  for (int k = 0; k < kFatigueChannels; ++k) {
+    if (counter_[k][l]) counter_[k][l]->set_tail(frame.last[k][l], frame.slope[k][l]);
+  }
   a.samples = m.samples;
   a.sum_heave2 = m.sum_heave2[l];
   a.sum_pitch2 = m.sum_pitch2[l];
@@ -759,6 +909,7 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
       }
     }
     accumulate_lanes(k1, forces, wk, dt, in_window);
+    if (frame_on_ && in_window) accumulate_frame_lanes(forces, roads[0], d[0].x_m);
     if (has_points_) {
       for (int l = 0; l < count_; ++l)
         accumulate_points(lanes_[l], {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, wk, in_window);
@@ -796,10 +947,11 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
     }
     advance_drive(d, dt, x, u);
   }
+  flush_turns();
   for (int l = 0; l < count_; ++l) {
     if (lanes_[l].result.status != RunStatus::ok) continue;
-    store_metrics(l, lanes_[l].acc);
-    finish_metrics(lanes_[l]);
+    store_metrics(l, lanes_[l].acc, x);
+    finish_metrics(lanes_[l], dt);
   }
 }
 
@@ -837,6 +989,12 @@ void BlockKernel<W, kFast>::record(TimeSeries& series, double t, const Drive& d,
                            f.damper[i][l], state_.xe[i][l], x_cmd_[i][l], f.tyre[i][l],
                            road.height[i]});
   }
+  double dev[kCorners], y[kCorners];
+  for (int i = 0; i < kCorners; ++i) {
+    dev[i] = f.strut[i][l] - a_.strut_static[i][l];
+    y[i] = a_.y[i][l];
+  }
+  row.insert(row.end(), {twist_load_N(dev), twist_moment_Nm(y, dev), road_twist_m(road.height)});
   series.rows.push_back(std::move(row));
 }
 

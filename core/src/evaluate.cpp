@@ -37,6 +37,7 @@ std::vector<std::string> metric_names_of(const Candidate& candidate) {
   for (const auto& point : candidate.truck.points) {
     for (const char* suffix : kPointMetricSuffixes) names.push_back(point.name + "_" + suffix);
   }
+  if (candidate.truck.fatigue.enabled) names.insert(names.end(), kFrameMetricKeys.begin(), kFrameMetricKeys.end());
   return names;
 }
 

@@ -34,17 +34,15 @@ void Counter::close(double a, double b, double count) {
   if (record_) closed_.push_back({range, 0.5 * (a + b), count});
 }
 
-void Counter::push(double point) {
-  stack_.push_back(point);
+void Counter::close_ranges() {
   // Step 2-3: X the newest range, Y the one before it; stop while X < Y.
-  for (std::size_t n = stack_.size(); n >= 3; n = stack_.size()) {
-    const double x = std::abs(stack_[n - 1] - stack_[n - 2]);
-    const double y = std::abs(stack_[n - 2] - stack_[n - 3]);
-    if (x < y) break;
+  for (std::size_t n = stack_.size(); n >= 3 && range(n - 1) >= range(n - 2); n = stack_.size()) {
     if (n == 3) {
       // Step 5: Y holds the starting point: half a cycle, and S moves to Y's second point.
       close(stack_[0], stack_[1], 0.5);
-      stack_.erase(stack_.begin());
+      stack_[0] = stack_[1];
+      stack_[1] = stack_[2];
+      stack_.resize(2);
     } else {
       // Step 4: Y is a whole cycle; its two points go, the newest point stays.
       close(stack_[n - 3], stack_[n - 2], 1.0);

@@ -92,7 +92,9 @@ RunResult simulate_reference(const Scenario& scenario, const Candidate& candidat
     if (!lane.running) break;
     control(c, lane.state, forces, d[0], lane.x_cmd);
     for (int i = 0; i < kCorners; ++i) k1.xed[i] = (lane.x_cmd[i] - lane.state.xe[i]) * c.inv_valve_tau[i];
-    accumulate(lane, {k1.qdd[0], k1.qdd[1], k1.qdd[2]}, forces, wk, dt, t >= scenario.warmup_s - 1e-12);
+    const bool in_window = t >= scenario.warmup_s - 1e-12;
+    accumulate(lane, {k1.qdd[0], k1.qdd[1], k1.qdd[2]}, forces, wk, dt, in_window);
+    if (in_window && c.fatigue.enabled) accumulate_frame(lane, forces, roads[0], d[0].x_m);
     LaneState stage;
     add_scaled(lane.state, k1, dt / 2, stage);
     evaluate_rate(c, stage, roads[1], d[1], lane.x_cmd, k2, nullptr);
@@ -115,7 +117,8 @@ RunResult simulate_reference(const Scenario& scenario, const Candidate& candidat
     }
     advance_drive(d, dt, x, u);
   }
-  if (lane.result.status == RunStatus::ok) finish_metrics(lane);
+  lane.acc.frame.window_end_x_m = x;
+  if (lane.result.status == RunStatus::ok) finish_metrics(lane, dt);
   return lane.result;
 }
 

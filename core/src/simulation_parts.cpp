@@ -98,7 +98,58 @@ void accumulate_points(Lane& lane, const std::array<double, 3>& body_acc, const 
   }
 }
 
-void finish_metrics(Lane& lane) {
+void accumulate_frame(Lane& lane, const CornerForces& f, const CornerRoad& road, double x_m) {
+  const LaneConfig& c = lane.config;
+  Accumulator::Frame& a = lane.acc.frame;
+  double dev[kCorners], strut[kCorners], y[kCorners], q[kCorners];
+  for (int i = 0; i < kCorners; ++i) {
+    strut[i] = f.strut[i];
+    dev[i] = f.strut[i] - c.strut_static_N[i];
+    y[i] = c.y[i];
+    q[i] = road.height[i];
+  }
+  const double twist = twist_load_N(dev), moment = twist_moment_Nm(y, dev), road_twist = road_twist_m(q);
+  a.sum_twist2 = std::fma(twist, twist, a.sum_twist2);
+  a.peak_twist = std::max(a.peak_twist, std::abs(twist));
+  a.sum_moment2 = std::fma(moment, moment, a.sum_moment2);
+  a.peak_moment = std::max(a.peak_moment, std::abs(moment));
+  a.sum_road2 = std::fma(road_twist, road_twist, a.sum_road2);
+  a.peak_road = std::max(a.peak_road, std::abs(road_twist));
+  if (!a.started) a.window_start_x_m = x_m;
+  a.started = true;
+  double channel[kFatigueChannels];
+  frame_channels(strut, twist, channel);
+  for (int k = 0; k < kFatigueChannels; ++k) a.counters[k].add(channel[k]);
+}
+
+namespace {
+
+// The frame keys' values (kFrameMetricKeys' order) from a lane's accumulators.
+std::array<double, kFrameMetricKeys.size()> frame_values(const LaneConfig& c, const Accumulator& acc,
+                                                         double dt) {
+  const Accumulator::Frame& a = acc.frame;
+  const double n = static_cast<double>(std::max(1L, acc.samples));
+  const double window_s = acc.samples * dt, window_m = a.window_end_x_m - a.window_start_x_m;
+  std::array<double, kFrameMetricKeys.size()> v{};
+  std::size_t k = 0;
+  for (const double value : {std::sqrt(a.sum_twist2 / n), a.peak_twist, std::sqrt(a.sum_moment2 / n),
+                             a.peak_moment, std::sqrt(a.sum_road2 / n), a.peak_road})
+    v[k++] = value;
+  const double reference_cycles = c.fatigue.del_reference_cycles_per_hour * window_s / 3600.0;
+  for (int channel = 0; channel < kFatigueChannels; ++channel) {
+    const SnCurve& sn = c.fatigue.channels[channel];
+    const double sum = a.counters[channel].damage_sum(0);
+    const double damage = rainflow::miner_damage(sum, sn.wohler_exponent, sn.reference_range_N, sn.reference_cycles);
+    v[k++] = rainflow::damage_equivalent_load(sum, sn.wohler_exponent, reference_cycles);
+    v[k++] = damage * (3600.0 / window_s);
+    v[k++] = window_m > 0.0 ? damage * (1.0e6 / window_m) : 0.0;
+  }
+  return v;
+}
+
+}  // namespace
+
+void finish_metrics(Lane& lane, double dt) {
   const Accumulator& a = lane.acc;
   const double n = static_cast<double>(std::max(1L, a.samples));
   auto rms = [n](double sum) { return std::sqrt(sum / n); };
@@ -132,6 +183,17 @@ void finish_metrics(Lane& lane) {
                                                 rms(point.sum_longitudinal2)};
     for (std::size_t k = 0; k < kPointMetricSuffixes.size(); ++k)
       metrics.emplace_back(name + "_" + kPointMetricSuffixes[k], point_values[k]);
+  }
+  if (!lane.config.fatigue.enabled) return;
+  const auto frame = frame_values(lane.config, a, dt);
+  for (std::size_t k = 0; k < kFrameMetricKeys.size(); ++k) {
+    if (!std::isfinite(frame[k])) {
+      lane.result.status = RunStatus::diverged;
+      lane.result.reason = std::string("a metric is not finite (") + kFrameMetricKeys[k] + ")";
+      metrics.clear();
+      return;
+    }
+    metrics.emplace_back(kFrameMetricKeys[k], frame[k]);
   }
 }
 
@@ -269,6 +331,10 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
     c.point_names.push_back(point.name);
   }
   lane.acc.points.resize(c.points.size());
+  c.fatigue = truck.fatigue;
+  if (c.fatigue.enabled) {
+    for (const SnCurve& sn : c.fatigue.channels) lane.acc.frame.counters.emplace_back(std::vector<double>{sn.wohler_exponent});
+  }
 
   lane.state.q = scenario.initial_displacement;
   for (int i = 0; i < kCorners; ++i) {
@@ -307,6 +373,8 @@ std::vector<std::string> series_columns() {
                                "_tyre_force_N", "_road_m"})
       columns.push_back(n + suffix);
   }
+  // The frame's twist (frame_loads.hpp), after the corners.
+  for (const char* name : {"twist_load_N", "twist_moment_Nm", "road_twist_m"}) columns.push_back(name);
   return columns;
 }
 

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "hydroride/frame_loads.hpp"
 #include "hydroride/iso2631.hpp"
+#include "hydroride/rainflow.hpp"
 #include "hydroride/simulate.hpp"
 
 namespace hydroride::detail {
@@ -61,6 +63,7 @@ struct LaneConfig {
   ControlGains gains;
   std::vector<PointGeometry> points;
   std::vector<std::string> point_names;
+  FatigueParams fatigue;
 };
 
 struct LaneState {
@@ -108,6 +111,16 @@ struct Accumulator {
     double sum_wk2 = 0, sum_vertical2 = 0, sum_lateral2 = 0, sum_longitudinal2 = 0;
   };
   std::vector<Point> points;
+  // Frame loads over the window (MODEL.md 12): twist and road twist sums, and one rainflow
+  // counter per fatigue channel (its own Wöhler exponent), fed sample by sample.
+  struct Frame {
+    double sum_twist2 = 0, peak_twist = 0, sum_moment2 = 0, peak_moment = 0;
+    double sum_road2 = 0, peak_road = 0;
+    std::vector<rainflow::Counter> counters;  // kFatigueChannels, when enabled
+    bool started = false;
+    double window_start_x_m = 0, window_end_x_m = 0;  // road positions the window spans
+  };
+  Frame frame;
 };
 
 // A candidate prepared for a scenario: its configuration and starting state, or a result
@@ -135,9 +148,17 @@ double accumulate(Lane& lane, const std::array<double, 3>& body_acc, const Corne
 // The body points' part of accumulate() (the batched kernel does the rest itself).
 void accumulate_points(Lane& lane, const std::array<double, 3>& body_acc, const WkFilter& wk,
                        bool in_window);
+// The frame loads of one in-window sample (the reference loop; the batched kernel does the
+// same per lane): strut forces, the road under the corners, the front axle's position.
+void accumulate_frame(Lane& lane, const CornerForces& f, const CornerRoad& road, double x_m);
+// The fatigue channels' values of a sample: the four strut forces and the twist load.
+inline void frame_channels(const double (&strut_N)[kCorners], double twist_N, double (&out)[kFatigueChannels]) {
+  for (int i = 0; i < kCorners; ++i) out[i] = strut_N[i];
+  out[kTwistChannel] = twist_N;
+}
 // Turns the accumulators into the result's metrics (or a diverged status if any is not
-// finite).
-void finish_metrics(Lane& lane);
+// finite). `dt`: the step, for the frame metrics' window length.
+void finish_metrics(Lane& lane, double dt);
 
 // The drive functions run once per step of every run; they are inline so a lone
 // candidate's step does not pay for calls (6% of its profile).

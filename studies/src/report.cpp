@@ -49,7 +49,8 @@ int passive_index(const Study& study) {
 // Metrics for which "lower is better" does not hold, so an improvement in percent would
 // mislead: closeness to topping out, dissipated energy, and hit counts (often 0 / 0).
 bool has_improvement(const std::string& key) {
-  return key != "min_stroke_use" && key != "energy_dissipated_J" && key != "bumpstop_hits";
+  return key != "min_stroke_use" && key != "energy_dissipated_J" && key != "bumpstop_hits" &&
+         key.rfind("road_twist_", 0) != 0;  // the road's own: the same for every controller
 }
 
 std::optional<double> metric_of(const RunResult& result, const std::string& key) {

@@ -38,6 +38,48 @@ BodyPoint read_point(TableReader table, const std::string& name) {
   return point;
 }
 
+// The Wöhler exponent, reference range and count of an S-N curve, each over `fallback`.
+SnCurve read_sn_curve(TableReader& table, const SnCurve& fallback) {
+  SnCurve curve = fallback;
+  if (table.has("wohler_exponent")) {
+    curve.wohler_exponent = table.positive("wohler_exponent");
+    // Past 20, S^m of a force range in newtons overflows a double.
+    if (curve.wohler_exponent > 20.0) table.fail("wohler_exponent", "must be within (0, 20]");
+  }
+  curve.reference_range_N = table.positive_or("reference_range_N", fallback.reference_range_N);
+  curve.reference_cycles = table.positive_or("reference_cycles", fallback.reference_cycles);
+  return curve;
+}
+
+// [truck.fatigue]: defaults for every channel, then [truck.fatigue.<channel>] overrides.
+FatigueParams read_fatigue(TableReader table) {
+  FatigueParams fatigue;
+  fatigue.enabled = table.boolean_or("enabled", true);
+  fatigue.del_reference_cycles_per_hour =
+      table.positive_or("del_reference_cycles_per_hour", fatigue.del_reference_cycles_per_hour);
+  const SnCurve all = read_sn_curve(table, SnCurve{});
+  fatigue.channels.fill(all);
+  for (const std::string& key : table.keys()) {
+    if (key == "enabled" || key == "del_reference_cycles_per_hour" || key == "wohler_exponent" ||
+        key == "reference_range_N" || key == "reference_cycles")
+      continue;
+    int channel = -1;
+    for (int k = 0; k < kFatigueChannels; ++k) {
+      if (key == kFatigueChannelNames[k]) channel = k;
+    }
+    if (channel < 0) {
+      std::string known;
+      for (const char* name : kFatigueChannelNames) known += std::string(known.empty() ? "" : ", ") + name;
+      table.fail(key, "unknown force channel (known: " + known + ")");
+    }
+    TableReader sub = table.table(key);
+    fatigue.channels[channel] = read_sn_curve(sub, all);
+    sub.finish();
+  }
+  table.finish();
+  return fatigue;
+}
+
 }  // namespace
 
 TruckParams read_truck(const StudyDocument& document) {
@@ -60,6 +102,7 @@ TruckParams read_truck(const StudyDocument& document) {
     for (const auto& name : points->keys()) truck.points.push_back(read_point(points->table(name), name));
     points->finish();
   }
+  if (auto fatigue = truck_table.optional_table("fatigue")) truck.fatigue = read_fatigue(*fatigue);
   truck_table.finish();
 
   TableReader struts = root.table("strut");

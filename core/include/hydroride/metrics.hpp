@@ -38,10 +38,26 @@ inline constexpr std::array<const char*, 4> kPointMetricSuffixes = {
     "rms_longitudinal_acc_mps2", // from pitch acceleration at the point's height
 };
 
+// Frame loads and fatigue (MODEL.md 12, frame_loads.hpp), after the point keys, when the
+// truck's fatigue metrics are enabled. Twist W and its moment are deviations from static;
+// the fatigue keys rainflow-count each channel over the window (its own S-N curve): DEL at
+// the truck's del_reference_cycles_per_hour, Miner damage per hour and per 1000 km of the
+// drive (0 when the window covers no distance, a standing truck).
+inline constexpr std::array<const char*, 21> kFrameMetricKeys = {
+    "twist_rms_N", "twist_peak_N",                  // W = (F_FL + F_RR) - (F_FR + F_RL)
+    "twist_moment_rms_Nm", "twist_moment_peak_Nm",  // the frame's torsion between the axles
+    "road_twist_rms_m", "road_twist_peak_m",        // q_FL + q_RR - q_FR - q_RL
+    "strut_FL_force_del_N", "strut_FL_force_damage_per_hour", "strut_FL_force_damage_per_1000km",
+    "strut_FR_force_del_N", "strut_FR_force_damage_per_hour", "strut_FR_force_damage_per_1000km",
+    "strut_RL_force_del_N", "strut_RL_force_damage_per_hour", "strut_RL_force_damage_per_1000km",
+    "strut_RR_force_del_N", "strut_RR_force_damage_per_hour", "strut_RR_force_damage_per_1000km",
+    "twist_del_N", "twist_damage_per_hour", "twist_damage_per_1000km",
+};
+
 struct RunResult {
   RunStatus status = RunStatus::ok;
   std::string reason;  // why it is not ok; empty when ok
-  std::vector<std::pair<std::string, double>> metrics;  // kMetricKeys, then point keys
+  std::vector<std::pair<std::string, double>> metrics;  // kMetricKeys, point keys, frame keys
 
   // Throws std::out_of_range naming the key when absent.
   double metric(const std::string& key) const;

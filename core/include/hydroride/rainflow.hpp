@@ -61,7 +61,14 @@ class Counter {
   // The pieces of add() for a caller that detects the turns itself (the batched kernel):
   // the first sample, each turning point, and the detection's state at the end.
   void start(double first_sample);
-  void push(double turning_point);  // 5.4.4 steps 2-5: closes what the new point closes
+  // 5.4.4 steps 2-5: closes what the new point closes. Inline up to the first comparison,
+  // which most new points fail (X < Y: nothing closes).
+  void push(double turning_point) {
+    stack_.push_back(turning_point);
+    const std::size_t n = stack_.size();
+    if (n < 3 || range(n - 1) < range(n - 2)) return;
+    close_ranges();
+  }
   void set_tail(double last_sample, double slope) {
     last_ = last_sample;
     slope_ = slope;
@@ -76,6 +83,11 @@ class Counter {
   std::size_t residue_size() const { return stack_.size(); }
 
  private:
+  double range(std::size_t j) const {  // |stack_[j] - stack_[j - 1]|
+    const double d = stack_[j] - stack_[j - 1];
+    return d < 0.0 ? -d : d;
+  }
+  void close_ranges();  // steps 4 and 5, while X >= Y
   Counter ended() const;  // a copy with the last sample pushed as the end point
   void close(double a, double b, double count);
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "hydroride/frame_loads.hpp"
 #include "hydroride/strut.hpp"
 
 namespace hydroride {
@@ -56,6 +57,7 @@ struct TruckParams {
   StrutParams strut_front, strut_rear;
   std::vector<LoadCase> load_cases;
   std::vector<BodyPoint> points;
+  FatigueParams fatigue;  // S-N settings of the frame metrics (frame_loads.hpp)
 
   const AxleParams& axle(Axle a) const { return a == Axle::front ? front : rear; }
   const StrutParams& strut(Axle a) const { return a == Axle::front ? strut_front : strut_rear; }
