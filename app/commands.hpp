@@ -13,5 +13,6 @@ void register_optimize_command(CLI::App& app);
 void register_pareto_command(CLI::App& app);
 void register_fit_command(CLI::App& app);
 void register_bench_data_command(CLI::App& app);
+void register_rainflow_command(CLI::App& app);
 
 }  // namespace hydroride::app

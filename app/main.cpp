@@ -25,6 +25,7 @@ int run_command_line(int argc, char** argv) {
   hydroride::app::register_fit_command(app);
   hydroride::app::register_bench_data_command(app);
   hydroride::app::register_bench_command(app);
+  hydroride::app::register_rainflow_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
