@@ -801,6 +801,7 @@ void BlockKernel<W, kFast>::frame_pass(const BlockForces<W>& __restrict f) {
   for (int k = 0; k < kFatigueChannels; ++k) {
     if (any[k] == 0) continue;  // most steps, most channels: no lane turned
     std::uint64_t bits = 0;
+#pragma omp simd reduction(| : bits)
     for (int l = 0; l < W; ++l) bits |= static_cast<std::uint64_t>(turned[k * W + l]) << l;
     for (bits &= counted_lanes_; bits != 0; bits &= bits - 1) {
       const int l = __builtin_ctzll(bits);
