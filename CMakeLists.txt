@@ -14,6 +14,7 @@ option(HYDRORIDE_NATIVE "Tune the code for the CPU it is built on (-march=native
 option(HYDRORIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HYDRORIDE_WITH_PAGMO "Build the NSGA-II peer of the Pareto fronts on pagmo2 (if found)" ON)
 option(HYDRORIDE_MPI "Spread batches over MPI ranks under mpirun / srun (needs an MPI library)" OFF)
+option(HYDRORIDE_PYTHON "Build the `hydroride` Python module (if pybind11 and Python 3's headers are found)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -71,6 +72,11 @@ add_subdirectory(cluster)
 add_subdirectory(studies)
 add_subdirectory(optimize)
 add_subdirectory(app)
+# ASan in a Python extension would need the runtime LD_PRELOADed into python3: the
+# sanitizer build leaves the module out.
+if(HYDRORIDE_PYTHON AND NOT HYDRORIDE_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 if(HYDRORIDE_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,6 @@
 // `hydroride strut`: the curves of one axle's strut (damper force against velocity per
 // valve opening, or the static gas spring over the stroke) as CSV, and each load case's
 // static state on stdout, so a strut design can be checked before any simulation.
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -10,27 +9,16 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "hydroride/constants.hpp"
 #include "hydroride/input_error.hpp"
-#include "hydroride/strut.hpp"
-#include "hydroride/studies/study_document.hpp"
-#include "hydroride/studies/truck_loader.hpp"
-#include "hydroride/vehicle.hpp"
+#include "hydroride/studies/strut_curves.hpp"
 
 namespace hydroride::app {
 
 namespace {
 
-struct StrutOptions {
-  std::string truck_file;
-  std::vector<std::string> overrides;
-  std::string axle = "front";
-  std::string curve;
+// The request (studies/strut_curves.hpp) and the file to write its curve to.
+struct StrutOptions : studies::StrutRequest {
   std::string out;
-  std::vector<double> openings{0.05, 0.25, 0.5, 0.75, 1.0};
-  std::string load_case = "loaded";
-  double velocity_max_mps = 1.5;
-  int points = 301;
 };
 
 std::string number_text(const char* format, double value) {
@@ -39,110 +27,40 @@ std::string number_text(const char* format, double value) {
   return buffer;
 }
 
-// Damper force only (no spring, no stop), velocity swept symmetrically through zero.
-void write_force_velocity(std::ostream& csv, const StrutModel& strut, const StrutOptions& options) {
-  csv << "velocity_m_per_s";
-  for (const double x : options.openings) csv << ",force_N_opening_" << number_text("%g", x);
+void write_curve(std::ostream& csv, const studies::StrutCurve& curve) {
+  for (std::size_t k = 0; k < curve.columns.size(); ++k) csv << (k ? "," : "") << curve.columns[k];
   csv << "\n";
-  for (int i = 0; i < options.points; ++i) {
-    const double v = options.velocity_max_mps * (2.0 * i / (options.points - 1) - 1.0);
-    csv << number_text("%.10g", v);
-    for (const double x : options.openings) csv << "," << number_text("%.10g", strut.damper_force_N(v, x));
+  for (std::size_t row = 0; row < curve.values.front().size(); ++row) {
+    for (std::size_t k = 0; k < curve.columns.size(); ++k)
+      csv << (k ? "," : "") << number_text("%.10g", curve.values[k][row]);
     csv << "\n";
   }
 }
 
-// The static spring over the free stroke and 10 % of it into each stop (at rest, v = 0).
-void write_force_stroke(std::ostream& csv, const StrutModel& strut, const StrutOptions& options) {
-  csv << "stroke_m,gas_force_N,gas_pressure_Pa,spring_rate_Npm,stop_force_N\n";
-  const double margin_m = 0.1 * strut.stroke_max_m();
-  const double first_m = -margin_m;
-  const double span_m = strut.stroke_max_m() + 2.0 * margin_m;
-  for (int i = 0; i < options.points; ++i) {
-    const double s = first_m + span_m * i / (options.points - 1);
-    csv << number_text("%.10g", s) << "," << number_text("%.10g", strut.spring_force_N(s)) << ","
-        << number_text("%.10g", strut.gas_pressure_Pa(s)) << ","
-        << number_text("%.10g", strut.spring_rate_Npm(s)) << ","
-        << number_text("%.10g", strut.stop_force_N(s, 0.0)) << "\n";
-  }
-}
-
 void run_strut(const StrutOptions& options) {
-  using studies::StudyDocument;
-  StudyDocument document = options.truck_file.empty() ? StudyDocument::embedded_reference_truck()
-                                                      : StudyDocument::from_file(options.truck_file);
-  for (const auto& assignment : options.overrides) document.apply_override(assignment);
-  const TruckParams truck = studies::read_truck(document);
-  const Axle axle = options.axle == "rear" ? Axle::rear : Axle::front;
-  const StrutParams& params = truck.strut(axle);
-  const std::string table = std::string("strut.") + axle_name(axle);
-
-  const LoadCase* chosen = nullptr;
-  std::string known;
-  for (const auto& load : truck.load_cases) {
-    if (load.name == options.load_case) chosen = &load;
-    known += (known.empty() ? "" : ", ") + load.name;
-  }
-  if (!chosen)
-    throw InputError("--load-case " + options.load_case + ": not a load case of " + document.name() +
-                     " (defined: " + known + ")");
-  if (options.points < 3) throw InputError("--points " + std::to_string(options.points) + ": must be >= 3");
-  if (!(options.velocity_max_mps > 0.0))
-    throw InputError("--velocity-max " + number_text("%g", options.velocity_max_mps) + ": must be > 0 m/s");
-  for (const double x : options.openings) {
-    if (!(x >= params.valve_min_opening && x <= 1.0))
-      throw InputError("--openings " + number_text("%g", x) + ": must be within [" +
-                       number_text("%g", params.valve_min_opening) + ", 1] (" + table +
-                       ".valve_min_opening up to fully open)");
-  }
-
-  // The curve: for the chosen load case (the gas law of a polytropic strut is taken
-  // through that load's static state; the damper does not depend on the load).
-  const StrutModel curve_strut(params, static_strut_load_N(*chosen, axle), params.precharge_temperature_K);
+  const studies::StrutReport report = studies::strut_report(options, studies::command_line_option);
   std::ofstream csv(options.out);
   if (!csv) throw InputError("--out " + options.out + ": cannot open the file for writing");
-  if (options.curve == "force-velocity") {
-    write_force_velocity(csv, curve_strut, options);
-  } else {
-    write_force_stroke(csv, curve_strut, options);
-  }
+  write_curve(csv, report.curve);
   csv.close();
   if (!csv) throw InputError("--out " + options.out + ": writing the file failed");
 
-  std::cout << table << " of " << document.name() << ": " << options.curve << " curve ("
+  std::cout << report.table << " of " << report.truck_name << ": " << options.curve << " curve ("
             << options.load_case << ") written to " << options.out << "\n";
   std::cout << "load case, static load [kN], static stroke [m], stroke use [-], "
                "spring rate at static [N/m], corner frequency on the strut alone [Hz], "
                "with the tyre in series [Hz]\n";
-  const double tyre_Npm = truck.axle(axle).tyre_stiffness_Npm;
-  std::string reasons;
-  int feasible = 0;
-  for (const auto& load : truck.load_cases) {
-    const double load_N = static_strut_load_N(load, axle);
-    const StrutModel strut(params, load_N, params.precharge_temperature_K);
-    std::cout << load.name << ", " << number_text("%.1f", load_N / 1000.0) << ", ";
-    if (!strut.feasible()) {
-      std::cout << "infeasible: " << strut.reason() << "\n";
-      reasons += (reasons.empty() ? "" : "; ") + load.name + ": " + strut.reason();
+  for (const auto& state : report.load_cases) {
+    std::cout << state.name << ", " << number_text("%.1f", state.load_N / 1000.0) << ", ";
+    if (!state.feasible) {
+      std::cout << "infeasible: " << state.reason << "\n";
       continue;
     }
-    ++feasible;
-    const double rate_Npm = strut.spring_rate_Npm(strut.static_stroke_m());
-    // sqrt(k/m) with m the sprung mass the strut carries: a quick estimate of the body
-    // modes, which the tyre in series lowers.
-    const double corner_mass_kg = load_N / kGravity_mps2;
-    const double series_Npm = rate_Npm * tyre_Npm / (rate_Npm + tyre_Npm);
-    std::cout << number_text("%.4f", strut.static_stroke_m()) << ", "
-              << number_text("%.3f", strut.static_stroke_m() / strut.stroke_max_m()) << ", "
-              << number_text("%.4g", rate_Npm) << ", "
-              << number_text("%.3f", std::sqrt(rate_Npm / corner_mass_kg) / (2.0 * kPi)) << ", "
-              << number_text("%.3f", std::sqrt(series_Npm / corner_mass_kg) / (2.0 * kPi)) << "\n";
+    std::cout << number_text("%.4f", state.static_stroke_m) << ", " << number_text("%.3f", state.stroke_use) << ", "
+              << number_text("%.4g", state.spring_rate_Npm) << ", " << number_text("%.3f", state.strut_frequency_Hz)
+              << ", " << number_text("%.3f", state.series_frequency_Hz) << "\n";
   }
-  if (feasible == 0) {
-    const std::string key = table + ".precharge_Pa";
-    throw InputError(document.origin(key) + ": " + key + " = " + number_text("%g", params.precharge_Pa) +
-                     ": the strut is infeasible in every load case (" + reasons + ")");
-  }
+  if (!report.infeasible_message.empty()) throw InputError(report.infeasible_message);
 }
 
 }  // namespace

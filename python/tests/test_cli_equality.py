@@ -1,0 +1,109 @@
+"""Study.evaluate gives the command line's numbers bit for bit.
+
+- the paper study's controllers against `hydroride simulate`'s metrics.json (full length);
+- designs of a design study against `hydroride simulate` with the design's values --set;
+- every design `hydroride optimize` logs in evaluations.csv (17 significant digits, so the
+  values read back are the ones it ran) against the same designs through Python: metrics,
+  status, objective, constraints and feasibility.
+"""
+import csv
+import math
+import os
+import unittest
+
+import numpy as np
+
+from common import cli, hydroride, read_json, same_bits, scratch, set_args, source
+
+TINY = source("tests", "mpi", "tiny_study.toml")
+
+
+class PaperStudy(unittest.TestCase):
+    def test_evaluate_equals_simulate_metrics_json(self):
+        out = scratch("paper")
+        cli("simulate", source("studies", "paper.toml"), "--out", out)
+        expected = read_json(os.path.join(out, "metrics.json"))
+
+        study = hydroride.Study(source("studies", "paper.toml"))
+        result = study.evaluate()
+        self.assertEqual(result.candidate_names, ["passive", "skyhook", "compensated_skyhook"])
+        self.assertEqual(result.scenario_names, ["class_c_50kmh", "long_slope_30kmh"])
+        self.assertEqual(result.metrics.shape, (3, 2, len(result.metric_names)))
+        compared = 0
+        for c, controller in enumerate(result.candidate_names):
+            for s, scenario in enumerate(result.scenario_names):
+                cell = expected[scenario][controller]
+                self.assertEqual(result.status[c, s], cell["status"])
+                self.assertEqual(result.reason[c, s], cell["reason"])
+                names = [k for k in cell if k not in ("status", "reason")]
+                self.assertEqual(names, result.metric_names)
+                for m, name in enumerate(result.metric_names):
+                    self.assertTrue(same_bits(result.metrics[c, s, m], cell[name]),
+                                    "%s/%s/%s: %r != %r" % (scenario, controller, name,
+                                                            result.metrics[c, s, m], cell[name]))
+                    compared += 1
+        self.assertEqual(compared, 3 * 2 * 15)
+
+    def test_sets_reach_the_runs(self):
+        # A value given through sets changes the numbers exactly as --set does.
+        sets = {"scenario.class_c_50kmh.duration_s": 6, "strut.front.precharge_Pa": 3.1e6}
+        out = scratch("paper_sets")
+        cli("simulate", source("studies", "paper.toml"), "--out", out, *set_args(sets))
+        expected = read_json(os.path.join(out, "metrics.json"))
+        result = hydroride.Study(source("studies", "paper.toml"), sets=sets).evaluate(controllers=["skyhook"])
+        plain = hydroride.Study(source("studies", "paper.toml")).evaluate(controllers=["skyhook"])
+        self.assertFalse(same_bits(result.metrics[0, 0, 0], plain.metrics[0, 0, 0]))
+        for m, name in enumerate(result.metric_names):
+            self.assertTrue(same_bits(result.metrics[0, 0, m], expected["class_c_50kmh"]["skyhook"][name]), name)
+
+
+class DesignStudy(unittest.TestCase):
+    def test_design_equals_simulate_with_the_values_set(self):
+        study = hydroride.Study(TINY)
+        self.assertEqual(study.variable_names, ["c_sky_front", "k_roll"])
+        X = np.array([[2.345678e5, 0.7], [1.0e6, 1.9]])
+        result = study.evaluate(X)
+        for row in range(len(X)):
+            out = scratch("tiny_design_%d" % row)
+            sets = {"controller.compensated_skyhook.c_sky_front_Nspm": float(X[row, 0]),
+                    "controller.compensated_skyhook.k_roll": float(X[row, 1])}
+            cli("simulate", TINY, "--out", out, *set_args(sets))
+            expected = read_json(os.path.join(out, "metrics.json"))
+            for s, scenario in enumerate(result.scenario_names):
+                cell = expected[scenario]["compensated_skyhook"]
+                self.assertEqual(result.status[row, s], cell["status"])
+                for m, name in enumerate(result.metric_names):
+                    self.assertTrue(same_bits(result.metrics[row, s, m], cell[name]),
+                                    "row %d %s %s" % (row, scenario, name))
+
+    def test_evaluate_equals_optimize_evaluations_csv(self):
+        out = scratch("tiny_optimize")
+        cli("optimize", TINY, "--out", out)
+        with open(os.path.join(out, "evaluations.csv")) as f:
+            rows = [r for r in csv.DictReader(f)]
+        designs = [r for r in rows if r["phase"] not in ("reference", "passive")]
+        self.assertGreaterEqual(len(designs), 10)
+        study = hydroride.Study(TINY)
+        X = np.array([[float(r[name]) for name in study.variable_names] for r in designs])
+        result = study.evaluate(X)
+        constraint_names = result.constraint_names
+        self.assertEqual(constraint_names, study.constraint_names)
+        checked = 0
+        for k, r in enumerate(designs):
+            self.assertTrue(same_bits(result.objective[k], float(r["objective"])), "objective of row %d" % k)
+            self.assertEqual(bool(result.feasible[k]), r["feasible"] in ("1", "true", "yes"),
+                             "feasible of row %d: %r" % (k, r["feasible"]))
+            for c, name in enumerate(constraint_names):
+                self.assertTrue(same_bits(result.constraints[k, c], float(r["constraint." + name])))
+            self.assertEqual(all(result.status[k] == "ok"), r["status"] == "ok")
+            for s, scenario in enumerate(result.scenario_names):
+                for m, metric in enumerate(result.metric_names):
+                    logged = r["%s.%s" % (scenario, metric)]
+                    value = float(logged) if logged not in ("", "nan") else math.nan
+                    self.assertTrue(same_bits(result.metrics[k, s, m], value), "%d %s %s" % (k, scenario, metric))
+                    checked += 1
+        self.assertGreater(checked, 100)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Tune the two skyhook gains of the reference truck with scipy, through hydroride.Study.
+
+A screen of an 8 x 8 grid of gains in one batch (one Study.evaluate call, all cores), then
+scipy.optimize.minimize (Nelder-Mead) from the grid's best feasible point. The search runs
+in log10(gain), where the study's variables are log-scaled; a design that breaks a
+constraint is penalised by its violation. Writes OUT/tuned.json and OUT/tuned.png.
+
+    PYTHONPATH=build/python /usr/bin/python3 scripts/examples/tune_skyhook_scipy.py
+    ... --quick     # 4 s scenarios, 4 x 4 grid, 15 steps: a few seconds (the CI's run)
+"""
+import argparse
+import json
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.optimize import minimize  # noqa: E402
+
+import hydroride  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", default="results/examples/tune_skyhook", help="output directory")
+    parser.add_argument("--quick", action="store_true", help="short scenarios and a small search")
+    args = parser.parse_args()
+
+    sets = {}
+    if args.quick:
+        sets = {"scenario.class_c_50kmh.duration_s": 4.0, "scenario.class_c_50kmh.warmup_s": 1.0,
+                "scenario.class_c_50kmh_empty.duration_s": 4.0, "scenario.class_c_50kmh_empty.warmup_s": 1.0}
+    study = hydroride.Study(os.path.join(HERE, "skyhook_two_gains.toml"), sets=sets)
+    print(study)
+    for v in study.variables:
+        print("  ", v)
+    log_lower, log_upper = np.log10(study.bounds[:, 0]), np.log10(study.bounds[:, 1])
+
+    # The screen: every grid point in one batch.
+    points = 4 if args.quick else 8
+    axes = [np.linspace(lo, hi, points) for lo, hi in zip(log_lower, log_upper)]
+    grid = np.array([[a, b] for a in axes[0] for b in axes[1]])
+    screen = study.evaluate(10 ** grid)
+    penalised = np.where(screen.feasible, screen.objective, screen.objective + 10 * screen.violation)
+    best = int(np.argmin(penalised))
+    print("screen: %d designs, best %s objective %.4f (feasible: %s)"
+          % (len(grid), 10 ** grid[best], screen.objective[best], screen.feasible[best]))
+
+    # Nelder-Mead from the screen's best, one design per call.
+    path = []
+
+    def cost(log_gains):
+        log_gains = np.clip(log_gains, log_lower, log_upper)
+        r = study.evaluate(10 ** log_gains.reshape(1, -1))
+        value = float(r.objective[0] + (0.0 if r.feasible[0] else 10 * r.violation[0]))
+        path.append(log_gains.copy())
+        return value
+
+    found = minimize(cost, grid[best], method="Nelder-Mead",
+                     bounds=list(zip(log_lower, log_upper)),
+                     options={"maxfev": 15 if args.quick else 80, "xatol": 1e-3, "fatol": 1e-5})
+    gains = 10 ** np.clip(found.x, log_lower, log_upper)
+    final = study.evaluate(gains.reshape(1, -1))
+    start = study.evaluate(study.start.reshape(1, -1))
+    print("Nelder-Mead: %d evaluations, gains %s N s/m, objective %.4f (the study's start: %.4f), feasible %s"
+          % (found.nfev, np.array2string(gains, precision=4), final.objective[0], start.objective[0],
+             bool(final.feasible[0])))
+
+    os.makedirs(args.out, exist_ok=True)
+    summary = {
+        "study": study.path, "sets": sets, "variables": study.variable_names,
+        "tuned": dict(zip(study.variable_names, gains.tolist())),
+        "objective": float(final.objective[0]), "feasible": bool(final.feasible[0]),
+        "start_objective": float(start.objective[0]), "evaluations": int(found.nfev) + len(grid),
+        "metrics": {s: dict(zip(final.metric_names, final.metrics[0, k].tolist()))
+                    for k, s in enumerate(final.scenario_names)},
+    }
+    with open(os.path.join(args.out, "tuned.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+
+    fig, ax = plt.subplots(figsize=(6, 5))
+    shape = (points, points)
+    image = ax.contourf(axes[1], axes[0], screen.objective.reshape(shape), levels=20, cmap="viridis")
+    fig.colorbar(image, ax=ax, label="objective (passive = 2)")
+    infeasible = ~screen.feasible
+    ax.plot(grid[infeasible, 1], grid[infeasible, 0], "rx", label="screen: infeasible")
+    track = np.array(path)
+    ax.plot(track[:, 1], track[:, 0], "w.-", lw=0.8, ms=3, label="Nelder-Mead")
+    ax.plot(np.log10(gains[1]), np.log10(gains[0]), "w*", ms=14, label="tuned")
+    ax.set_xlabel("log10 c_sky_rear [N s/m]")
+    ax.set_ylabel("log10 c_sky_front [N s/m]")
+    ax.set_title("Skyhook gains: Wk-weighted heave + pitch over passive")
+    ax.legend(loc="lower left", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "tuned.png"), dpi=120)
+    print("wrote %s and tuned.png" % os.path.join(args.out, "tuned.json"))
+
+
+if __name__ == "__main__":
+    main()
