@@ -16,6 +16,7 @@ import numpy as np
 from common import cli, hydroride, read_json, same_bits, scratch, set_args, source
 
 TINY = source("tests", "mpi", "tiny_study.toml")
+DESIGN = source("python", "tests", "design_study.toml")
 
 
 class PaperStudy(unittest.TestCase):
@@ -77,13 +78,13 @@ class DesignStudy(unittest.TestCase):
                                     "row %d %s %s" % (row, scenario, name))
 
     def test_evaluate_equals_optimize_evaluations_csv(self):
-        out = scratch("tiny_optimize")
-        cli("optimize", TINY, "--out", out)
+        out = scratch("design_optimize")
+        cli("optimize", DESIGN, "--out", out)
         with open(os.path.join(out, "evaluations.csv")) as f:
             rows = [r for r in csv.DictReader(f)]
         designs = [r for r in rows if r["phase"] not in ("reference", "passive")]
         self.assertGreaterEqual(len(designs), 10)
-        study = hydroride.Study(TINY)
+        study = hydroride.Study(DESIGN)
         X = np.array([[float(r[name]) for name in study.variable_names] for r in designs])
         result = study.evaluate(X)
         constraint_names = result.constraint_names
@@ -103,6 +104,8 @@ class DesignStudy(unittest.TestCase):
                     self.assertTrue(same_bits(result.metrics[k, s, m], value), "%d %s %s" % (k, scenario, metric))
                     checked += 1
         self.assertGreater(checked, 100)
+        # Both kinds of point were compared.
+        self.assertTrue(result.feasible.any() and not result.feasible.all(), result.feasible)
 
 
 if __name__ == "__main__":

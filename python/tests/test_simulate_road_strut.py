@@ -47,7 +47,7 @@ class Simulate(unittest.TestCase):
         plain = hydroride.Study(TINY, sets=sets).simulate(scenario="short_c", controller="compensated_skyhook",
                                                           record_every=10)
         other = hydroride.Study(TINY).simulate([1.0e5, 0.0], scenario="short_c", record_every=10)
-        self.assertEqual(len(designed["time_s"]), 201)  # 2 s at 1 ms, every 10th step
+        self.assertEqual(len(designed["time_s"]), 200)  # 2000 steps of 1 ms, every 10th
         np.testing.assert_array_equal(designed["heave_acc_mps2"], plain["heave_acc_mps2"])
         self.assertFalse(np.array_equal(designed["heave_acc_mps2"], other["heave_acc_mps2"]))
 
@@ -96,7 +96,8 @@ class Strut(unittest.TestCase):
                 for r, row in enumerate(rows):
                     self.assertEqual(float("%.10g" % data["columns"][name][r]), row[k], "%s %s" % (curve, name))
             self.assertTrue(data["feasible"])
-            self.assertEqual([c["name"] for c in data["load_cases"]][:2], ["loaded", "empty"])
+            self.assertEqual(sorted(c["name"] for c in data["load_cases"]), ["empty", "loaded"])
+            self.assertTrue(all(c["feasible"] and 0 < c["stroke_use"] < 1 for c in data["load_cases"]))
 
     def test_strut_errors(self):
         with self.assertRaises(ValueError) as raised:

@@ -39,24 +39,29 @@ def main():
     print(study)
     for v in study.variables:
         print("  ", v)
-    log_lower, log_upper = np.log10(study.bounds[:, 0]), np.log10(study.bounds[:, 1])
+    lower, upper = study.bounds[:, 0], study.bounds[:, 1]
+    log_lower, log_upper = np.log10(lower), np.log10(upper)
+
+    def gains_of(log_gains):
+        """Gains in N s/m from log10 gains, inside the bounds (10**log10(b) may miss b by an ulp)."""
+        return np.clip(10.0 ** np.asarray(log_gains), lower, upper)
 
     # The screen: every grid point in one batch.
     points = 4 if args.quick else 8
     axes = [np.linspace(lo, hi, points) for lo, hi in zip(log_lower, log_upper)]
     grid = np.array([[a, b] for a in axes[0] for b in axes[1]])
-    screen = study.evaluate(10 ** grid)
+    screen = study.evaluate(gains_of(grid))
     penalised = np.where(screen.feasible, screen.objective, screen.objective + 10 * screen.violation)
     best = int(np.argmin(penalised))
     print("screen: %d designs, best %s objective %.4f (feasible: %s)"
-          % (len(grid), 10 ** grid[best], screen.objective[best], screen.feasible[best]))
+          % (len(grid), gains_of(grid[best]), screen.objective[best], screen.feasible[best]))
 
     # Nelder-Mead from the screen's best, one design per call.
     path = []
 
     def cost(log_gains):
         log_gains = np.clip(log_gains, log_lower, log_upper)
-        r = study.evaluate(10 ** log_gains.reshape(1, -1))
+        r = study.evaluate(gains_of(log_gains).reshape(1, -1))
         value = float(r.objective[0] + (0.0 if r.feasible[0] else 10 * r.violation[0]))
         path.append(log_gains.copy())
         return value
@@ -64,7 +69,7 @@ def main():
     found = minimize(cost, grid[best], method="Nelder-Mead",
                      bounds=list(zip(log_lower, log_upper)),
                      options={"maxfev": 15 if args.quick else 80, "xatol": 1e-3, "fatol": 1e-5})
-    gains = 10 ** np.clip(found.x, log_lower, log_upper)
+    gains = gains_of(np.clip(found.x, log_lower, log_upper))
     final = study.evaluate(gains.reshape(1, -1))
     start = study.evaluate(study.start.reshape(1, -1))
     print("Nelder-Mead: %d evaluations, gains %s N s/m, objective %.4f (the study's start: %.4f), feasible %s"
