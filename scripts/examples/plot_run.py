@@ -37,7 +37,8 @@ def main():
 
     fig, (forces, body) = plt.subplots(2, 1, sharex=True, figsize=(9, 7))
     for corner in CORNERS:
-        forces.plot(t, run[corner + "_strut_force_N"] / 1e3, lw=0.8, label=corner.replace("_", " "))
+        forces.plot(t, run[corner + "_strut_force_N"] / 1e3, lw=0.8, ls="--" if "right" in corner else "-",
+                    label=corner.replace("_", " "))
     forces.set_ylabel("strut force [kN]")
     forces.legend(ncol=4, fontsize=8)
     forces.set_title("%s on %s (%s)" % (args.controller, args.scenario, os.path.basename(args.study)))
