@@ -6,7 +6,8 @@ which runs it twice per turn and reports the second, warm run).
 The study is studies/tune_gains.toml (4 gains, 4 scenarios of 15 to 40 s, every metric,
 objective and constraints). The designs are a fixed scrambled grid inside the bounds. The
 Python and C++ timings take turns, REPEATS of each, so both see the same spells of a
-shared machine; the medians are compared. Both sides evaluate the reference design once
+shared machine; the medians of wall and of CPU time (all threads of the process, which
+other processes move less) are compared. Both sides evaluate the reference design once
 before timing. Writes results/bench/python.json.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/bench_python.py [--repeats 11] [--designs 64]
@@ -58,23 +59,30 @@ def main():
         designs_file = f.name
 
     study.evaluate(X[:0])  # the reference design, once
-    python_s, cpp_s = [], []
+    load_before = os.getloadavg()[0]
+    python_s, cpp_s, python_cpu_s, cpp_cpu_s = [], [], [], []
     objective_sums = set()
     for _ in range(args.repeats):
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         result = study.evaluate(X)
+        python_cpu_s.append(time.process_time() - cpu_start)
         python_s.append(time.perf_counter() - start)
-        objective_sums.add(repr(float(np.sum(result.objective))))
+        total = 0.0
+        for value in result.objective:  # in order, as the C++ side adds them
+            total += float(value)
+        objective_sums.add(total)
         done = subprocess.run([args.bench_binary, args.study, designs_file, "2"], capture_output=True, text=True,
                               check=True)
         timing = json.loads(done.stdout)
         cpp_s.append(timing["wall_s"][-1])  # the second: a warm process, as Python is
-        objective_sums.add(repr(timing["objective_sum"]))
+        cpp_cpu_s.append(timing["cpu_s"][-1])
+        objective_sums.add(float(timing["objective_sum"]))
     os.unlink(designs_file)
     if len(objective_sums) != 1:
         raise SystemExit("the Python and C++ batches disagree: objective sums %s" % sorted(objective_sums))
 
     py_median, cpp_median = statistics.median(python_s), statistics.median(cpp_s)
+    py_cpu, cpp_cpu = statistics.median(python_cpu_s), statistics.median(cpp_cpu_s)
     report = {
         "study": os.path.relpath(args.study, ROOT),
         "designs": args.designs,
@@ -84,8 +92,14 @@ def main():
         "python_median_s": py_median,
         "cpp_median_s": cpp_median,
         "python_over_cpp": py_median / cpp_median,
+        "python_cpu_median_s": py_cpu,
+        "cpp_cpu_median_s": cpp_cpu,
+        "python_over_cpp_cpu": py_cpu / cpp_cpu,
+        "load_average_1min_before_after": [load_before, os.getloadavg()[0]],
         "python_s": python_s,
         "cpp_s": cpp_s,
+        "python_cpu_s": python_cpu_s,
+        "cpp_cpu_s": cpp_cpu_s,
         "same_objectives": True,
         "host": platform.processor() or platform.machine(),
     }
@@ -93,8 +107,10 @@ def main():
     with open(args.out, "w") as f:
         json.dump(report, f, indent=2)
         f.write("\n")
-    print("%d designs x %d scenarios: Python %.4f s, C++ %.4f s (median of %d), Python / C++ = %.4f"
-          % (args.designs, len(result.scenario_names), py_median, cpp_median, args.repeats, py_median / cpp_median))
+    print("%d designs x %d scenarios, median of %d: wall Python %.4f s, C++ %.4f s (Python / C++ = %.4f); "
+          "CPU Python %.4f s, C++ %.4f s (%.4f)"
+          % (args.designs, len(result.scenario_names), args.repeats, py_median, cpp_median, py_median / cpp_median,
+             py_cpu, cpp_cpu, py_cpu / cpp_cpu))
     print("wrote %s" % args.out)
 
 

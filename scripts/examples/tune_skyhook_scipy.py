@@ -78,7 +78,7 @@ def main():
 
     os.makedirs(args.out, exist_ok=True)
     summary = {
-        "study": study.path, "sets": sets, "variables": study.variable_names,
+        "study": os.path.relpath(study.path), "sets": sets, "variables": study.variable_names,
         "tuned": dict(zip(study.variable_names, gains.tolist())),
         "objective": float(final.objective[0]), "feasible": bool(final.feasible[0]),
         "start_objective": float(start.objective[0]), "evaluations": int(found.nfev) + len(grid),
