@@ -3,9 +3,11 @@
 ctest sets HYDRORIDE_SOURCE_DIR, HYDRORIDE_BINARY (the `hydroride` command), HYDRORIDE_SCRATCH
 and PYTHONPATH (build/python); run by hand, the defaults assume the build is in build/.
 """
+import atexit
 import json
 import math
 import os
+import shutil
 import struct
 import subprocess
 import sys
@@ -23,10 +25,12 @@ def source(*parts):
 
 
 def scratch(name):
-    """A fresh directory of this test's own (per process, so parallel runs do not meet)."""
+    """A fresh directory of this test's own (per process, so parallel runs do not meet),
+    removed when the process ends."""
     base = os.environ.get("HYDRORIDE_SCRATCH", os.path.join(SOURCE, "build", "python", "scratch"))
     path = os.path.join(base, "%s_%d" % (name, os.getpid()))
     os.makedirs(path, exist_ok=True)
+    atexit.register(shutil.rmtree, path, True)
     return path
 
 

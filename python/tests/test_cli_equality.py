@@ -47,7 +47,8 @@ class PaperStudy(unittest.TestCase):
 
     def test_sets_reach_the_runs(self):
         # A value given through sets changes the numbers exactly as --set does.
-        sets = {"scenario.class_c_50kmh.duration_s": 6, "strut.front.precharge_Pa": 3.1e6}
+        sets = {"scenario.class_c_50kmh.duration_s": 6, "strut.front.precharge_Pa": 3.1e6,
+                "scenario.class_c_50kmh.seed": np.int64(2), "scenario.class_c_50kmh.road_class": "D"}
         out = scratch("paper_sets")
         cli("simulate", source("studies", "paper.toml"), "--out", out, *set_args(sets))
         expected = read_json(os.path.join(out, "metrics.json"))
