@@ -106,3 +106,38 @@ TEST_CASE("feasible beats infeasible, then the objective, then the violation") {
   CHECK(better(infeasible_low, failed));
   CHECK_FALSE(better(feasible_low, feasible_low));
 }
+
+TEST_CASE("set aggregates: a term's quantile and CVaR, weighted, and a constraint's probability of an event") {
+  // Four roads; the design's ratios to the reference on them are 0.5, 0.6, 0.9 and 0.8.
+  OptimizeSpec s;
+  s.scenario_weights = {1.0, 1.0, 1.0, 1.0};
+  hydroride::studies::AggregateSpec cvar{Aggregate::cvar};
+  cvar.q = 0.5;  // the mean of the worst half: (0.9 + 0.8) / 2
+  hydroride::studies::AggregateSpec quantile{Aggregate::quantile};
+  quantile.q = 0.75;  // the 3rd smallest of 4: 0.8
+  s.objective.terms = {{"a", 1.0, {0, 1, 2, 3}, cvar}, {"a", 2.0, {0, 1, 2, 3}, quantile}};
+  hydroride::studies::AggregateSpec probability{Aggregate::probability};
+  probability.event_op = hydroride::studies::EventOp::greater;
+  probability.event_threshold = 0.0;
+  // P(hits > 0) <= 0.25: two of four roads hit, 0.5, normalised (0.5 - 0.25) / 0.25.
+  s.constraints = {{"hits_p", "hits", ConstraintOp::less_equal, 0.25, false, {0, 1, 2, 3}, probability}};
+  const std::vector<std::string> scenarios = {"r0", "r1", "r2", "r3"};
+  const PointResult reference = point({{1.0, 1.0, 0.0}, {2.0, 1.0, 0.0}, {1.0, 1.0, 0.0}, {4.0, 1.0, 0.0}});
+  const PointResult design = point({{0.5, 1.0, 0.0}, {1.2, 1.0, 3.0}, {0.9, 1.0, 1.0}, {3.2, 1.0, 0.0}});
+  const Scorer scorer(s, kMetrics, scenarios, reference);
+  CHECK(scorer.reference_objective() == 3.0);
+  CHECK(scorer.term_value(0, design) == Approx(0.85));
+  CHECK(scorer.term_value(1, design) == Approx(0.8));
+  const Score score = scorer.score(design);
+  CHECK(score.objective == Approx(0.85 + 2.0 * 0.8));
+  REQUIRE(score.constraints.size() == 1);
+  CHECK(score.constraints[0] == Approx(1.0));
+  CHECK_FALSE(score.feasible);
+  // Weights: road r1 (a hit, ratio 0.6) counts three times; P(hits > 0) = 4/6.
+  s.scenario_weights = {1.0, 3.0, 1.0, 1.0};
+  const Scorer weighted(s, kMetrics, scenarios, reference);
+  CHECK(weighted.score(design).constraints[0] == Approx((4.0 / 6.0 - 0.25) / 0.25));
+  // The worst half by weight is r2 (0.9, weight 1), r3 (0.8, weight 1) and one of r1's
+  // three (0.6): (0.9 + 0.8 + 0.6) / 3.
+  CHECK(weighted.term_value(0, design) == Approx(2.3 / 3.0));
+}

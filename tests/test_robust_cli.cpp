@@ -82,7 +82,7 @@ TEST_CASE("simulate over a set reports each road, and the set's mean with its in
   CHECK_THAT(output, Catch::Contains("### roads") && Catch::Contains(" ± "));
 }
 
-TEST_CASE("--design gives the designed controller the design and leaves passive bit for bit") {
+TEST_CASE("simulate --design gives the designed controller the design and leaves passive bit for bit") {
   const std::string study = write("design.toml", kStudy);
   write("best.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5,
                                      "strut.front.precharge_Pa": 3.2e6,

@@ -28,8 +28,9 @@ class PaperStudy(unittest.TestCase):
         study = hydroride.Study(source("studies", "paper.toml"))
         result = study.evaluate()
         self.assertEqual(result.candidate_names, ["passive", "skyhook", "compensated_skyhook"])
-        self.assertEqual(result.scenario_names, ["class_c_50kmh", "long_slope_30kmh"])
-        self.assertEqual(result.metrics.shape, (3, 2, len(result.metric_names)))
+        # The paper study's sets expand as in the CLI: the same scenarios, in its order.
+        self.assertEqual(result.scenario_names, list(expected.keys()))
+        self.assertEqual(result.metrics.shape, (3, len(expected), len(result.metric_names)))
         compared = 0
         for c, controller in enumerate(result.candidate_names):
             for s, scenario in enumerate(result.scenario_names):
@@ -43,12 +44,14 @@ class PaperStudy(unittest.TestCase):
                                     "%s/%s/%s: %r != %r" % (scenario, controller, name,
                                                             result.metrics[c, s, m], cell[name]))
                     compared += 1
-        self.assertEqual(compared, 3 * 2 * 15)
+        self.assertEqual(compared, 3 * len(expected) * len(result.metric_names))
 
     def test_sets_reach_the_runs(self):
         # A value given through sets changes the numbers exactly as --set does.
+        # (class_c_50kmh is the template of the study's set of roads, whose members take
+        # their seeds from the set.)
         sets = {"scenario.class_c_50kmh.duration_s": 6, "strut.front.precharge_Pa": 3.1e6,
-                "scenario.class_c_50kmh.seed": np.int64(2), "scenario.class_c_50kmh.road_class": "D"}
+                "scenario.class_c_50kmh.speed_kmh": np.int64(40), "scenario.class_c_50kmh.road_class": "D"}
         out = scratch("paper_sets")
         cli("simulate", source("studies", "paper.toml"), "--out", out, *set_args(sets))
         expected = read_json(os.path.join(out, "metrics.json"))
@@ -56,7 +59,7 @@ class PaperStudy(unittest.TestCase):
         plain = hydroride.Study(source("studies", "paper.toml")).evaluate(controllers=["skyhook"])
         self.assertFalse(same_bits(result.metrics[0, 0, 0], plain.metrics[0, 0, 0]))
         for m, name in enumerate(result.metric_names):
-            self.assertTrue(same_bits(result.metrics[0, 0, m], expected["class_c_50kmh"]["skyhook"][name]), name)
+            self.assertTrue(same_bits(result.metrics[0, 0, m], expected["class_c_50kmh/seed=1"]["skyhook"][name]), name)
 
 
 class DesignStudy(unittest.TestCase):

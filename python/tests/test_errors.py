@@ -80,7 +80,7 @@ class DesignErrors(unittest.TestCase):
     def test_simulate_errors(self):
         with self.assertRaises(ValueError) as raised:
             self.study.simulate(scenario="no_such_scenario")
-        self.assertIn("short_c, short_d_empty", str(raised.exception))
+        self.assertIn("short_c/seed=3, short_c/seed=5, short_d_empty", str(raised.exception))
         with self.assertRaises(ValueError) as raised:
             self.study.simulate(controller="no_such_controller")
         self.assertIn("passive, skyhook, compensated_skyhook", str(raised.exception))

@@ -41,12 +41,12 @@ class Simulate(unittest.TestCase):
 
     def test_design_run_is_the_controller_with_the_values_set(self):
         values = [4.5e5, 1.3]
-        designed = hydroride.Study(TINY).simulate(values, scenario="short_c", record_every=10)
+        designed = hydroride.Study(TINY).simulate(values, scenario="short_c/seed=3", record_every=10)
         sets = {"controller.compensated_skyhook.c_sky_front_Nspm": values[0],
                 "controller.compensated_skyhook.k_roll": values[1]}
-        plain = hydroride.Study(TINY, sets=sets).simulate(scenario="short_c", controller="compensated_skyhook",
+        plain = hydroride.Study(TINY, sets=sets).simulate(scenario="short_c/seed=3", controller="compensated_skyhook",
                                                           record_every=10)
-        other = hydroride.Study(TINY).simulate([1.0e5, 0.0], scenario="short_c", record_every=10)
+        other = hydroride.Study(TINY).simulate([1.0e5, 0.0], scenario="short_c/seed=3", record_every=10)
         self.assertEqual(len(designed["time_s"]), 200)  # 2000 steps of 1 ms, every 10th
         np.testing.assert_array_equal(designed["heave_acc_mps2"], plain["heave_acc_mps2"])
         self.assertFalse(np.array_equal(designed["heave_acc_mps2"], other["heave_acc_mps2"]))

@@ -288,7 +288,9 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
     const std::string tname = *templates.values.get(index[0])->value<std::string>();
     ScenarioMember base;
     base.group = name;
-    base.path = path;
+    // Messages name the template's key (where a value not in the grid was written); the
+    // scenario reader adds which member of which set it was.
+    base.path = "scenario." + tname;
     base.template_name = tname;
     base.table = *scenarios->get_as<toml::table>(tname);
     base.name = tname;

@@ -262,8 +262,9 @@ void read_member(const StudyDocument& document, const ScenarioMember& member, co
     out.scenarios.push_back(read_scenario(TableReader(document, member.table, member.path), member.name, truck,
                                           document, description, spectrum));
   } catch (const InputError& error) {
-    if (member.path == "scenario." + member.name) throw;
-    throw InputError(std::string(error.what()) + " (in member " + member.name + " of [" + member.path + "])");
+    if (member.group == member.name) throw;  // a hand-written scenario
+    throw InputError(std::string(error.what()) + " (in member " + member.name + " of [scenario_set." + member.group +
+                     "])");
   }
   ScenarioInfo info;
   info.group = member.group;

@@ -38,7 +38,7 @@ namespace hydroride::studies {
 struct ScenarioMember {
   std::string name;        // the scenario's name in reports
   std::string group;       // the entry of the study's scenario list it came from
-  std::string path;        // key path for messages ("scenario.x" or "scenario_set.y")
+  std::string path;        // key path for messages: its template's ("scenario.<template>")
   std::string template_name;  // the [scenario.<name>] table it copies (its own name when hand-written)
   toml::table table;       // the scenario's keys
   double weight = 1.0;     // its share of operating time within the aggregates
