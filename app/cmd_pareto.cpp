@@ -68,6 +68,9 @@ void register_pareto_command(CLI::App& app) {
       "studies/pareto_ride_attitude.toml). Writes DIR/evaluations.csv as it goes, then\n"
       "DIR/front.csv, DIR/front.json and DIR/summary.md. The result depends only on the\n"
       "study, not on --threads.\n"
+      "With [validation] (seeds = \"101..116\"), every front point runs at the end on roads the\n"
+      "search never saw; front.json and summary.md give its objectives, constraints and paired\n"
+      "improvements there, with a warning for points that break a constraint on them.\n"
       "Every result file is written whole or not at all (to a temporary file, flushed, then\n"
       "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
       "command on DIR stops at once with exit code 2 and the pid that holds it.");
