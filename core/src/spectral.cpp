@@ -36,7 +36,8 @@ FrequencyResponse frequency_response(const LinearTruck& truck, const LinearSyste
   r.pitch_acc = to_acc * q.row(1);
   r.roll_acc = to_acc * q.row(2);
   for (int i = 0; i < kCorners; ++i) {
-    const auto g = strut_deflection_gradient(truck, i).cast<Complex>();
+    // A named vector, not `auto`: the cast would refer to the gradient's temporary.
+    const Eigen::Matrix<Complex, kLinearDof, 1> g = strut_deflection_gradient(truck, i).cast<Complex>();
     r.travel[i] = g.transpose() * q;
     r.travel_rate[i] = iw * r.travel[i];
     WheelResponse tyre_deflection = -q.row(3 + i);  // w_i - zu_i
