@@ -38,6 +38,8 @@ same_outputs() {
   local file
   while IFS= read -r file; do
     case " ${SKIP:-} " in *" ${file#./} "*) continue ;; esac
+    # The run directory's lock names the process that held it (run_lock.hpp).
+    case "$file" in */hydroride.lock) continue ;; esac
     cmp -s <(without_times "$a/$file") <(without_times "$b/$file") || {
       diff <(without_times "$a/$file") <(without_times "$b/$file") | head -n 20 >&2
       fail "$file differs between $a and $b"
