@@ -4,8 +4,13 @@
 //                   --design DIR/best.json` can apply it as --set key=value; then its
 //                   objective, constraints, metrics and where it was found. Nothing in it
 //                   depends on the machine, the thread count or interruptions.
+//                   With [validation], also the best design on the held-out scenarios:
+//                   its objective, constraints and statistics there, and the
+//                   overfitting warnings; the failsafe design's when it changes hardware.
 //   summary.md      the best design against the reference, the passive truck and the
-//                   start, per scenario, improvements in percent beside the paper's
+//                   start, per scenario or set (means with 95% intervals, improvements
+//                   paired road by road) beside the paper's; validation beside training;
+//                   the cost (evaluations, wall and CPU time)
 //   convergence.svg the best feasible objective so far against evaluations, per search
 #pragma once
 

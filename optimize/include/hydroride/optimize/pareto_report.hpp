@@ -5,7 +5,9 @@
 //               reference_point, evaluations (the method's), front_points, spread, the
 //               points themselves, the marker designs (and whether the front dominates
 //               each, by which point), the subproblems, and, when the peer ran, peer:
-//               algorithm, population, generations, evaluations, hypervolume, front_points
+//               algorithm, population, generations, evaluations, hypervolume, front_points;
+//               with [validation], each point's and marker's objectives, constraints and
+//               paired improvements on the held-out scenarios, and the warnings
 //   summary.md  the same for reading
 // None of it depends on the machine, the thread count or interruptions (the run times
 // are in evaluations.csv only).

@@ -19,8 +19,10 @@ using ResultGrid = std::vector<std::vector<RunResult>>;
 // { "<scenario>": { "<controller>": { <metric>: value, ..., "status", "reason" } } }
 void write_metrics_json(const std::filesystem::path& file, const Study& study,
                         const ResultGrid& results);
-// Per scenario and metric: each controller's value and its improvement over `passive`
-// (100 (1 - value / passive)), and the paper's figure where it gives one.
+// Per group (a lone scenario, or a set's members together) and metric: each controller's
+// value (a set's mean) and its improvement over `passive` (100 (1 - value / passive),
+// paired road by road), the paper's figure where it gives one, then the member count and
+// the 95% intervals of the mean and of the improvement (empty for a lone scenario).
 void write_comparison_csv(const std::filesystem::path& file, const Study& study,
                           const ResultGrid& results);
 void write_comparison_markdown(const std::filesystem::path& file, const Study& study,
