@@ -91,12 +91,15 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS hydroride_core hydroride_cluster hydroride_studies hydroride_optimize hydroride_build_flags hydroride
+install(TARGETS hydroride_core hydroride_cluster hydroride_studies hydroride_optimize_common
+  hydroride_optimize_study hydroride_optimize_pareto hydroride_optimize_fit hydroride_optimize
+  hydroride_build_flags hydroride
   EXPORT hydrorideTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY core/include/ cluster/include/ studies/include/ optimize/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ cluster/include/ studies/include/ optimize/common/include/
+  optimize/study/include/ optimize/pareto/include/ optimize/fit/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT hydrorideTargets NAMESPACE hydroride::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydroride)
 configure_package_config_file(cmake/hydrorideConfig.cmake.in

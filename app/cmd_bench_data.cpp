@@ -10,9 +10,9 @@
 
 #include "commands.hpp"
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/bench_data.hpp"
-#include "hydroride/optimize/damper_fit_force.hpp"
-#include "hydroride/optimize/damper_fit_truck.hpp"
+#include "hydroride/optimize/fit/bench_data.hpp"
+#include "hydroride/optimize/fit/damper_fit_force.hpp"
+#include "hydroride/optimize/fit/damper_fit_truck.hpp"
 
 namespace hydroride::app {
 

@@ -12,10 +12,10 @@
 
 #include "commands.hpp"
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/bench_data.hpp"
-#include "hydroride/optimize/damper_fit.hpp"
-#include "hydroride/optimize/damper_fit_output.hpp"
-#include "hydroride/optimize/damper_fit_truck.hpp"
+#include "hydroride/optimize/fit/bench_data.hpp"
+#include "hydroride/optimize/fit/damper_fit.hpp"
+#include "hydroride/optimize/fit/damper_fit_output.hpp"
+#include "hydroride/optimize/fit/damper_fit_truck.hpp"
 #include "hydroride/studies/run_lock.hpp"
 
 namespace hydroride::app {

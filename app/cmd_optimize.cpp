@@ -2,15 +2,15 @@
 // study file), recorded as it goes in DIR/evaluations.csv and summarised at the end in
 // DIR/best.json, DIR/summary.md and DIR/convergence.svg. Killed, it continues with
 // --resume. The study-file sections it reads are described in
-// optimize/include/hydroride/optimize/optimize_spec.hpp.
+// optimize/common/include/hydroride/optimize/common/optimize_spec.hpp.
 #include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
-#include "hydroride/optimize/optimize_report.hpp"
-#include "hydroride/optimize/optimize_run.hpp"
-#include "hydroride/optimize/optimize_spec.hpp"
-#include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/optimize/study/optimize_report.hpp"
+#include "hydroride/optimize/study/optimize_run.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
+#include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 

@@ -3,15 +3,15 @@
 // it goes in DIR/evaluations.csv and summarised in DIR/front.csv, DIR/front.json and
 // DIR/summary.md; scripts/plot_front.py draws DIR/front.png from them. Killed, it
 // continues with --resume. The [pareto] section is described in
-// optimize/include/hydroride/optimize/pareto_spec.hpp.
+// optimize/pareto/include/hydroride/optimize/pareto/pareto_spec.hpp.
 #include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
-#include "hydroride/optimize/pareto_report.hpp"
-#include "hydroride/optimize/pareto_run.hpp"
-#include "hydroride/optimize/pareto_spec.hpp"
-#include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/optimize/pareto/pareto_report.hpp"
+#include "hydroride/optimize/pareto/pareto_run.hpp"
+#include "hydroride/optimize/pareto/pareto_spec.hpp"
+#include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 

@@ -20,7 +20,7 @@
 #include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/simulate.hpp"
-#include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/studies/report.hpp"
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/scenario_limits.hpp"

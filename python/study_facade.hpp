@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "hydroride/optimize/design_problem.hpp"
-#include "hydroride/optimize/optimize_spec.hpp"
-#include "hydroride/optimize/score.hpp"
+#include "hydroride/optimize/common/design_problem.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
+#include "hydroride/optimize/common/score.hpp"
 #include "hydroride/simulate.hpp"
 #include "hydroride/studies/study.hpp"
 

@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/bench_data.hpp"
-#include "hydroride/optimize/damper_fit.hpp"
-#include "hydroride/optimize/damper_fit_force.hpp"
-#include "hydroride/optimize/damper_fit_output.hpp"
-#include "hydroride/optimize/damper_fit_stats.hpp"
+#include "hydroride/optimize/fit/bench_data.hpp"
+#include "hydroride/optimize/fit/damper_fit.hpp"
+#include "hydroride/optimize/fit/damper_fit_force.hpp"
+#include "hydroride/optimize/fit/damper_fit_output.hpp"
+#include "hydroride/optimize/fit/damper_fit_stats.hpp"
 #include "hydroride/strut.hpp"
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/studies/truck_loader.hpp"

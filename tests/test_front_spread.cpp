@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "hydroride/optimize/front_spread.hpp"
+#include "hydroride/optimize/pareto/front_spread.hpp"
 
 using namespace hydroride::optimize;
 

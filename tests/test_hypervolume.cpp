@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "hydroride/optimize/hypervolume.hpp"
+#include "hydroride/optimize/pareto/hypervolume.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "hydroride/optimize/hypervolume.hpp"
-#include "hydroride/optimize/nsga2_peer.hpp"
+#include "hydroride/optimize/pareto/hypervolume.hpp"
+#include "hydroride/optimize/pareto/nsga2_peer.hpp"
 
 namespace {
 

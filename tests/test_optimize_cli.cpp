@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hydroride/optimize/evaluation_log.hpp"
+#include "hydroride/optimize/common/evaluation_log.hpp"
 #include "sim_fixtures.hpp"
 #include "scratch_dir.hpp"
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/evaluation_log.hpp"
+#include "hydroride/optimize/common/evaluation_log.hpp"
 #include "scratch_dir.hpp"
 
 namespace {

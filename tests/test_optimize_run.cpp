@@ -11,10 +11,10 @@
 #include <map>
 #include <sstream>
 
-#include "hydroride/optimize/design_problem.hpp"
-#include "hydroride/optimize/optimize_report.hpp"
-#include "hydroride/optimize/optimize_run.hpp"
-#include "hydroride/optimize/score.hpp"
+#include "hydroride/optimize/common/design_problem.hpp"
+#include "hydroride/optimize/study/optimize_report.hpp"
+#include "hydroride/optimize/study/optimize_run.hpp"
+#include "hydroride/optimize/common/score.hpp"
 #include "scratch_dir.hpp"
 
 namespace {

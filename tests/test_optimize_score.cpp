@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/score.hpp"
+#include "hydroride/optimize/common/score.hpp"
 
 namespace {
 

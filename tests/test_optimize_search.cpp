@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "hydroride/optimize/search.hpp"
+#include "hydroride/optimize/common/search.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/optimize_spec.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "hydroride/optimize/pareto_archive.hpp"
+#include "hydroride/optimize/pareto/pareto_archive.hpp"
 
 namespace {
 

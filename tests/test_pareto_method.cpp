@@ -9,9 +9,9 @@
 #include <cmath>
 #include <set>
 
-#include "hydroride/optimize/hypervolume.hpp"
-#include "hydroride/optimize/pareto_archive.hpp"
-#include "hydroride/optimize/pareto_method.hpp"
+#include "hydroride/optimize/pareto/hypervolume.hpp"
+#include "hydroride/optimize/pareto/pareto_archive.hpp"
+#include "hydroride/optimize/pareto/pareto_method.hpp"
 
 namespace {
 

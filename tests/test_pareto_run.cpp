@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/pareto_archive.hpp"
-#include "hydroride/optimize/pareto_report.hpp"
-#include "hydroride/optimize/pareto_run.hpp"
-#include "hydroride/optimize/pareto_spec.hpp"
+#include "hydroride/optimize/pareto/pareto_archive.hpp"
+#include "hydroride/optimize/pareto/pareto_report.hpp"
+#include "hydroride/optimize/pareto/pareto_run.hpp"
+#include "hydroride/optimize/pareto/pareto_spec.hpp"
 #include "sim_fixtures.hpp"
 #include "scratch_dir.hpp"
 

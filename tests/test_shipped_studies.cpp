@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "hydroride/optimize/optimize_spec.hpp"
-#include "hydroride/optimize/pareto_spec.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
+#include "hydroride/optimize/pareto/pareto_spec.hpp"
 #include "hydroride/studies/study.hpp"
 
 using namespace hydroride;

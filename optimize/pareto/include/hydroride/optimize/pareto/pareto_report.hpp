@@ -1,0 +1,34 @@
+// The results of a Pareto study, for people and for other tools:
+//   front.csv   one row per front point: the design variables (physical values), then
+//               obj_<name> per objective, then where it was found (search, eval, phase)
+//   front.json  objectives (name, label, combine, reference), hypervolume,
+//               reference_point, evaluations (the method's), front_points, spread, the
+//               points themselves, the marker designs (and whether the front dominates
+//               each, by which point), the subproblems, and, when the peer ran, peer:
+//               algorithm, population, generations, evaluations, hypervolume, front_points;
+//               with [validation], each point's and marker's objectives, constraints and
+//               paired improvements on the held-out scenarios, and the warnings
+//   summary.md  the same for reading
+// None of it depends on the machine, the thread count or interruptions (the run times
+// are in evaluations.csv only).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "hydroride/optimize/pareto/pareto_run.hpp"
+#include "hydroride/optimize/pareto/pareto_spec.hpp"
+#include "hydroride/studies/study.hpp"
+
+namespace hydroride::optimize {
+
+void write_front_csv(const std::filesystem::path& file, const ParetoSpec& spec, const ParetoRun& run);
+void write_front_json(const std::filesystem::path& file, const studies::Study& study, const ParetoSpec& spec,
+                      const ParetoRun& run);
+std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpec& spec, const ParetoRun& run);
+
+// Writes the three into `dir`.
+void write_pareto_outputs(const std::filesystem::path& dir, const studies::Study& study, const ParetoSpec& spec,
+                          const ParetoRun& run);
+
+}  // namespace hydroride::optimize

@@ -1,0 +1,85 @@
+// The Pareto study on the simulator: the reference and marker designs, the method
+// (pareto_method.hpp) and, as a peer to beat at the same budget, NSGA-II from pagmo2,
+// every evaluation appended to DIR/evaluations.csv as it completes (with one obj_<name>
+// column per objective) and, with resume, a killed run continued by replaying the
+// recorded rows. A run is a function of the study (and its --set overrides) alone: the
+// thread count and the interruptions change how long it takes, not what it finds.
+//
+// Search ids in the log: -1 the reference and marker designs (eval k = k-th of them,
+// algorithm = the controller), 0 the screen, 1..K the subproblems, K + 1 the peer.
+#pragma once
+
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hydroride/optimize/common/design_problem.hpp"
+#include "hydroride/optimize/common/evaluation_log.hpp"
+#include "hydroride/optimize/pareto/pareto_method.hpp"
+#include "hydroride/optimize/pareto/pareto_spec.hpp"
+#include "hydroride/studies/study.hpp"
+#include "hydroride/studies/study_document.hpp"
+
+namespace hydroride::optimize {
+
+struct ParetoRunOptions {
+  std::filesystem::path out;
+  bool resume = false;
+  int threads = 0;
+  bool progress = false;
+};
+
+// A front and its quality against the study's reference point.
+struct FrontQuality {
+  std::vector<int> points;     // indices into ParetoRun::evaluations, by the first objective
+  double hypervolume = 0.0;
+  // Nearest-neighbour distances between front points, each objective scaled to the
+  // front's range: their mean and largest (the widest gap); NaN below two points.
+  double spread = std::numeric_limits<double>::quiet_NaN();
+  double widest_gap = std::numeric_limits<double>::quiet_NaN();
+  int beyond_reference = 0;    // front points not better than the reference point in all
+};
+
+struct MarkerReport {
+  std::string name;            // the controller
+  int row = -1;                // index into ParetoRun::evaluations
+  int dominated_by = -1;       // a front point dominating it (index into evaluations), or -1
+};
+
+struct PeerReport {
+  bool ran = false;
+  std::string algorithm;
+  int population = 0, generations = 0, evaluations = 0;
+  FrontQuality front;
+};
+
+// The front points and the marker designs on the held-out validation scenarios, scored
+// there with the same objectives and constraints (empty without [validation]).
+struct ParetoValidation {
+  bool ran = false;
+  std::vector<PointResult> points, markers;     // parallel to front.points and markers
+  std::vector<MultiScore> point_scores, marker_scores;
+  std::vector<std::string> metric_names, scenario_names, groups;
+  std::vector<double> weights;
+};
+
+struct ParetoRun {
+  std::vector<LoggedEvaluation> evaluations;  // every row, by (search, eval)
+  FrontQuality front;                         // the method's archive
+  int method_evaluations = 0;                 // rows of the screen and subproblems
+  std::vector<MarkerReport> markers;          // the reference first
+  std::vector<SubproblemReport> subproblems;
+  PeerReport peer;
+  double total_time_s = 0.0, session_time_s = 0.0;
+  int session_evaluations = 0;
+  std::vector<std::string> metric_names;      // of the results' metrics
+  ParetoValidation validation;
+};
+
+// Runs the study into options.out. Throws InputError for a bad output directory, a log
+// that does not belong to this study, or a reference point the reference design beats.
+ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Study& study, const ParetoSpec& spec,
+                     const ParetoRunOptions& options);
+
+}  // namespace hydroride::optimize

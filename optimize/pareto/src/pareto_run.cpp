@@ -1,0 +1,391 @@
+// The Pareto driver: reference and marker designs, the method and the peer on the
+// simulator, every evaluation logged and, on resume, replayed.
+#include "hydroride/optimize/pareto/pareto_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <limits>
+#include <map>
+
+#include "hydroride/input_error.hpp"
+#include "hydroride/optimize/common/design_problem.hpp"
+#include "hydroride/optimize/pareto/front_spread.hpp"
+#include "hydroride/optimize/pareto/hypervolume.hpp"
+#include "hydroride/optimize/pareto/nsga2_peer.hpp"
+#include "hydroride/optimize/pareto/pareto_archive.hpp"
+#include "hydroride/optimize/common/progress_line.hpp"
+#include "hydroride/optimize/common/score.hpp"
+#include "hydroride/optimize/common/validation.hpp"
+#include "hydroride/optimize/common/run_directory.hpp"
+#include "hydroride/optimize/common/spec_reading.hpp"
+
+namespace hydroride::optimize {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Every objective of a point, each from its own Scorer (they share the constraints).
+class ObjectiveScorer {
+ public:
+  ObjectiveScorer(const ParetoSpec& spec, const DesignProblem& problem, const PointResult& reference)
+      : spec_(spec) {
+    for (const auto& o : spec.objectives) {
+      OptimizeSpec one = spec.design;
+      one.objective = o.objective;
+      scorers_.emplace_back(one, problem.metric_names(), problem.scenario_names(), reference);
+    }
+  }
+
+  // The score of the first objective carries the constraints and feasibility.
+  MultiScore score(const PointResult& result, Score& first) const {
+    MultiScore m;
+    first = scorers_.front().score(result);
+    m.ran = first.ran;
+    m.feasible = first.feasible;
+    m.constraints = first.constraints;
+    for (std::size_t k = 0; k < scorers_.size(); ++k) {
+      const ParetoObjective& o = spec_.objectives[k];
+      if (!m.ran) {
+        m.objectives.push_back(std::numeric_limits<double>::quiet_NaN());
+      } else if (o.combine == Combine::sum) {
+        m.objectives.push_back(k == 0 ? first.objective : scorers_[k].score(result).objective);
+      } else {
+        double sum = 0.0, weights = 0.0;
+        for (std::size_t t = 0; t < o.objective.terms.size(); ++t) {
+          const double r = scorers_[k].term_value(static_cast<int>(t), result);
+          sum += o.objective.terms[t].weight * r * r;
+          weights += o.objective.terms[t].weight;
+        }
+        m.objectives.push_back(std::sqrt(sum / weights));
+      }
+    }
+    return m;
+  }
+
+ private:
+  const ParetoSpec& spec_;
+  std::vector<Scorer> scorers_;
+};
+
+// The points of the method and the peer: recorded rows replayed in order, the others
+// evaluated as one batch through the core and appended to the log.
+class LoggedObjectives final : public BatchObjectiveSource {
+ public:
+  LoggedObjectives(const DesignProblem& problem, const ObjectiveScorer& scorer, EvaluationLog& log,
+                   std::map<int, std::deque<LoggedEvaluation>>& replay, std::vector<LoggedEvaluation>& rows,
+                   int threads, double time_offset_s, bool progress)
+      : problem_(problem), scorer_(scorer), log_(log), replay_(replay), rows_(rows), threads_(threads),
+        offset_s_(time_offset_s), progress_(progress) {}
+
+  std::vector<MultiScore> evaluate(const std::vector<PointRequest>& batch) override {
+    std::vector<LoggedEvaluation> fresh_rows(batch.size());
+    std::vector<bool> replayed(batch.size(), false);
+    std::vector<Candidate> candidates;
+    std::vector<int> pending;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const PointRequest& q = batch[k];
+      LoggedEvaluation& row = fresh_rows[k];
+      row.search = q.search;
+      row.eval = q.eval;
+      row.phase = q.phase;
+      row.algorithm = q.algorithm;
+      row.values = problem_.values_of_unit(q.unit);
+      auto& queue = replay_[q.search];
+      if (!queue.empty()) {
+        const LoggedEvaluation& recorded = queue.front();
+        if (recorded.eval != row.eval || recorded.values != row.values || recorded.phase != row.phase)
+          throw InputError(log_.file().string() + ": search " + std::to_string(q.search) + " asks at evaluation " +
+                           std::to_string(q.eval) + " for another point than the log records: the run cannot "
+                           "be replayed (the study or the program changed)");
+        row.result = recorded.result;
+        row.time_s = recorded.time_s;
+        queue.pop_front();
+        replayed[k] = true;
+      } else {
+        candidates.push_back(problem_.candidate(row.values));
+        pending.push_back(static_cast<int>(k));
+      }
+    }
+    if (!candidates.empty()) {
+      auto results = problem_.evaluate(candidates, threads_);
+      for (std::size_t j = 0; j < pending.size(); ++j) {
+        fresh_rows[pending[j]].result = std::move(results[j]);
+        fresh_rows[pending[j]].time_s = now_s();
+      }
+    }
+    std::vector<MultiScore> scores;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      LoggedEvaluation& row = fresh_rows[k];
+      scores.push_back(scorer_.score(row.result, row.score));
+      row.objectives = scores.back().objectives;
+      if (!replayed[k]) {
+        log_.append(row);
+        ++session_evaluations_;
+      }
+      rows_.push_back(std::move(row));
+    }
+    draw_progress(false);
+    return scores;
+  }
+
+  double now_s() const { return offset_s_ + session_s(); }
+  double session_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  int session_evaluations() const { return session_evaluations_; }
+
+  void draw_progress(bool force) {
+    const double rate = session_s() > 0.0 ? session_evaluations_ / session_s() : 0.0;
+    char text[160];
+    std::snprintf(text, sizeof text, "pareto: %zu evaluations (%d this run), %.1f/s", rows_.size(),
+                  session_evaluations_, rate);
+    progress_.update(text, force);
+  }
+  void end_progress() { progress_.finish(); }
+
+ private:
+  const DesignProblem& problem_;
+  const ObjectiveScorer& scorer_;
+  EvaluationLog& log_;
+  std::map<int, std::deque<LoggedEvaluation>>& replay_;
+  std::vector<LoggedEvaluation>& rows_;
+  int threads_;
+  double offset_s_;
+  Clock::time_point start_ = Clock::now();
+  ProgressLine progress_;
+  int session_evaluations_ = 0;
+};
+
+// The front of the rows `from`, its hypervolume and spread.
+FrontQuality quality_of(const std::vector<LoggedEvaluation>& rows, const std::vector<int>& from,
+                        const std::vector<double>& reference_point) {
+  std::vector<int> feasible;
+  std::vector<std::vector<double>> objectives;
+  for (const int k : from) {
+    if (!rows[k].score.feasible) continue;
+    feasible.push_back(k);
+    objectives.push_back(rows[k].objectives);
+  }
+  FrontQuality q;
+  std::vector<std::vector<double>> front_objectives;
+  for (const std::size_t j : non_dominated(objectives)) q.points.push_back(feasible[j]);
+  std::stable_sort(q.points.begin(), q.points.end(),
+                   [&](int a, int b) { return rows[a].objectives < rows[b].objectives; });
+  for (const int k : q.points) {
+    front_objectives.push_back(rows[k].objectives);
+    bool inside = true;
+    for (std::size_t i = 0; i < reference_point.size(); ++i) inside = inside && rows[k].objectives[i] < reference_point[i];
+    if (!inside) ++q.beyond_reference;
+  }
+  q.hypervolume = hypervolume(front_objectives, reference_point);
+  if (front_objectives.size() >= 2) {
+    const auto spacing = nearest_neighbour_spacing(front_objectives);
+    q.spread = spacing.mean;
+    q.widest_gap = spacing.max;
+  }
+  return q;
+}
+
+// The reference first, then the other markers.
+// The front points and the markers on the validation scenarios, one batch.
+ParetoValidation validate_front(const studies::Study& study, const ParetoSpec& spec, const DesignProblem& problem,
+                                const ParetoRun& run, int threads) {
+  ParetoValidation out;
+  const ValidationView view = validation_view(study, spec.design);
+  if (view.empty()) return out;
+  ParetoSpec vspec = spec;
+  vspec.design = view.spec;
+  for (auto& o : vspec.objectives) {
+    for (auto& t : o.objective.terms)
+      t.scenarios = detail::validation_of(t.scenarios, spec.design.scenarios, study, spec.design.validation);
+  }
+  const DesignProblem validation(view.study, vspec.design);
+  std::vector<Candidate> batch;
+  for (const auto& m : run.markers) batch.push_back(validation.study_candidate(m.name));
+  for (const int k : run.front.points) batch.push_back(problem.candidate(run.evaluations[k].values));
+  auto results = validation.evaluate(batch, threads);
+  const ObjectiveScorer scorer(vspec, validation, results.front());
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    Score first;
+    const MultiScore score = scorer.score(results[k], first);
+    const bool marker = k < run.markers.size();
+    (marker ? out.markers : out.points).push_back(std::move(results[k]));
+    (marker ? out.marker_scores : out.point_scores).push_back(score);
+  }
+  out.ran = true;
+  out.metric_names = validation.metric_names();
+  out.scenario_names = validation.scenario_names();
+  for (const auto& info : view.study.scenario_info) {
+    out.groups.push_back(info.group);
+    out.weights.push_back(info.weight);
+  }
+  return out;
+}
+
+std::vector<std::string> marker_designs(const ParetoSpec& spec) {
+  std::vector<std::string> names{spec.reference};
+  for (const auto& m : spec.markers) {
+    if (m != spec.reference) names.push_back(m);
+  }
+  return names;
+}
+
+}  // namespace
+
+ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Study& study, const ParetoSpec& spec,
+                     const ParetoRunOptions& options) {
+  const DesignProblem problem(study, spec.design);
+  std::vector<std::string> variable_names, objective_columns, constraint_names;
+  for (const auto& v : spec.design.variables) variable_names.push_back(v.name);
+  for (const auto& o : spec.objectives) objective_columns.push_back("obj_" + o.name);
+  for (const auto& c : spec.design.constraints) constraint_names.push_back(c.name);
+  EvaluationLog log(options.out / "evaluations.csv", variable_names, objective_columns, problem.scenario_names(),
+                    problem.metric_names(), constraint_names);
+  auto recorded = detail::open_run_directory(options.out, log, detail::document_fingerprint("pareto", document),
+                                             study.name, options.resume);
+  double time_offset = 0.0;
+  std::map<int, std::deque<LoggedEvaluation>> replay;
+  for (auto& row : recorded) {
+    time_offset = std::max(time_offset, row.time_s);
+    replay[row.search].push_back(std::move(row));
+  }
+  const auto session_start = Clock::now();
+
+  // The reference and marker designs: search -1, evaluated together.
+  const auto names = marker_designs(spec);
+  std::vector<LoggedEvaluation> marker_rows(names.size());
+  auto& recorded_markers = replay[-1];
+  if (recorded_markers.size() > names.size())
+    throw InputError(log.file().string() + ": its reference designs are not this study's");
+  std::vector<Candidate> missing;
+  std::vector<int> missing_index;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    LoggedEvaluation& row = marker_rows[k];
+    row.search = -1;
+    row.eval = static_cast<int>(k);
+    row.phase = k == 0 ? "reference" : "marker";
+    row.algorithm = names[k];
+    row.values.assign(spec.design.variables.size(), std::numeric_limits<double>::quiet_NaN());
+    if (!recorded_markers.empty()) {
+      if (recorded_markers.front().algorithm != row.algorithm || recorded_markers.front().phase != row.phase)
+        throw InputError(log.file().string() + ": its reference designs are not this study's");
+      row.result = recorded_markers.front().result;
+      row.time_s = recorded_markers.front().time_s;
+      recorded_markers.pop_front();
+    } else {
+      missing.push_back(problem.study_candidate(names[k]));
+      missing_index.push_back(static_cast<int>(k));
+    }
+  }
+  if (!missing.empty()) {
+    auto results = problem.evaluate(missing, options.threads);
+    for (std::size_t m = 0; m < missing.size(); ++m) {
+      marker_rows[missing_index[m]].result = std::move(results[m]);
+      marker_rows[missing_index[m]].time_s =
+          time_offset + std::chrono::duration<double>(Clock::now() - session_start).count();
+    }
+  }
+  const ObjectiveScorer scorer(spec, problem, marker_rows.front().result);
+  std::vector<LoggedEvaluation> rows;
+  for (std::size_t k = 0; k < marker_rows.size(); ++k) {
+    LoggedEvaluation& row = marker_rows[k];
+    row.objectives = scorer.score(row.result, row.score).objectives;
+    const bool was_recorded = std::find(missing_index.begin(), missing_index.end(), static_cast<int>(k)) ==
+                              missing_index.end();
+    if (!was_recorded) log.append(row);
+    rows.push_back(row);
+  }
+
+  LoggedObjectives source(problem, scorer, log, replay, rows, options.threads, time_offset, options.progress);
+  const ParetoMethodResult method = run_pareto_method(spec.method, source);
+  const int peer_search = static_cast<int>(method.subproblems.size()) + 1;
+  int method_rows = 0;
+  for (const auto& row : rows) method_rows += (row.search >= 0) ? 1 : 0;
+
+  ParetoRun run;
+  run.method_evaluations = method_rows;
+  run.subproblems = method.subproblems;
+  if (spec.peer.enabled) {
+    Nsga2Settings settings;
+    settings.population = spec.peer.population;
+    // At least the method's evaluations: population x (generations + 1).
+    settings.generations = std::max(1, (method_rows + settings.population - 1) / settings.population - 1);
+    settings.seed = static_cast<std::uint32_t>(spec.peer.seed);
+    // Deb's usual choice: one variable mutated per child on average.
+    settings.mutation_probability = 1.0 / spec.method.dimension;
+    int next_eval = 0;
+    const BatchObjectives peer_objectives = [&](const std::vector<std::vector<double>>& units) {
+      std::vector<PointRequest> batch;
+      for (const auto& u : units) batch.push_back({peer_search, next_eval++, "peer", spec.peer.algorithm, u});
+      const auto scores = source.evaluate(batch);
+      // NSGA-II here has no constraints: a point that breaks one is put behind the
+      // reference point by its violation, one that did not run far behind it.
+      std::vector<std::vector<double>> out;
+      for (const auto& s : scores) {
+        std::vector<double> f = s.objectives;
+        double violation = 0.0;
+        for (const double g : s.constraints) violation += std::max(0.0, g);
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          if (!s.ran) f[i] = 10.0 * std::abs(spec.reference_point[i]) + 10.0;
+          else if (!s.feasible) f[i] = std::max(f[i], spec.reference_point[i]) + violation;
+        }
+        out.push_back(std::move(f));
+      }
+      return out;
+    };
+    run_nsga2(settings, spec.method.dimension, spec.method.objectives, peer_objectives);
+    run.peer.ran = true;
+    run.peer.algorithm = spec.peer.algorithm;
+    run.peer.population = settings.population;
+    run.peer.generations = settings.generations;
+  }
+  source.draw_progress(true);
+  source.end_progress();
+  for (const auto& [search, queue] : replay) {
+    if (!queue.empty())
+      throw InputError(log.file().string() + ": search " + std::to_string(search) + " finished with " +
+                       std::to_string(queue.size()) + " recorded evaluations left over: the run does not replay "
+                       "identically");
+  }
+
+  std::stable_sort(rows.begin(), rows.end(), [](const LoggedEvaluation& a, const LoggedEvaluation& b) {
+    return a.search != b.search ? a.search < b.search : a.eval < b.eval;
+  });
+  std::vector<int> method_points, peer_points;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].search >= 0 && rows[k].search < peer_search) method_points.push_back(static_cast<int>(k));
+    if (rows[k].search == peer_search) peer_points.push_back(static_cast<int>(k));
+    if (rows[k].search == -1) {
+      MarkerReport marker;
+      marker.name = rows[k].algorithm;
+      marker.row = static_cast<int>(k);
+      run.markers.push_back(marker);
+    }
+  }
+  run.evaluations = std::move(rows);
+  run.front = quality_of(run.evaluations, method_points, spec.reference_point);
+  if (run.peer.ran) {
+    run.peer.evaluations = static_cast<int>(peer_points.size());
+    run.peer.front = quality_of(run.evaluations, peer_points, spec.reference_point);
+  }
+  for (auto& marker : run.markers) {
+    const auto& design = run.evaluations[marker.row];
+    if (!design.score.ran) continue;
+    for (const int k : run.front.points) {
+      if (dominates(run.evaluations[k].objectives, design.objectives)) {
+        marker.dominated_by = k;
+        break;
+      }
+    }
+  }
+  run.session_time_s = source.session_s();
+  run.total_time_s = source.now_s();
+  run.session_evaluations = source.session_evaluations();
+  run.metric_names = problem.metric_names();
+  run.validation = validate_front(study, spec, problem, run, options.threads);
+  return run;
+}
+
+}  // namespace hydroride::optimize

@@ -1,0 +1,79 @@
+// The whole design study: the reference designs, every planned search running in its
+// own thread with the evaluations batched across them, every evaluation appended to
+// DIR/evaluations.csv as it completes, and, with resume, a killed run continued by
+// replaying its searches against the rows already recorded. A run is a function of the
+// study (and its --set overrides) alone: the thread count and the interruptions change
+// how long it takes, not what it finds, unless max_time_s stops it.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hydroride/optimize/common/design_problem.hpp"
+#include "hydroride/optimize/common/evaluation_log.hpp"
+#include "hydroride/optimize/common/score.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
+#include "hydroride/optimize/common/search.hpp"
+#include "hydroride/studies/study.hpp"
+#include "hydroride/studies/study_document.hpp"
+
+namespace hydroride::optimize {
+
+struct RunOptions {
+  std::filesystem::path out;  // DIR
+  bool resume = false;        // continue DIR/evaluations.csv; else it must not exist
+  int threads = 0;            // <= 0: all cores
+  bool progress = false;      // draw a progress line on stderr
+};
+
+struct SearchReport {
+  SearchSpec spec;
+  SearchOutcome outcome;
+  int evaluations = 0;  // rows of this search
+};
+
+// What the run evaluates once the searches are done (not logged: a resumed run
+// evaluates it again, with the same numbers).
+struct EndEvaluations {
+  // The best design's hardware with the valve held at the passive opening (the passive
+  // controller of the study): how the truck rides when the controller fails. Only when
+  // the design changes hardware (a variable outside controller.*) and the study runs a
+  // passive controller.
+  bool has_failsafe = false;
+  PointResult failsafe;             // on the training scenarios
+  // The best design and the reference designs on the validation scenarios (empty
+  // without [validation]), scored there.
+  bool validated = false;
+  PointResult best, reference, passive, failsafe_validation;
+  Score best_score, reference_score;
+};
+
+struct OptimizeRun {
+  std::vector<LoggedEvaluation> evaluations;  // every row, sorted by (search, eval)
+  int best = -1;                              // index of the best design (searches only)
+  int reference = -1, passive = -1, start = -1;  // indices of the reference designs; -1 if absent
+  std::vector<SearchReport> searches;
+  double reference_objective = 0.0, failure_objective = 0.0;
+  double total_time_s = 0.0;    // over every session of the run
+  double session_time_s = 0.0;  // this session
+  int session_evaluations = 0;  // rows this session evaluated
+  int replayed_evaluations = 0; // rows taken from an earlier session
+  EndEvaluations end;
+  double cpu_time_s = 0.0;      // this process's CPU time (all threads), this session
+};
+
+// The candidate of `values` with its valve held at the study's passive opening, or
+// nothing (false) when the design changes no hardware or the study runs no passive law.
+bool failsafe_candidate(const studies::Study& study, const OptimizeSpec& spec, const Candidate& design,
+                        Candidate& failsafe);
+
+// The fingerprint of a study document: a resumed run must come from the same one.
+std::string study_fingerprint(const studies::StudyDocument& document);
+
+// Runs the study into options.out. Throws InputError for a bad output directory or an
+// evaluations.csv that does not belong to this study.
+OptimizeRun run_optimization(const studies::StudyDocument& document, const studies::Study& study,
+                             const OptimizeSpec& spec, const RunOptions& options);
+
+}  // namespace hydroride::optimize
