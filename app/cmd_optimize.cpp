@@ -7,39 +7,29 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "study_run_command.hpp"
 #include "hydroride/optimize/study/optimize_report.hpp"
 #include "hydroride/optimize/study/optimize_run.hpp"
 #include "hydroride/optimize/common/optimize_spec.hpp"
 #include "hydroride/optimize/common/progress_line.hpp"
-#include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
 
 namespace {
 
-struct OptimizeOptions {
-  std::string study;
-  std::string out;  // empty: results/optimize/<study name>
-  std::vector<std::string> overrides;
-  bool resume = false;
-  int threads = 0;
-};
-
-void run_optimize(const OptimizeOptions& options) {
-  const studies::StudyDocument document = studies::study_document(options.study, options.overrides);
-  studies::Study study = studies::load_study(document);
-  if (study.name.empty()) study.name = std::filesystem::path(options.study).stem().string();
+void run_optimize(const StudyRunOptions& options, cluster::CellExecutor& executor) {
+  const OpenedStudyRun opened = open_study_run(options, "results/optimize", "optimize");
+  const studies::StudyDocument& document = opened.document;
+  const studies::Study& study = opened.study;
+  const std::filesystem::path& out = opened.out;
   const optimize::OptimizeSpec spec = optimize::read_optimize_spec(document, study);
-  const std::filesystem::path out = options.out.empty() ? std::filesystem::path("results/optimize") / study.name
-                                                        : std::filesystem::path(options.out);
-  const studies::RunDirectoryLock lock(out, "optimize");
   optimize::RunOptions run_options;
   run_options.out = out;
   run_options.resume = options.resume;
   run_options.threads = options.threads;
   run_options.progress = optimize::ProgressLine::stderr_is_terminal();
-  const optimize::OptimizeRun run = optimize::run_optimization(document, study, spec, run_options);
+  const optimize::OptimizeRun run = optimize::run_optimization(document, study, spec, run_options, executor);
   optimize::write_optimize_outputs(out, study, spec, run);
 
   const auto& best = run.evaluations[run.best];
@@ -56,8 +46,8 @@ void run_optimize(const OptimizeOptions& options) {
 
 }  // namespace
 
-void register_optimize_command(CLI::App& app) {
-  auto options = std::make_shared<OptimizeOptions>();
+void register_optimize_command(CLI::App& app, cluster::CellExecutor& executor) {
+  auto options = std::make_shared<StudyRunOptions>();
   CLI::App* cmd = app.add_subcommand(
       "optimize",
       "Search the design space of a study for its best design.\n"
@@ -77,16 +67,8 @@ void register_optimize_command(CLI::App& app) {
       "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
       "command on DIR stops at once with exit code 2 and the pid that holds it.\n"
       "evaluations.csv is append-only: a row torn by a kill is cut off by --resume.");
-  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", options->out, "Output directory (default: results/optimize/<study name>)");
-  cmd->add_flag("--resume", options->resume,
-                "Continue the run recorded in DIR/evaluations.csv: the searches are replayed against the "
-                "recorded evaluations, so none is redone or lost and the result is the uninterrupted run's");
-  cmd->add_option("--set", options->overrides,
-                  "Override a study value, e.g. --set optimize.max_evaluations=50 (repeatable)");
-  cmd->add_option("--threads", options->threads, "Threads evaluating the designs (0: all cores)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->callback([options] { run_optimize(*options); });
+  add_study_run_options(cmd, *options, "results/optimize", "optimize.max_evaluations=50");
+  cmd->callback([options, &executor] { run_optimize(*options, executor); });
 }
 
 }  // namespace hydroride::app

@@ -8,39 +8,29 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "study_run_command.hpp"
 #include "hydroride/optimize/pareto/pareto_report.hpp"
 #include "hydroride/optimize/pareto/pareto_run.hpp"
 #include "hydroride/optimize/pareto/pareto_spec.hpp"
 #include "hydroride/optimize/common/progress_line.hpp"
-#include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
 
 namespace {
 
-struct ParetoOptions {
-  std::string study;
-  std::string out;  // empty: results/pareto/<study name>
-  std::vector<std::string> overrides;
-  bool resume = false;
-  int threads = 0;
-};
-
-void run_pareto_command(const ParetoOptions& options) {
-  const studies::StudyDocument document = studies::study_document(options.study, options.overrides);
-  studies::Study study = studies::load_study(document);
-  if (study.name.empty()) study.name = std::filesystem::path(options.study).stem().string();
+void run_pareto_command(const StudyRunOptions& options, cluster::CellExecutor& executor) {
+  const OpenedStudyRun opened = open_study_run(options, "results/pareto", "pareto");
+  const studies::StudyDocument& document = opened.document;
+  const studies::Study& study = opened.study;
+  const std::filesystem::path& out = opened.out;
   const optimize::ParetoSpec spec = optimize::read_pareto_spec(document, study);
-  const std::filesystem::path out = options.out.empty() ? std::filesystem::path("results/pareto") / study.name
-                                                        : std::filesystem::path(options.out);
-  const studies::RunDirectoryLock lock(out, "pareto");
   optimize::ParetoRunOptions run_options;
   run_options.out = out;
   run_options.resume = options.resume;
   run_options.threads = options.threads;
   run_options.progress = optimize::ProgressLine::stderr_is_terminal();
-  const optimize::ParetoRun run = optimize::run_pareto(document, study, spec, run_options);
+  const optimize::ParetoRun run = optimize::run_pareto(document, study, spec, run_options, executor);
   optimize::write_pareto_outputs(out, study, spec, run);
 
   std::cout << optimize::pareto_summary_markdown(study, spec, run);
@@ -53,8 +43,8 @@ void run_pareto_command(const ParetoOptions& options) {
 
 }  // namespace
 
-void register_pareto_command(CLI::App& app) {
-  auto options = std::make_shared<ParetoOptions>();
+void register_pareto_command(CLI::App& app, cluster::CellExecutor& executor) {
+  auto options = std::make_shared<StudyRunOptions>();
   CLI::App* cmd = app.add_subcommand(
       "pareto",
       "Find the Pareto front of a study: the designs no other design beats in every objective.\n"
@@ -74,16 +64,8 @@ void register_pareto_command(CLI::App& app) {
       "Every result file is written whole or not at all (to a temporary file, flushed, then\n"
       "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
       "command on DIR stops at once with exit code 2 and the pid that holds it.");
-  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", options->out, "Output directory (default: results/pareto/<study name>)");
-  cmd->add_flag("--resume", options->resume,
-                "Continue the run recorded in DIR/evaluations.csv: every step is replayed against the recorded "
-                "evaluations, so none is redone or lost and the front is the uninterrupted run's");
-  cmd->add_option("--set", options->overrides,
-                  "Override a study value, e.g. --set pareto.screen.points=64 (repeatable)");
-  cmd->add_option("--threads", options->threads, "Threads evaluating the designs (0: all cores)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->callback([options] { run_pareto_command(*options); });
+  add_study_run_options(cmd, *options, "results/pareto", "pareto.screen.points=64");
+  cmd->callback([options, &executor] { run_pareto_command(*options, executor); });
 }
 
 }  // namespace hydroride::app

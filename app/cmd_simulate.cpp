@@ -173,7 +173,7 @@ class SimulateProgress {
   std::thread ticker_;
 };
 
-void run_simulate(const SimulateOptions& options) {
+void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executor) {
   studies::Study study = studies::load_study(options.study, options.overrides);
   if (study.controllers.empty())
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
@@ -194,7 +194,7 @@ void run_simulate(const SimulateOptions& options) {
   SimulateProgress progress(optimize::ProgressLine::stderr_is_terminal() && estimate_s > 5.0, estimate_s, runs);
 
   // Through the cell executor: spread over the ranks under mpirun, the same numbers.
-  results = cluster::evaluate_grid(study.scenarios, candidates, options.threads);
+  results = executor.run(study.scenarios, candidates, options.threads);
   if (options.timeseries) {
     // One recorded run per scenario and controller; of a set, its first member only,
     // under the set's name (the others differ in their road's realization).
@@ -232,7 +232,7 @@ void run_simulate(const SimulateOptions& options) {
 
 }  // namespace
 
-void register_simulate_command(CLI::App& app) {
+void register_simulate_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate",
@@ -268,7 +268,7 @@ void register_simulate_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--threads", options->threads, "Threads (0: all cores)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->callback([options] { run_simulate(*options); });
+  cmd->callback([options, &executor] { run_simulate(*options, executor); });
 }
 
 }  // namespace hydroride::app

@@ -3,7 +3,12 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <iomanip>
 #include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
 
 #include "commands.hpp"
 #include "hydroride/cluster/launch.hpp"
@@ -11,18 +16,50 @@
 
 namespace {
 
-int run_command_line(int argc, char** argv) {
+// `hydroride --help` lists each command in one line, as git and cargo do; the paragraphs
+// are in `hydroride <command> --help`. A command missing here shows its description's
+// first line.
+const std::map<std::string, std::string> kCommandSummaries = {
+    {"strut", "Curves of one axle's strut (CSV) and the static state of every load case"},
+    {"road", "An ISO 8608 random road or the long-slope bump as a CSV profile"},
+    {"simulate", "Run every controller of a study on every scenario and compare them"},
+    {"optimize", "Search a study's design space for its best design (NLopt), resumable"},
+    {"pareto", "The Pareto front of 2 or 3 objectives, with its NSGA-II peer, resumable"},
+    {"fit", "Fit one axle's damper coefficients to bench data (Ceres)"},
+    {"bench-data", "Synthetic damper bench data from a strut model, as `fit` reads it"},
+    {"modes", "Modes, frequency responses and spectral RMS of the linearised truck"},
+    {"bench", "Time the batched evaluator; writes its figures to results/bench"},
+    {"rainflow", "Rainflow-count one column of a CSV (ASTM E1049), e.g. the frame twist"},
+};
+
+class CommandListFormatter final : public CLI::Formatter {
+ public:
+  static constexpr int kNameWidth = 12;  // "bench-data" and two spaces
+
+  std::string make_subcommand(const CLI::App* sub) const override {
+    const auto summary = kCommandSummaries.find(sub->get_name());
+    const std::string& description = sub->get_description();
+    const std::string line = summary != kCommandSummaries.end() ? summary->second
+                                                                 : description.substr(0, description.find('\n'));
+    std::stringstream out;
+    out << "  " << std::left << std::setw(kNameWidth) << sub->get_name() << line << "\n";
+    return out.str();
+  }
+};
+
+int run_command_line(int argc, char** argv, hydroride::cluster::CellExecutor& executor) {
   CLI::App app{
       "hydroride: simulate, tune and fit the semi-active hydro-pneumatic suspension of a\n"
       "mining truck (7-DOF truck, van der Waals struts, ISO 8608 roads, skyhook control).\n"
       "SI units throughout; pressures are absolute. `hydroride <command> --help` explains\n"
       "each command."};
   app.require_subcommand(1);
+  app.formatter(std::make_shared<CommandListFormatter>());
   hydroride::app::register_strut_command(app);
   hydroride::app::register_road_command(app);
-  hydroride::app::register_simulate_command(app);
-  hydroride::app::register_optimize_command(app);
-  hydroride::app::register_pareto_command(app);
+  hydroride::app::register_simulate_command(app, executor);
+  hydroride::app::register_optimize_command(app, executor);
+  hydroride::app::register_pareto_command(app, executor);
   hydroride::app::register_fit_command(app);
   hydroride::app::register_bench_data_command(app);
   hydroride::app::register_modes_command(app);

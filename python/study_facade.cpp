@@ -1,6 +1,6 @@
 // The study behind the Python module: loading, the two kinds of batch, and one run with
 // its time series. Every number comes from the same calls the command line makes
-// (cluster::evaluate_grid for the runs, optimize::Scorer for the scores), so the module
+// (the local cell executor for the runs, optimize::Scorer for the scores), so the module
 // and the command line agree bit for bit.
 #include "study_facade.hpp"
 
@@ -55,7 +55,8 @@ Cells run_cells(const std::vector<Scenario>& scenarios, const std::vector<Candid
       cells.reason[c * s_count + s] = problem;
     }
   }
-  const cluster::RunGrid grid = cluster::evaluate_grid(scenarios, batch, threads);
+  cluster::LocalExecutor executor;
+  const cluster::RunGrid grid = executor.run(scenarios, batch, threads);
   for (std::size_t s = 0; s < s_count; ++s) {
     for (std::size_t k = 0; k < runnable.size(); ++k) {
       const RunResult& run = grid[s][k];

@@ -121,9 +121,10 @@ TEST_CASE("the local cell executor gives the core's results, whatever the thread
     candidates.push_back(c);
   }
   candidates[4].truck.strut_front.precharge_Pa = 1.0e5;  // cannot stand: infeasible
+  cluster::LocalExecutor executor;
   for (const int threads : {1, 2, 3}) {
     INFO("threads " << threads);
-    const cluster::RunGrid grid = cluster::evaluate_grid(scenarios, candidates, threads);
+    const cluster::RunGrid grid = executor.run(scenarios, candidates, threads);
     REQUIRE(grid.size() == scenarios.size());
     for (std::size_t s = 0; s < scenarios.size(); ++s) {
       const auto expected = simulate_batch(scenarios[s], candidates, 1);
@@ -131,7 +132,7 @@ TEST_CASE("the local cell executor gives the core's results, whatever the thread
       for (std::size_t c = 0; c < candidates.size(); ++c) require_identical(grid[s][c], expected[c]);
     }
   }
-  CHECK(cluster::evaluate_grid(scenarios, {}, 2)[1].empty());
+  CHECK(executor.run(scenarios, {}, 2)[1].empty());
 }
 
 TEST_CASE("cells cover every candidate on every scenario once, in order") {

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "hydroride/optimize/common/batch_evaluator.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/study/optimize_report.hpp"
 #include "hydroride/optimize/study/optimize_run.hpp"
@@ -99,6 +100,8 @@ struct Loaded {
   OptimizeSpec spec;
 };
 
+hydroride::cluster::LocalExecutor local_executor;
+
 Loaded load(const std::string& text) {
   auto document = studies::StudyDocument::from_string(text + kScenario, "study.toml");
   document.merge_under(studies::StudyDocument::embedded_reference_truck());
@@ -115,7 +118,7 @@ OptimizeRun run(const Loaded& l, const std::string& name, int threads, bool resu
   options.out = out;
   options.threads = threads;
   options.resume = resume;
-  OptimizeRun result = run_optimization(l.document, l.study, l.spec, options);
+  OptimizeRun result = run_optimization(l.document, l.study, l.spec, options, local_executor);
   write_optimize_outputs(out, l.study, l.spec, result);
   return result;
 }
@@ -146,8 +149,9 @@ TEST_CASE("a one-parameter study reaches the optimum of a dense sweep") {
   std::vector<hydroride::Candidate> sweep;
   const int points = 191;
   for (int k = 0; k < points; ++k) sweep.push_back(problem.candidate({0.05 + 0.95 * k / (points - 1)}));
-  const auto results = problem.evaluate(sweep, 0);
-  const auto reference = problem.evaluate({problem.study_candidate("passive")}, 0);
+  const SimulatorEvaluator simulator(problem, local_executor, 0);
+  const auto results = simulator.run(sweep);
+  const auto reference = simulator.run({problem.study_candidate("passive")});
   const Scorer scorer(l.spec, problem.metric_names(), problem.scenario_names(), reference[0]);
   int best_k = 0;
   std::vector<double> f(points);
@@ -201,12 +205,12 @@ TEST_CASE("resuming a finished run replays it and evaluates nothing again") {
   CHECK(read_text(kDir / "finished" / "best.json") == best);
   CHECK(rows_without_time(kDir / "finished" / "evaluations.csv") == rows);
   // Without --resume the recorded run is not overwritten.
-  CHECK_THROWS_WITH(run_optimization(l.document, l.study, l.spec, {kDir / "finished", false, 0, false}),
+  CHECK_THROWS_WITH(run_optimization(l.document, l.study, l.spec, {kDir / "finished", false, 0, false}, local_executor),
                     Catch::Contains("pass --resume"));
   // Another study (here one more evaluation) may not resume it.
   Loaded changed = load(std::string(kGainsStudy) + "\n");
   changed.document.apply_override("optimize.max_evaluations=41");
   CHECK_THROWS_WITH(run_optimization(changed.document, changed.study, changed.spec,
-                                     {kDir / "finished", true, 0, false}),
+                                     {kDir / "finished", true, 0, false}, local_executor),
                     Catch::Contains("made from another study"));
 }

@@ -96,13 +96,15 @@ Loaded load(const fs::path& file, const std::vector<std::string>& overrides = {}
   return {std::move(document), std::move(study), std::move(spec)};
 }
 
+hydroride::cluster::LocalExecutor local_executor;
+
 ParetoRun run_into(const Loaded& l, const fs::path& out, int threads, bool resume = false) {
   if (!resume) fs::remove_all(out);
   ParetoRunOptions options;
   options.out = out;
   options.threads = threads;
   options.resume = resume;
-  ParetoRun run = run_pareto(l.document, l.study, l.spec, options);
+  ParetoRun run = run_pareto(l.document, l.study, l.spec, options, local_executor);
   write_pareto_outputs(out, l.study, l.spec, run);
   return run;
 }

@@ -1,10 +1,9 @@
-// The cell plan, the local executor (the OpenMP cell loop) and the installed executor.
+// The cell plan and the local executor (the OpenMP cell loop).
 #include "hydroride/cluster/cell_executor.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
-#include <atomic>
 #include <exception>
 
 namespace hydroride::cluster {
@@ -53,17 +52,5 @@ RunGrid LocalExecutor::run(const std::vector<Scenario>& scenarios, const std::ve
   }
   return grid;
 }
-
-namespace {
-LocalExecutor local_executor;
-std::atomic<CellExecutor*> installed{nullptr};
-}  // namespace
-
-CellExecutor& current_executor() {
-  CellExecutor* executor = installed.load();
-  return executor ? *executor : local_executor;
-}
-
-void install_executor(CellExecutor* executor) { installed.store(executor); }
 
 }  // namespace hydroride::cluster

@@ -3,6 +3,9 @@
 
 namespace hydroride::cluster {
 
-int run_main(int argc, char** argv, int (*command_main)(int, char**)) { return command_main(argc, argv); }
+int run_main(int argc, char** argv, CommandMain command_main) {
+  LocalExecutor executor;
+  return command_main(argc, argv, executor);
+}
 
 }  // namespace hydroride::cluster

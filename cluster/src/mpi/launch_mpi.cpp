@@ -38,8 +38,9 @@ int serve_or_abort(int rank) {
 
 }  // namespace
 
-int run_main(int argc, char** argv, int (*command_main)(int, char**)) {
-  if (!launched_by_mpi()) return command_main(argc, argv);
+int run_main(int argc, char** argv, CommandMain command_main) {
+  LocalExecutor local;
+  if (!launched_by_mpi()) return command_main(argc, argv, local);
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   int rank = 0, size = 1;
@@ -57,18 +58,16 @@ int run_main(int argc, char** argv, int (*command_main)(int, char**)) {
 
   int code = 0;
   if (size == 1) {
-    code = command_main(argc, argv);
+    code = command_main(argc, argv, local);
   } else if (rank > 0) {
     code = serve_or_abort(rank);
   } else {
     mpi::MpiExecutor executor(rank_threads);
-    install_executor(&executor);
     try {
-      code = command_main(argc, argv);
+      code = command_main(argc, argv, executor);
     } catch (...) {
       code = 3;  // command_main reports its own errors; this keeps the workers from waiting
     }
-    install_executor(nullptr);
     executor.stop(code);
     std::cerr << executor.report();
   }

@@ -1,16 +1,15 @@
 // The Pareto driver: reference and marker designs, the method and the peer on the
-// simulator, every evaluation logged and, on resume, replayed.
+// simulator, every evaluation through the logged evaluator (recorded and, on resume,
+// replayed).
 #include "hydroride/optimize/pareto/pareto_run.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <limits>
-#include <map>
+#include <optional>
 
-#include "hydroride/input_error.hpp"
+#include "hydroride/optimize/common/batch_evaluator.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/pareto/front_spread.hpp"
 #include "hydroride/optimize/pareto/hypervolume.hpp"
@@ -25,8 +24,6 @@
 namespace hydroride::optimize {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // Every objective of a point, each from its own Scorer (they share the constraints).
 class ObjectiveScorer {
@@ -71,21 +68,17 @@ class ObjectiveScorer {
   std::vector<Scorer> scorers_;
 };
 
-// The points of the method and the peer: recorded rows replayed in order, the others
-// evaluated as one batch through the core and appended to the log.
+// The points of the method and the peer, through the logged evaluator (recorded rows
+// replayed in order, the others run as one batch and logged); every row is kept.
 class LoggedObjectives final : public BatchObjectiveSource {
  public:
-  LoggedObjectives(const DesignProblem& problem, const ObjectiveScorer& scorer, EvaluationLog& log,
-                   std::map<int, std::deque<LoggedEvaluation>>& replay, std::vector<LoggedEvaluation>& rows,
-                   int threads, double time_offset_s, bool progress)
-      : problem_(problem), scorer_(scorer), log_(log), replay_(replay), rows_(rows), threads_(threads),
-        offset_s_(time_offset_s), progress_(progress) {}
+  LoggedObjectives(const DesignProblem& problem, LoggedEvaluator& logged, std::vector<LoggedEvaluation>& rows,
+                   bool progress)
+      : problem_(problem), logged_(logged), rows_(rows), progress_(progress) {}
 
   std::vector<MultiScore> evaluate(const std::vector<PointRequest>& batch) override {
     std::vector<LoggedEvaluation> fresh_rows(batch.size());
-    std::vector<bool> replayed(batch.size(), false);
     std::vector<Candidate> candidates;
-    std::vector<int> pending;
     for (std::size_t k = 0; k < batch.size(); ++k) {
       const PointRequest& q = batch[k];
       LoggedEvaluation& row = fresh_rows[k];
@@ -94,68 +87,34 @@ class LoggedObjectives final : public BatchObjectiveSource {
       row.phase = q.phase;
       row.algorithm = q.algorithm;
       row.values = problem_.values_of_unit(q.unit);
-      auto& queue = replay_[q.search];
-      if (!queue.empty()) {
-        const LoggedEvaluation& recorded = queue.front();
-        if (recorded.eval != row.eval || recorded.values != row.values || recorded.phase != row.phase)
-          throw InputError(log_.file().string() + ": search " + std::to_string(q.search) + " asks at evaluation " +
-                           std::to_string(q.eval) + " for another point than the log records: the run cannot "
-                           "be replayed (the study or the program changed)");
-        row.result = recorded.result;
-        row.time_s = recorded.time_s;
-        queue.pop_front();
-        replayed[k] = true;
-      } else {
-        candidates.push_back(problem_.candidate(row.values));
-        pending.push_back(static_cast<int>(k));
-      }
+      candidates.push_back(problem_.candidate(row.values));
     }
-    if (!candidates.empty()) {
-      auto results = problem_.evaluate(candidates, threads_);
-      for (std::size_t j = 0; j < pending.size(); ++j) {
-        fresh_rows[pending[j]].result = std::move(results[j]);
-        fresh_rows[pending[j]].time_s = now_s();
-      }
-    }
+    logged_.evaluate(fresh_rows, candidates);
     std::vector<MultiScore> scores;
-    for (std::size_t k = 0; k < batch.size(); ++k) {
-      LoggedEvaluation& row = fresh_rows[k];
-      scores.push_back(scorer_.score(row.result, row.score));
-      row.objectives = scores.back().objectives;
-      if (!replayed[k]) {
-        log_.append(row);
-        ++session_evaluations_;
-      }
+    for (auto& row : fresh_rows) {
+      scores.push_back({row.objectives, row.score.constraints, row.score.ran, row.score.feasible});
       rows_.push_back(std::move(row));
     }
     draw_progress(false);
     return scores;
   }
 
-  double now_s() const { return offset_s_ + session_s(); }
-  double session_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
-  int session_evaluations() const { return session_evaluations_; }
-
   void draw_progress(bool force) {
-    const double rate = session_s() > 0.0 ? session_evaluations_ / session_s() : 0.0;
+    const double session_s = logged_.session_s();
+    const int session_evaluations = logged_.session_evaluations();
+    const double rate = session_s > 0.0 ? session_evaluations / session_s : 0.0;
     char text[160];
     std::snprintf(text, sizeof text, "pareto: %zu evaluations (%d this run), %.1f/s", rows_.size(),
-                  session_evaluations_, rate);
+                  session_evaluations, rate);
     progress_.update(text, force);
   }
   void end_progress() { progress_.finish(); }
 
  private:
   const DesignProblem& problem_;
-  const ObjectiveScorer& scorer_;
-  EvaluationLog& log_;
-  std::map<int, std::deque<LoggedEvaluation>>& replay_;
+  LoggedEvaluator& logged_;
   std::vector<LoggedEvaluation>& rows_;
-  int threads_;
-  double offset_s_;
-  Clock::time_point start_ = Clock::now();
   ProgressLine progress_;
-  int session_evaluations_ = 0;
 };
 
 // The front of the rows `from`, its hypervolume and spread.
@@ -191,7 +150,7 @@ FrontQuality quality_of(const std::vector<LoggedEvaluation>& rows, const std::ve
 // The reference first, then the other markers.
 // The front points and the markers on the validation scenarios, one batch.
 ParetoValidation validate_front(const studies::Study& study, const ParetoSpec& spec, const DesignProblem& problem,
-                                const ParetoRun& run, int threads) {
+                                const ParetoRun& run, cluster::CellExecutor& executor, int threads) {
   ParetoValidation out;
   const ValidationView view = validation_view(study, spec.design);
   if (view.empty()) return out;
@@ -205,7 +164,7 @@ ParetoValidation validate_front(const studies::Study& study, const ParetoSpec& s
   std::vector<Candidate> batch;
   for (const auto& m : run.markers) batch.push_back(validation.study_candidate(m.name));
   for (const int k : run.front.points) batch.push_back(problem.candidate(run.evaluations[k].values));
-  auto results = validation.evaluate(batch, threads);
+  auto results = SimulatorEvaluator(validation, executor, threads).run(batch);
   const ObjectiveScorer scorer(vspec, validation, results.front());
   for (std::size_t k = 0; k < results.size(); ++k) {
     Score first;
@@ -235,7 +194,7 @@ std::vector<std::string> marker_designs(const ParetoSpec& spec) {
 }  // namespace
 
 ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Study& study, const ParetoSpec& spec,
-                     const ParetoRunOptions& options) {
+                     const ParetoRunOptions& options, cluster::CellExecutor& executor) {
   const DesignProblem problem(study, spec.design);
   std::vector<std::string> variable_names, objective_columns, constraint_names;
   for (const auto& v : spec.design.variables) variable_names.push_back(v.name);
@@ -243,62 +202,33 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
   for (const auto& c : spec.design.constraints) constraint_names.push_back(c.name);
   EvaluationLog log(options.out / "evaluations.csv", variable_names, objective_columns, problem.scenario_names(),
                     problem.metric_names(), constraint_names);
-  auto recorded = detail::open_run_directory(options.out, log, detail::document_fingerprint("pareto", document),
-                                             study.name, options.resume);
-  double time_offset = 0.0;
-  std::map<int, std::deque<LoggedEvaluation>> replay;
-  for (auto& row : recorded) {
-    time_offset = std::max(time_offset, row.time_s);
-    replay[row.search].push_back(std::move(row));
-  }
-  const auto session_start = Clock::now();
+  SimulatorEvaluator simulator(problem, executor, options.threads);
+  LoggedEvaluator logged(simulator, log,
+                         detail::open_run_directory(options.out, log, detail::document_fingerprint("pareto", document),
+                                                    study.name, options.resume));
+  // Every objective is normalised by the reference design's, the first row evaluated.
+  std::optional<ObjectiveScorer> scorer;
+  logged.score_with([&](LoggedEvaluation& row) {
+    if (!scorer) scorer.emplace(spec, problem, row.result);
+    row.objectives = scorer->score(row.result, row.score).objectives;
+  });
 
-  // The reference and marker designs: search -1, evaluated together.
+  // The reference and marker designs: search -1, one batch, the reference first.
   const auto names = marker_designs(spec);
-  std::vector<LoggedEvaluation> marker_rows(names.size());
-  auto& recorded_markers = replay[-1];
-  if (recorded_markers.size() > names.size())
-    throw InputError(log.file().string() + ": its reference designs are not this study's");
-  std::vector<Candidate> missing;
-  std::vector<int> missing_index;
+  std::vector<LoggedEvaluation> rows(names.size());
+  std::vector<Candidate> marker_candidates;
   for (std::size_t k = 0; k < names.size(); ++k) {
-    LoggedEvaluation& row = marker_rows[k];
+    LoggedEvaluation& row = rows[k];
     row.search = -1;
     row.eval = static_cast<int>(k);
     row.phase = k == 0 ? "reference" : "marker";
     row.algorithm = names[k];
     row.values.assign(spec.design.variables.size(), std::numeric_limits<double>::quiet_NaN());
-    if (!recorded_markers.empty()) {
-      if (recorded_markers.front().algorithm != row.algorithm || recorded_markers.front().phase != row.phase)
-        throw InputError(log.file().string() + ": its reference designs are not this study's");
-      row.result = recorded_markers.front().result;
-      row.time_s = recorded_markers.front().time_s;
-      recorded_markers.pop_front();
-    } else {
-      missing.push_back(problem.study_candidate(names[k]));
-      missing_index.push_back(static_cast<int>(k));
-    }
+    marker_candidates.push_back(problem.study_candidate(names[k]));
   }
-  if (!missing.empty()) {
-    auto results = problem.evaluate(missing, options.threads);
-    for (std::size_t m = 0; m < missing.size(); ++m) {
-      marker_rows[missing_index[m]].result = std::move(results[m]);
-      marker_rows[missing_index[m]].time_s =
-          time_offset + std::chrono::duration<double>(Clock::now() - session_start).count();
-    }
-  }
-  const ObjectiveScorer scorer(spec, problem, marker_rows.front().result);
-  std::vector<LoggedEvaluation> rows;
-  for (std::size_t k = 0; k < marker_rows.size(); ++k) {
-    LoggedEvaluation& row = marker_rows[k];
-    row.objectives = scorer.score(row.result, row.score).objectives;
-    const bool was_recorded = std::find(missing_index.begin(), missing_index.end(), static_cast<int>(k)) ==
-                              missing_index.end();
-    if (!was_recorded) log.append(row);
-    rows.push_back(row);
-  }
+  logged.evaluate(rows, marker_candidates);
 
-  LoggedObjectives source(problem, scorer, log, replay, rows, options.threads, time_offset, options.progress);
+  LoggedObjectives source(problem, logged, rows, options.progress);
   const ParetoMethodResult method = run_pareto_method(spec.method, source);
   const int peer_search = static_cast<int>(method.subproblems.size()) + 1;
   int method_rows = 0;
@@ -343,12 +273,7 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
   }
   source.draw_progress(true);
   source.end_progress();
-  for (const auto& [search, queue] : replay) {
-    if (!queue.empty())
-      throw InputError(log.file().string() + ": search " + std::to_string(search) + " finished with " +
-                       std::to_string(queue.size()) + " recorded evaluations left over: the run does not replay "
-                       "identically");
-  }
+  logged.check_replay_complete();
 
   std::stable_sort(rows.begin(), rows.end(), [](const LoggedEvaluation& a, const LoggedEvaluation& b) {
     return a.search != b.search ? a.search < b.search : a.eval < b.eval;
@@ -380,11 +305,11 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
       }
     }
   }
-  run.session_time_s = source.session_s();
-  run.total_time_s = source.now_s();
-  run.session_evaluations = source.session_evaluations();
+  run.session_time_s = logged.session_s();
+  run.total_time_s = logged.now_s();
+  run.session_evaluations = logged.session_evaluations();
   run.metric_names = problem.metric_names();
-  run.validation = validate_front(study, spec, problem, run, options.threads);
+  run.validation = validate_front(study, spec, problem, run, executor, options.threads);
   return run;
 }
 

@@ -1,17 +1,17 @@
-// The run driver: reference designs, concurrent searches fed by the broker, the
-// evaluation log and its replay on resume, progress, and the assembled result.
+// The run driver: reference designs, concurrent searches fed by the broker, every
+// evaluation through the logged evaluator (recorded and, on resume, replayed), progress,
+// and the assembled result.
 #include "hydroride/optimize/study/optimize_run.hpp"
 
 #include <algorithm>
-#include <deque>
 #include <limits>
-#include <map>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include <time.h>
 
-#include "hydroride/input_error.hpp"
+#include "hydroride/optimize/common/batch_evaluator.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/common/validation.hpp"
 #include "hydroride/optimize/common/run_context.hpp"
@@ -67,14 +67,15 @@ double process_cpu_time_s() {
 
 // The failsafe design on the training scenarios, and the best and reference designs on
 // the validation scenarios.
-EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spec, const DesignProblem& problem,
-                            const OptimizeRun& run, int threads) {
+EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spec, const SimulatorEvaluator& simulator,
+                            cluster::CellExecutor& executor, const OptimizeRun& run, int threads) {
+  const DesignProblem& problem = simulator.problem();
   EndEvaluations end;
   const LoggedEvaluation& best = run.evaluations[run.best];
   const Candidate design = problem.candidate(best.values);
   Candidate failsafe;
   end.has_failsafe = failsafe_candidate(study, spec, design, failsafe);
-  if (end.has_failsafe) end.failsafe = problem.evaluate({failsafe}, threads).front();
+  if (end.has_failsafe) end.failsafe = simulator.run({failsafe}).front();
   const ValidationView view = validation_view(study, spec);
   if (view.empty()) return end;
   const DesignProblem validation(view.study, view.spec);
@@ -82,7 +83,7 @@ EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spe
   const ControllerParams* passive = passive_controller(study);
   if (passive) batch.push_back(validation.study_candidate(passive->name));
   if (end.has_failsafe) batch.push_back(failsafe);
-  auto results = validation.evaluate(batch, threads);
+  auto results = SimulatorEvaluator(validation, executor, threads).run(batch);
   end.validated = true;
   end.best = results[0];
   end.reference = results[1];
@@ -115,7 +116,7 @@ std::string study_fingerprint(const studies::StudyDocument& document) {
 }
 
 OptimizeRun run_optimization(const studies::StudyDocument& document, const studies::Study& study,
-                             const OptimizeSpec& spec, const RunOptions& options) {
+                             const OptimizeSpec& spec, const RunOptions& options, cluster::CellExecutor& executor) {
   const double cpu_start_s = process_cpu_time_s();
   const DesignProblem problem(study, spec);
   std::vector<std::string> variable_names, constraint_names;
@@ -123,59 +124,37 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   for (const auto& c : spec.constraints) constraint_names.push_back(c.name);
   EvaluationLog log(options.out / "evaluations.csv", variable_names, problem.scenario_names(),
                     problem.metric_names(), constraint_names);
-  std::vector<LoggedEvaluation> recorded =
-      detail::open_run_directory(options.out, log, study_fingerprint(document), study.name, options.resume);
-  double time_offset = 0.0;
-  std::map<int, std::deque<LoggedEvaluation>> replay;
-  for (auto& row : recorded) {
-    time_offset = std::max(time_offset, row.time_s);
-    replay[row.search].push_back(std::move(row));
-  }
+  SimulatorEvaluator simulator(problem, executor, options.threads);
+  LoggedEvaluator logged(simulator, log,
+                         detail::open_run_directory(options.out, log, study_fingerprint(document), study.name,
+                                                    options.resume));
+  // Every score is normalised by the reference design's, the first row evaluated.
+  std::optional<Scorer> scorer;
+  logged.score_with([&](LoggedEvaluation& row) {
+    if (!scorer) scorer.emplace(spec, problem.metric_names(), problem.scenario_names(), row.result);
+    row.score = scorer->score(row.result);
+  });
 
   const auto plan = plan_searches(spec.settings, problem.unit_of_values(spec.start));
   long budget = 0;
   const bool polish = spec.settings.local != "none";
   for (std::size_t k = 0; k < plan.size(); ++k)
     budget += spec.settings.max_evaluations + (polish ? spec.settings.local_evaluations : 0);
-  RunContext run(log, spec.settings, time_offset, options.progress, budget);
+  RunContext run(logged, spec.settings, options.progress, budget);
 
-  // The reference designs: search -1, evaluated together (those not yet recorded).
+  // The reference designs: search -1, one batch, the reference first.
   const auto designs = reference_designs(study, spec, problem);
   std::vector<LoggedEvaluation> reference_rows(designs.size());
-  std::vector<Candidate> missing;
-  std::vector<int> missing_index;
-  auto& recorded_refs = replay[-1];
-  if (recorded_refs.size() > designs.size())
-    throw InputError(log.file().string() + ": its reference designs are not this study's");
+  std::vector<Candidate> reference_candidates;
   for (std::size_t k = 0; k < designs.size(); ++k) {
-    LoggedEvaluation& row = reference_rows[k];
-    row.search = -1;
-    row.eval = static_cast<int>(k);
-    row.phase = designs[k].phase;
-    row.values = designs[k].values;
-    if (k < recorded_refs.size()) {
-      if (recorded_refs[k].phase != row.phase)
-        throw InputError(log.file().string() + ": its reference designs are not this study's");
-      row.result = recorded_refs[k].result;
-      row.time_s = recorded_refs[k].time_s;
-    } else {
-      missing.push_back(designs[k].candidate);
-      missing_index.push_back(static_cast<int>(k));
-    }
+    reference_rows[k].search = -1;
+    reference_rows[k].eval = static_cast<int>(k);
+    reference_rows[k].phase = designs[k].phase;
+    reference_rows[k].values = designs[k].values;
+    reference_candidates.push_back(designs[k].candidate);
   }
-  if (!missing.empty()) {
-    auto results = problem.evaluate(missing, options.threads);
-    for (std::size_t m = 0; m < missing.size(); ++m) {
-      reference_rows[missing_index[m]].result = std::move(results[m]);
-      reference_rows[missing_index[m]].time_s = run.now_s();
-    }
-  }
-  const Scorer scorer(spec, problem.metric_names(), problem.scenario_names(), reference_rows.front().result);
-  for (std::size_t k = 0; k < reference_rows.size(); ++k) {
-    reference_rows[k].score = scorer.score(reference_rows[k].result);
-    const bool was_recorded = k < recorded_refs.size();
-    run.record(reference_rows[k], was_recorded);
-  }
+  logged.evaluate(reference_rows, reference_candidates);
+  for (const auto& row : reference_rows) run.record(row);
 
   // The searches, each in its own thread; this thread serves their evaluations.
   // A batch's rows are recorded in search order, so evaluations.csv is the same file on
@@ -184,21 +163,15 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
       [&](std::vector<LoggedEvaluation>& rows) {
         std::vector<Candidate> candidates;
         for (const auto& row : rows) candidates.push_back(problem.candidate(row.values));
-        auto results = problem.evaluate(candidates, options.threads);
-        for (std::size_t k = 0; k < rows.size(); ++k) {
-          rows[k].result = std::move(results[k]);
-          rows[k].time_s = run.now_s();
-          rows[k].score = scorer.score(rows[k].result);
-          run.record(rows[k], false);
-        }
+        logged.evaluate(rows, candidates);
+        for (const auto& row : rows) run.record(row);
         return rows;
       },
       static_cast<int>(plan.size()));
   std::vector<SearchReport> reports(plan.size());
   std::vector<std::unique_ptr<SearchPoints>> points;
   for (const auto& spec_k : plan)
-    points.push_back(std::make_unique<SearchPoints>(spec_k.id, problem, scorer, broker, run,
-                                                    std::move(replay[spec_k.id])));
+    points.push_back(std::make_unique<SearchPoints>(spec_k.id, problem, broker, run, logged.recorded_rows(spec_k.id)));
   std::vector<std::thread> threads;
   for (std::size_t k = 0; k < plan.size(); ++k) {
     threads.emplace_back([&, k] {
@@ -216,17 +189,12 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   run.draw_progress(true);
   run.end_progress();
   if (run.error()) std::rethrow_exception(run.error());
-  for (std::size_t k = 0; k < plan.size(); ++k) {
-    if (points[k]->unreplayed() > 0)
-      throw InputError(log.file().string() + ": search " + std::to_string(plan[k].id) + " finished with " +
-                       std::to_string(points[k]->unreplayed()) +
-                       " recorded evaluations left over: the run does not replay identically");
-  }
+  logged.check_replay_complete();
 
   OptimizeRun result;
-  result.session_time_s = run.session_s();
-  result.total_time_s = run.now_s();
-  result.session_evaluations = run.session_evaluations();
+  result.session_time_s = logged.session_s();
+  result.total_time_s = logged.now_s();
+  result.session_evaluations = logged.session_evaluations();
   result.evaluations = run.take_rows();
   result.replayed_evaluations = static_cast<int>(result.evaluations.size()) - result.session_evaluations;
   std::stable_sort(result.evaluations.begin(), result.evaluations.end(),
@@ -248,9 +216,9 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   if (result.passive < 0 && problem.study_candidate(spec.objective.reference).controller.law == ControlLaw::passive)
     result.passive = result.reference;
   result.searches = std::move(reports);
-  result.reference_objective = scorer.reference_objective();
-  result.failure_objective = scorer.failure_objective();
-  if (result.best >= 0) result.end = evaluate_end(study, spec, problem, result, options.threads);
+  result.reference_objective = scorer->reference_objective();
+  result.failure_objective = scorer->failure_objective();
+  if (result.best >= 0) result.end = evaluate_end(study, spec, simulator, executor, result, options.threads);
   result.cpu_time_s = process_cpu_time_s() - cpu_start_s;
   return result;
 }

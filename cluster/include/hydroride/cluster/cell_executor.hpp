@@ -1,11 +1,12 @@
 // Where batches of runs are evaluated. A batch (every candidate on every scenario) is cut
 // into cells, (scenario, consecutive candidates), and a CellExecutor runs the cells: the
 // local one spreads them over this process's threads; under mpirun with more than one
-// rank the launcher installs one that hands them out to the ranks. Each cell is one
+// rank the launcher makes one that hands them out to the ranks. Each cell is one
 // simulate_batch call, whose numbers do not depend on the batch, block or thread they run
 // in, so the results are the same bit for bit whichever executor ran them, and where.
 //
-// Callers write evaluate_grid(...) and get the cluster when there is one, with no change.
+// The executor is passed down from the entry point (cluster::run_main hands the command
+// its executor), never looked up: whoever evaluates is told where.
 #pragma once
 
 #include <vector>
@@ -46,17 +47,5 @@ class LocalExecutor final : public CellExecutor {
   RunGrid run(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
               int threads) override;
 };
-
-// The executor in use: the local one unless another is installed.
-CellExecutor& current_executor();
-// Installs `executor` for the calls that follow (nullptr: the local one again). The
-// cluster launcher's business; the executor must outlive its installation.
-void install_executor(CellExecutor* executor);
-
-// current_executor().run(...): every candidate on every scenario, wherever it runs.
-inline RunGrid evaluate_grid(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
-                             int threads) {
-  return current_executor().run(scenarios, candidates, threads);
-}
 
 }  // namespace hydroride::cluster

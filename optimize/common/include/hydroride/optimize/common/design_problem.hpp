@@ -1,9 +1,10 @@
-// The design problem as the optimiser sees it: a point of the design space becomes a
-// candidate, and a batch of candidates becomes one PointResult each, every candidate
-// run on every evaluated scenario. Evaluation is split into (scenario, block of
-// candidates) cells run by the cell executor (hydroride/cluster/cell_executor.hpp: this
-// process's threads, or the ranks of an MPI job): the core's numbers do not depend on
-// the batch, the thread count or the rank, so neither do these.
+// The design problem as the drivers see it: a point of the design space becomes a
+// candidate (physical values or unit-cube coordinates), and the problem names the
+// scenarios and metrics every candidate is run on. It runs nothing itself: the batch
+// evaluator (batch_evaluator.hpp) does.
+//
+// Cost: building one copies the study's evaluated scenarios; the mappings are O(dimension).
+// Throws InputError for a study controller it does not run (study_candidate).
 #pragma once
 
 #include <string>
@@ -18,7 +19,7 @@
 
 namespace hydroride::optimize {
 
-// One candidate on every evaluated scenario.
+// One candidate on every evaluated scenario (what the batch evaluator answers).
 struct PointResult {
   RunStatus status = RunStatus::ok;          // ok only when every scenario ran ok
   std::string reason;                        // the first failure, naming its scenario or load case
@@ -44,10 +45,6 @@ class DesignProblem {
   // A controller of the study on the study's truck: the reference, the passive truck.
   Candidate study_candidate(const std::string& controller) const;
 
-  // Every candidate on every scenario, with `threads` workers (<= 0: all cores). A
-  // candidate whose static stroke leaves the free stroke in any load case of the truck
-  // is answered infeasible without simulating.
-  std::vector<PointResult> evaluate(const std::vector<Candidate>& candidates, int threads) const;
 
  private:
   const studies::Study* study_;

@@ -1,13 +1,12 @@
 // The run's shared state and each search's source of points (internal to
 // optimize_run.cpp): RunContext holds what every search thread shares, SearchPoints
-// answers one search's points from memory, from the replay of an earlier session, or
-// through the broker, whose batches record every new evaluation in search order.
+// answers one search's points from memory or through the broker, whose batches go to
+// the logged evaluator (batch_evaluator.hpp: recorded rows replayed, new ones run and
+// logged, in search order).
 #pragma once
 
 #include <atomic>
-#include <chrono>
 #include <cstdio>
-#include <deque>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -15,35 +14,28 @@
 #include <vector>
 
 #include "hydroride/optimize/common/batch_broker.hpp"
-#include "hydroride/input_error.hpp"
+#include "hydroride/optimize/common/batch_evaluator.hpp"
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/optimize/common/search.hpp"
 
 namespace hydroride::optimize::detail {
 
-using Clock = std::chrono::steady_clock;
-
-// What every search thread shares: the log, the rows, the clock, the stop flag, the
-// progress line.
+// What every search thread shares: the rows, the clock, the stop flag, the progress line.
 class RunContext {
  public:
-  RunContext(EvaluationLog& log, const SearchSettings& settings, double time_offset_s, bool progress,
-             long call_budget)
-      : log_(log), settings_(settings), offset_s_(time_offset_s), progress_(progress), budget_(call_budget) {}
+  RunContext(const LoggedEvaluator& logged, const SearchSettings& settings, bool progress, long call_budget)
+      : logged_(logged), settings_(settings), progress_(progress), budget_(call_budget) {}
 
-  double now_s() const { return offset_s_ + session_s(); }
-  double session_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double now_s() const { return logged_.now_s(); }
+  double session_s() const { return logged_.session_s(); }
   bool out_of_time() const { return settings_.max_time_s > 0.0 && now_s() > settings_.max_time_s; }
   bool failed() const { return failed_.load(); }
   void count_call() { ++calls_; }
 
-  void record(const LoggedEvaluation& row, bool replayed) {
+  // A row the logged evaluator answered (from the log or a new run).
+  void record(const LoggedEvaluation& row) {
     std::lock_guard lock(mutex_);
-    if (!replayed) {
-      log_.append(row);
-      ++session_evaluations_;
-    }
     rows_.push_back(row);
     if (row.search >= 0 && (!has_best_ || better(row.score, best_))) {
       has_best_ = true;
@@ -63,7 +55,8 @@ class RunContext {
     std::lock_guard lock(mutex_);
     const double elapsed = session_s();
     const long calls = calls_.load();
-    const double rate = elapsed > 0.0 ? session_evaluations_ / elapsed : 0.0;
+    const int session_evaluations = logged_.session_evaluations();
+    const double rate = elapsed > 0.0 ? session_evaluations / elapsed : 0.0;
     const double call_rate = elapsed > 0.0 ? calls / elapsed : 0.0;
     char best[96];
     if (!has_best_) std::snprintf(best, sizeof best, "no point yet");
@@ -71,25 +64,21 @@ class RunContext {
     else std::snprintf(best, sizeof best, "no feasible point yet");
     char text[256];
     std::snprintf(text, sizeof text, "optimize: %ld/%ld calls, %zu evaluations (%d this run), %s, %.1f/s, ETA %s",
-                  calls, budget_, rows_.size(), session_evaluations_, best, rate,
+                  calls, budget_, rows_.size(), session_evaluations, best, rate,
                   format_duration(call_rate > 0.0 ? (budget_ - calls) / call_rate : -1.0).c_str());
     progress_.update(text, force);
   }
   void end_progress() { progress_.finish(); }
 
   std::vector<LoggedEvaluation> take_rows() { return std::move(rows_); }
-  int session_evaluations() const { return session_evaluations_; }
 
  private:
-  EvaluationLog& log_;
+  const LoggedEvaluator& logged_;
   const SearchSettings& settings_;
-  double offset_s_;
-  Clock::time_point start_ = Clock::now();
   ProgressLine progress_;
   long budget_;
   std::mutex mutex_;
   std::vector<LoggedEvaluation> rows_;
-  int session_evaluations_ = 0;
   std::atomic<long> calls_{0};
   std::atomic<bool> failed_{false};
   std::exception_ptr error_;
@@ -104,12 +93,12 @@ using RowBroker = BatchBroker<LoggedEvaluation, LoggedEvaluation>;
 
 // The points of one search: a point seen before in this search is answered from memory
 // (NLopt asks for the objective and the constraints separately, AUGLAG restarts revisit
-// points), a recorded one from the replay queue, any other by the broker.
+// points), any other by the broker.
 class SearchPoints final : public PointSource {
  public:
-  SearchPoints(int search, const DesignProblem& problem, const Scorer& scorer, RowBroker& broker,
-               RunContext& run, std::deque<LoggedEvaluation> replay)
-      : search_(search), problem_(problem), scorer_(scorer), broker_(broker), run_(run), replay_(std::move(replay)) {}
+  // `recorded_rows`: how many of this search's rows the log holds from earlier sessions.
+  SearchPoints(int search, const DesignProblem& problem, RowBroker& broker, RunContext& run, int recorded_rows)
+      : search_(search), problem_(problem), broker_(broker), run_(run), recorded_rows_(recorded_rows) {}
 
   Score evaluate(const std::vector<double>& unit, const std::string& phase, const std::string& algorithm) override {
     // NLopt asks for the objective and then the constraints at the same point: one call.
@@ -122,37 +111,20 @@ class SearchPoints final : public PointSource {
     row.phase = phase;
     row.algorithm = algorithm;
     row.values = problem_.values_of_unit(unit);
-    const bool replayed = !replay_.empty();
-    if (replayed) {
-      const LoggedEvaluation& recorded = replay_.front();
-      if (recorded.values != row.values || recorded.phase != row.phase)
-        throw InputError("resume: search " + std::to_string(search_) + " asks at evaluation " +
-                         std::to_string(row.eval) + " for another point than evaluations.csv records: "
-                         "the run cannot be replayed (the study or the program changed)");
-      row.result = recorded.result;
-      row.time_s = recorded.time_s;
-      replay_.pop_front();
-      row.score = scorer_.score(row.result);
-      run_.record(row, true);
-    } else {
-      row = broker_.submit(std::move(row), search_);
-    }
+    row = broker_.submit(std::move(row), search_);
     memo_.emplace(unit, row.score);
     return row.score;
   }
 
   // A replay always runs to its end: the recorded rows were within the budget.
-  bool should_stop() override { return run_.failed() || (replay_.empty() && run_.out_of_time()); }
-
-  std::size_t unreplayed() const { return replay_.size(); }
+  bool should_stop() override { return run_.failed() || (next_eval_ >= recorded_rows_ && run_.out_of_time()); }
 
  private:
   int search_;
   const DesignProblem& problem_;
-  const Scorer& scorer_;
   RowBroker& broker_;
   RunContext& run_;
-  std::deque<LoggedEvaluation> replay_;
+  int recorded_rows_;
   std::map<std::vector<double>, Score> memo_;
   std::vector<double> last_unit_;
   int next_eval_ = 0;

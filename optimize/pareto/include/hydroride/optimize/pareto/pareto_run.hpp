@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/optimize/pareto/pareto_method.hpp"
@@ -77,9 +78,11 @@ struct ParetoRun {
   ParetoValidation validation;
 };
 
-// Runs the study into options.out. Throws InputError for a bad output directory, a log
-// that does not belong to this study, or a reference point the reference design beats.
+// Runs the study into options.out, every candidate on `executor` (this process's threads
+// or an MPI job's ranks: the same numbers). Throws InputError for a bad output directory
+// or a log that does not belong to this study or does not replay identically (the
+// reference point is checked where the spec is read, pareto_spec.hpp).
 ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Study& study, const ParetoSpec& spec,
-                     const ParetoRunOptions& options);
+                     const ParetoRunOptions& options, cluster::CellExecutor& executor);
 
 }  // namespace hydroride::optimize

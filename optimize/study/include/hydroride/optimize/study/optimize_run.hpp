@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/optimize/common/score.hpp"
@@ -71,9 +72,10 @@ bool failsafe_candidate(const studies::Study& study, const OptimizeSpec& spec, c
 // The fingerprint of a study document: a resumed run must come from the same one.
 std::string study_fingerprint(const studies::StudyDocument& document);
 
-// Runs the study into options.out. Throws InputError for a bad output directory or an
-// evaluations.csv that does not belong to this study.
+// Runs the study into options.out, every candidate on `executor` (this process's threads
+// or an MPI job's ranks: the same numbers). Throws InputError for a bad output directory
+// or an evaluations.csv that does not belong to this study.
 OptimizeRun run_optimization(const studies::StudyDocument& document, const studies::Study& study,
-                             const OptimizeSpec& spec, const RunOptions& options);
+                             const OptimizeSpec& spec, const RunOptions& options, cluster::CellExecutor& executor);
 
 }  // namespace hydroride::optimize
