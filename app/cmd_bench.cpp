@@ -273,7 +273,7 @@ void run_frame_cost(const BenchOptions& options) {
 
 }  // namespace
 
-void register_bench_command(CLI::App& app) {
+void register_bench_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand(
       "bench",

@@ -81,7 +81,7 @@ void run_bench_data(const BenchDataOptions& options) {
 
 }  // namespace
 
-void register_bench_data_command(CLI::App& app) {
+void register_bench_data_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<BenchDataOptions>();
   CLI::App* command = app.add_subcommand(
       "bench-data",

@@ -164,7 +164,7 @@ void run_fit(const FitCommandOptions& options) {
 
 }  // namespace
 
-void register_fit_command(CLI::App& app) {
+void register_fit_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<FitCommandOptions>();
   CLI::App* command = app.add_subcommand(
       "fit",

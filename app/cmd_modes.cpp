@@ -136,7 +136,7 @@ void run_modes(const ModesOptions& options) {
 
 }  // namespace
 
-void register_modes_command(CLI::App& app) {
+void register_modes_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<ModesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "modes",

@@ -73,7 +73,7 @@ void run_rainflow(const RainflowOptions& o) {
 
 }  // namespace
 
-void register_rainflow_command(CLI::App& app) {
+void register_rainflow_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto o = std::make_shared<RainflowOptions>();
   CLI::App* cmd = app.add_subcommand(
       "rainflow",

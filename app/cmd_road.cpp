@@ -33,7 +33,7 @@ void run_road(const CLI::App& command, const RoadOptions& o) {
 
 }  // namespace
 
-void register_road_command(CLI::App& app) {
+void register_road_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<RoadOptions>();
   CLI::App* road = app.add_subcommand(
       "road",

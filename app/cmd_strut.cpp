@@ -64,7 +64,7 @@ void run_strut(const StrutOptions& options) {
 
 }  // namespace
 
-void register_strut_command(CLI::App& app) {
+void register_strut_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<StrutOptions>();
   CLI::App* command = app.add_subcommand(
       "strut",

@@ -1,5 +1,6 @@
-// The subcommands of `hydroride`: each file app/cmd_<name>.cpp registers one. Those that
-// evaluate candidates are given the executor their runs go to (cluster::run_main's).
+// The subcommands of `hydroride`: each file app/cmd_<name>.cpp registers one, and
+// main.cpp's table lists them all. Every command is registered with the executor its
+// evaluations go to (cluster::run_main's); those that evaluate nothing ignore it.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,15 +9,17 @@
 
 namespace hydroride::app {
 
-void register_strut_command(CLI::App& app);
-void register_road_command(CLI::App& app);
+using RegisterCommand = void (*)(CLI::App& app, cluster::CellExecutor& executor);
+
+void register_strut_command(CLI::App& app, cluster::CellExecutor& executor);
+void register_road_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_simulate_command(CLI::App& app, cluster::CellExecutor& executor);
-void register_bench_command(CLI::App& app);
+void register_bench_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_optimize_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_pareto_command(CLI::App& app, cluster::CellExecutor& executor);
-void register_fit_command(CLI::App& app);
-void register_bench_data_command(CLI::App& app);
-void register_modes_command(CLI::App& app);
-void register_rainflow_command(CLI::App& app);
+void register_fit_command(CLI::App& app, cluster::CellExecutor& executor);
+void register_bench_data_command(CLI::App& app, cluster::CellExecutor& executor);
+void register_modes_command(CLI::App& app, cluster::CellExecutor& executor);
+void register_rainflow_command(CLI::App& app, cluster::CellExecutor& executor);
 
 }  // namespace hydroride::app

@@ -5,7 +5,6 @@
 #include <exception>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -16,20 +15,31 @@
 
 namespace {
 
-// `hydroride --help` lists each command in one line, as git and cargo do; the paragraphs
-// are in `hydroride <command> --help`. A command missing here shows its description's
-// first line.
-const std::map<std::string, std::string> kCommandSummaries = {
-    {"strut", "Curves of one axle's strut (CSV) and the static state of every load case"},
-    {"road", "An ISO 8608 random road or the long-slope bump as a CSV profile"},
-    {"simulate", "Run every controller of a study on every scenario and compare them"},
-    {"optimize", "Search a study's design space for its best design (NLopt), resumable"},
-    {"pareto", "The Pareto front of 2 or 3 objectives, with its NSGA-II peer, resumable"},
-    {"fit", "Fit one axle's damper coefficients to bench data (Ceres)"},
-    {"bench-data", "Synthetic damper bench data from a strut model, as `fit` reads it"},
-    {"modes", "Modes, frequency responses and spectral RMS of the linearised truck"},
-    {"bench", "Time the batched evaluator; writes its figures to results/bench"},
-    {"rainflow", "Rainflow-count one column of a CSV (ASTM E1049), e.g. the frame twist"},
+// Every command with its line in `hydroride --help` (one line each, as git and cargo
+// list theirs; the paragraphs are in `hydroride <command> --help`), in that order.
+struct Command {
+  const char* name;
+  const char* summary;
+  hydroride::app::RegisterCommand add;
+};
+const Command kCommands[] = {
+    {"strut", "Curves of one axle's strut (CSV) and the static state of every load case",
+     hydroride::app::register_strut_command},
+    {"road", "An ISO 8608 random road or the long-slope bump as a CSV profile", hydroride::app::register_road_command},
+    {"simulate", "Run every controller of a study on every scenario and compare them",
+     hydroride::app::register_simulate_command},
+    {"optimize", "Search a study's design space for its best design (NLopt), resumable",
+     hydroride::app::register_optimize_command},
+    {"pareto", "The Pareto front of 2 or 3 objectives, with its NSGA-II peer, resumable",
+     hydroride::app::register_pareto_command},
+    {"fit", "Fit one axle's damper coefficients to bench data (Ceres)", hydroride::app::register_fit_command},
+    {"bench-data", "Synthetic damper bench data from a strut model, as `fit` reads it",
+     hydroride::app::register_bench_data_command},
+    {"modes", "Modes, frequency responses and spectral RMS of the linearised truck",
+     hydroride::app::register_modes_command},
+    {"bench", "Time the batched evaluator; writes its figures to results/bench", hydroride::app::register_bench_command},
+    {"rainflow", "Rainflow-count one column of a CSV (ASTM E1049), e.g. the frame twist",
+     hydroride::app::register_rainflow_command},
 };
 
 class CommandListFormatter final : public CLI::Formatter {
@@ -37,10 +47,11 @@ class CommandListFormatter final : public CLI::Formatter {
   static constexpr int kNameWidth = 12;  // "bench-data" and two spaces
 
   std::string make_subcommand(const CLI::App* sub) const override {
-    const auto summary = kCommandSummaries.find(sub->get_name());
     const std::string& description = sub->get_description();
-    const std::string line = summary != kCommandSummaries.end() ? summary->second
-                                                                 : description.substr(0, description.find('\n'));
+    std::string line = description.substr(0, description.find('\n'));
+    for (const Command& command : kCommands) {
+      if (sub->get_name() == command.name) line = command.summary;
+    }
     std::stringstream out;
     out << "  " << std::left << std::setw(kNameWidth) << sub->get_name() << line << "\n";
     return out.str();
@@ -55,16 +66,7 @@ int run_command_line(int argc, char** argv, hydroride::cluster::CellExecutor& ex
       "each command."};
   app.require_subcommand(1);
   app.formatter(std::make_shared<CommandListFormatter>());
-  hydroride::app::register_strut_command(app);
-  hydroride::app::register_road_command(app);
-  hydroride::app::register_simulate_command(app, executor);
-  hydroride::app::register_optimize_command(app, executor);
-  hydroride::app::register_pareto_command(app, executor);
-  hydroride::app::register_fit_command(app);
-  hydroride::app::register_bench_data_command(app);
-  hydroride::app::register_modes_command(app);
-  hydroride::app::register_bench_command(app);
-  hydroride::app::register_rainflow_command(app);
+  for (const Command& command : kCommands) command.add(app, executor);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
