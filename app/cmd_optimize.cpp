@@ -11,7 +11,6 @@
 #include "hydroride/optimize/study/optimize_report.hpp"
 #include "hydroride/optimize/study/optimize_run.hpp"
 #include "hydroride/optimize/common/optimize_spec.hpp"
-#include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -24,11 +23,7 @@ void run_optimize(const StudyRunOptions& options, cluster::CellExecutor& executo
   const studies::Study& study = opened.study;
   const std::filesystem::path& out = opened.out;
   const optimize::OptimizeSpec spec = optimize::read_optimize_spec(document, study);
-  optimize::RunOptions run_options;
-  run_options.out = out;
-  run_options.resume = options.resume;
-  run_options.threads = options.threads;
-  run_options.progress = optimize::ProgressLine::stderr_is_terminal();
+  const optimize::RunOptions run_options = driver_options(opened, options);
   const optimize::OptimizeRun run = optimize::run_optimization(document, study, spec, run_options, executor);
   optimize::write_optimize_outputs(out, study, spec, run);
 

@@ -12,7 +12,6 @@
 #include "hydroride/optimize/pareto/pareto_report.hpp"
 #include "hydroride/optimize/pareto/pareto_run.hpp"
 #include "hydroride/optimize/pareto/pareto_spec.hpp"
-#include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -25,11 +24,7 @@ void run_pareto_command(const StudyRunOptions& options, cluster::CellExecutor& e
   const studies::Study& study = opened.study;
   const std::filesystem::path& out = opened.out;
   const optimize::ParetoSpec spec = optimize::read_pareto_spec(document, study);
-  optimize::ParetoRunOptions run_options;
-  run_options.out = out;
-  run_options.resume = options.resume;
-  run_options.threads = options.threads;
-  run_options.progress = optimize::ProgressLine::stderr_is_terminal();
+  const optimize::RunOptions run_options = driver_options(opened, options);
   const optimize::ParetoRun run = optimize::run_pareto(document, study, spec, run_options, executor);
   optimize::write_pareto_outputs(out, study, spec, run);
 

@@ -1,6 +1,8 @@
 // The command-line options and the opening of a resumable study run.
 #include "study_run_command.hpp"
 
+#include "hydroride/optimize/common/progress_line.hpp"
+
 namespace hydroride::app {
 
 void add_study_run_options(CLI::App* cmd, StudyRunOptions& options, const std::string& results_folder,
@@ -24,6 +26,15 @@ OpenedStudyRun open_study_run(const StudyRunOptions& options, const std::string&
   const std::filesystem::path out =
       options.out.empty() ? std::filesystem::path(results_folder) / study.name : std::filesystem::path(options.out);
   return OpenedStudyRun{std::move(document), std::move(study), out, studies::RunDirectoryLock(out, command)};
+}
+
+optimize::RunOptions driver_options(const OpenedStudyRun& run, const StudyRunOptions& options) {
+  optimize::RunOptions driver;
+  driver.out = run.out;
+  driver.resume = options.resume;
+  driver.threads = options.threads;
+  driver.progress = optimize::ProgressLine::stderr_is_terminal();
+  return driver;
 }
 
 }  // namespace hydroride::app

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hydroride/optimize/common/run_directory.hpp"
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/study_document.hpp"
@@ -41,5 +42,9 @@ struct OpenedStudyRun {
 // another command holds the output directory.
 OpenedStudyRun open_study_run(const StudyRunOptions& options, const std::string& results_folder,
                               const std::string& command);
+
+// The driver's options of an opened run: its directory, --resume, --threads, and a
+// progress line when stderr is a terminal.
+optimize::RunOptions driver_options(const OpenedStudyRun& run, const StudyRunOptions& options);
 
 }  // namespace hydroride::app

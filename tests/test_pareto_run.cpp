@@ -100,7 +100,7 @@ hydroride::cluster::LocalExecutor local_executor;
 
 ParetoRun run_into(const Loaded& l, const fs::path& out, int threads, bool resume = false) {
   if (!resume) fs::remove_all(out);
-  ParetoRunOptions options;
+  RunOptions options;
   options.out = out;
   options.threads = threads;
   options.resume = resume;

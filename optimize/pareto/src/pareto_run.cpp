@@ -194,7 +194,7 @@ std::vector<std::string> marker_designs(const ParetoSpec& spec) {
 }  // namespace
 
 ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Study& study, const ParetoSpec& spec,
-                     const ParetoRunOptions& options, cluster::CellExecutor& executor) {
+                     const RunOptions& options, cluster::CellExecutor& executor) {
   const DesignProblem problem(study, spec.design);
   std::vector<std::string> variable_names, objective_columns, constraint_names;
   for (const auto& v : spec.design.variables) variable_names.push_back(v.name);

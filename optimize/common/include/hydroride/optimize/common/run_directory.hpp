@@ -1,5 +1,6 @@
-// The output directory of a resumable run (internal): DIR/run.json names the study that
-// started it by a fingerprint of its document, and DIR/evaluations.csv is created fresh
+// The output directory of a resumable run: how a driver is asked to run (RunOptions, the
+// same for every driver), and (internal) DIR/run.json, which names the study that
+// started it by a fingerprint of its document, and DIR/evaluations.csv, created fresh
 // or, with resume, reopened after checking that both belong to this study.
 #pragma once
 
@@ -9,6 +10,19 @@
 
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/studies/study_document.hpp"
+
+namespace hydroride::optimize {
+
+// How a resumable driver runs: where, whether it continues a killed run, on how many
+// threads per process, and whether it draws a progress line.
+struct RunOptions {
+  std::filesystem::path out;  // DIR
+  bool resume = false;        // continue DIR/evaluations.csv; else it must not exist
+  int threads = 0;            // <= 0: all cores
+  bool progress = false;      // draw a progress line on stderr
+};
+
+}  // namespace hydroride::optimize
 
 namespace hydroride::optimize::detail {
 

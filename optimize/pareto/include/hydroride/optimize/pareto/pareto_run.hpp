@@ -17,19 +17,13 @@
 #include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/common/evaluation_log.hpp"
+#include "hydroride/optimize/common/run_directory.hpp"
 #include "hydroride/optimize/pareto/pareto_method.hpp"
 #include "hydroride/optimize/pareto/pareto_spec.hpp"
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/study_document.hpp"
 
 namespace hydroride::optimize {
-
-struct ParetoRunOptions {
-  std::filesystem::path out;
-  bool resume = false;
-  int threads = 0;
-  bool progress = false;
-};
 
 // A front and its quality against the study's reference point.
 struct FrontQuality {
@@ -83,6 +77,6 @@ struct ParetoRun {
 // or a log that does not belong to this study or does not replay identically (the
 // reference point is checked where the spec is read, pareto_spec.hpp).
 ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Study& study, const ParetoSpec& spec,
-                     const ParetoRunOptions& options, cluster::CellExecutor& executor);
+                     const RunOptions& options, cluster::CellExecutor& executor);
 
 }  // namespace hydroride::optimize

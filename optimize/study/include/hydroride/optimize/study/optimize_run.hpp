@@ -15,18 +15,12 @@
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/optimize/common/score.hpp"
 #include "hydroride/optimize/common/optimize_spec.hpp"
+#include "hydroride/optimize/common/run_directory.hpp"
 #include "hydroride/optimize/common/search.hpp"
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/study_document.hpp"
 
 namespace hydroride::optimize {
-
-struct RunOptions {
-  std::filesystem::path out;  // DIR
-  bool resume = false;        // continue DIR/evaluations.csv; else it must not exist
-  int threads = 0;            // <= 0: all cores
-  bool progress = false;      // draw a progress line on stderr
-};
 
 struct SearchReport {
   SearchSpec spec;
