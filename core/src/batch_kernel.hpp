@@ -1,14 +1,28 @@
 // The batched kernel: W candidates ("lanes") advance through a scenario in lockstep, their
-// states and coefficients kept as structure-of-arrays so each per-corner loop over the
-// lanes is plain arithmetic the compiler vectorises.
+// states and coefficients kept as structure-of-arrays (block_layout.hpp) so each per-corner
+// loop over the lanes is plain arithmetic the compiler vectorises. This file holds the
+// RK4 stages, the control pass and the run loop; the metric sums are block_metrics.hpp's.
 //
-// Every lane does exactly the arithmetic of the reference loop (reference_simulator.cpp)
-// in the same order, whatever W is, so a candidate's numbers do not depend on its block.
-// (One exception gives the same bits: a block leaves out the bump stops' force while it
-// is +0.0 for every lane, see run_stage().)
-// Struts of the common kind (van der Waals gas, isothermal, square-law orifices, no seal
-// friction) run on coefficient arrays; any other strut runs through StrutModel's methods
-// (the same formulas, lane by lane), in blocks of its own.
+// What it computes: MODEL.md 2, 5 and 6, the same model as the reference loop
+// (reference_simulator.cpp) through the same per-lane formulas (lane_maths.hpp,
+// strut_law.hpp, metric_sums.hpp), but not with the same arithmetic: the kernel fuses the
+// products that feed a sum (std::fma) and in places sums in another order (each formula
+// says where), so it agrees with the reference loop to round-off (1e-12 relative in
+// tests/test_batch_kernel.cpp), not bit for bit. What it does guarantee bit for bit: every
+// lane does the same operations in the same order whatever W is and whichever lanes share
+// its block, so a candidate's numbers do not depend on its block. (A block leaves out the
+// bump stops' force while it is +0.0 for every lane, which gives the same bits, see
+// run_stage().)
+// Struts of the common kind (fast_struts()) run on coefficient arrays; any other strut
+// runs through StrutModel's methods (the same formulas, lane by lane), in blocks of its own.
+//
+// Cost per lane and step: four stages of the corners' strut and tyre forces (one division
+// per corner and stage for the common struts), one control pass (a division and a root per
+// corner) and one metric sample; `hydroride bench` measures it. The block object is
+// allocated once; a step allocates nothing beyond the rainflow counters' growth and the
+// recorded rows. The constructor throws
+// std::logic_error when the lanes' wheelbases differ (simulate_batch never mixes them);
+// run() does not throw: a lane that locks or goes non-finite ends diverged with a reason.
 #pragma once
 
 #include <algorithm>
@@ -19,179 +33,38 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "hydroride/constants.hpp"
+#include "block_layout.hpp"
+#include "block_metrics.hpp"
+#include "control_law.hpp"
 #include "hydroride/strut_law.hpp"
-#include "simulation_parts.hpp"
+#include "kernels.hpp"
+#include "lane_maths.hpp"
+#include "lane_metrics.hpp"
 #include "step_inputs.hpp"
 
 namespace hydroride::detail {
-
-// True when a lane's struts are all of the common kind the vectorised path covers.
-inline bool fast_struts(const LaneConfig& c) {
-  for (const auto& strut : c.strut) {
-    const StrutCoefficients k = strut.coefficients();
-    if (k.type != StrutType::hydropneumatic || k.gas_exponent != 1.0 || k.flow_exponent != 2.0 ||
-        k.friction_N != 0.0)
-      return false;
-  }
-  return true;
-}
-
-// Every lane array starts on a cache line: a block's loops load a whole vector register
-// of lanes at a time, and a load that straddles two lines costs two. (A block kernel
-// whose arrays the heap happened to place off a line ran 20% slower.)
-inline constexpr std::size_t kLaneAlignment = 64;
-
-template <int W>
-struct alignas(kLaneAlignment) BlockArrays {
-  using Lanes = double[W];
-  using CornerLanes = double[kCorners][W];
-  // Body and corners.
-  CornerLanes x, y, inv_unsprung, tyre_k, tyre_c, tyre_static, neg_tyre_static, strut_static, inv_tau;
-  Lanes inv_sprung, inv_pitch, inv_roll, sprung_h_pitch, sprung_h_roll, weight_h_pitch, weight_h_roll;
-  // Strut coefficients (fast kind), premultiplied as strut_law::gas_and_orifice() takes them.
-  CornerLanes s_static, s_max, piston_area, volume0, co_volume, lock_volume, gas_A1, attraction_A1,
-      gas_offset;
-  CornerLanes annulus, half_rho_A2, orifice_coeff, fixed_area, check_area, compression_area,
-      valve_area, inv_valve_area, min_opening, relief, laminar;
-  CornerLanes inv_tyre_static, inv_s_max;
-  CornerLanes stop_k, stop_c, hold_velocity;
-  // Control gains (see ControlGains); the mode as a number so a select can use it.
-  Lanes mode;
-  CornerLanes opening, k_body, k_wheel, k_heave, k_pitch, k_roll, k_net_pitch, k_net_roll;
-};
-
-// The metric accumulators of a block, lane by lane: the same sums as accumulate() in the
-// same order, so a lane's metrics equal its lone run's.
-template <int W>
-struct alignas(kLaneAlignment) BlockMetrics {
-  using Lanes = double[W];
-  using CornerLanes = double[kCorners][W];
-  Lanes sum_heave2{}, sum_pitch2{}, sum_roll2{}, peak_heave{}, peak_pitch{}, peak_roll{};
-  double wk_state[8][W]{};
-  Lanes weighted{}, sum_wk2{}, sum_wk4_dt{}, hits{}, lift{}, energy{};
-  CornerLanes sum_travel2{}, sum_tyre2{}, in_stop{};
-  Lanes max_use, min_use;
-  long samples = 0;  // after the lane arrays, which must start on cache lines
-  BlockMetrics() {
-    for (int l = 0; l < W; ++l) {
-      max_use[l] = -std::numeric_limits<double>::infinity();
-      min_use[l] = std::numeric_limits<double>::infinity();
-    }
-  }
-};
-
-// The frame loads of a block (MODEL.md 12), lane by lane: the twist sums, and each fatigue
-// channel's turning-point detection (rainflow::passes_turn over the lanes in vectors). Only
-// a lane whose channel turned hands the point to its rainflow counter, one by one: the
-// counting is branchy, its turns rare (a force turns every few tens of steps).
-template <int W>
-struct alignas(kLaneAlignment) BlockFrame {
-  using Lanes = double[W];
-  Lanes sum_twist2{}, peak_twist{}, sum_moment2{}, peak_moment{};
-  double last[kFatigueChannels][W]{}, slope[kFatigueChannels][W]{};
-  double sum_road2 = 0, peak_road = 0, window_start_x_m = 0;  // the road's, shared
-  bool started = false;
-};
-
-template <int W>
-struct alignas(kLaneAlignment) BlockState {
-  double q[kDof][W], qd[kDof][W], xe[kCorners][W];
-};
-
-template <int W>
-struct alignas(kLaneAlignment) BlockRate {
-  double qd[kDof][W], qdd[kDof][W], xed[kCorners][W];
-};
-
-template <int W>
-struct alignas(kLaneAlignment) BlockForces {
-  double stroke[kCorners][W], velocity[kCorners][W], spring_dev[kCorners][W], damper[kCorners][W],
-      tyre[kCorners][W], strut[kCorners][W];
-  double locked[W];  // W > 1: 1 where some strut's gas is at its co-volume (StrutModel::gas_locked)
-};
-
 
 template <int W, bool kFast>
 class BlockKernel {
  public:
   // `count` lanes (1..W); the rest of the block repeats the last lane and is discarded.
-  BlockKernel(Lane* lanes, int count) : lanes_(lanes), count_(count) {
+  BlockKernel(Lane* lanes, int count) : lanes_(lanes), count_(count), sums_(lanes, count) {
     for (int l = 0; l < W; ++l) {
       const Lane& lane = lanes[l < count ? l : count - 1];
       const LaneConfig& c = lane.config;
       model_[l] = &c;
+      a_.pack(l, c);
       for (int i = 0; i < kCorners; ++i) {
-        a_.x[i][l] = c.x[i & ~1];  // the axle's x (both its corners have it; see axle_point())
-        a_.y[i][l] = c.y[i];
-        a_.inv_unsprung[i][l] = c.inv_unsprung[i];
-        a_.tyre_k[i][l] = c.tyre_k[i];
-        a_.tyre_c[i][l] = c.tyre_c[i];
-        a_.tyre_static[i][l] = c.tyre_static_N[i];
-        a_.neg_tyre_static[i][l] = -c.tyre_static_N[i];  // the floor of the tyre's deviation
-        a_.strut_static[i][l] = c.strut_static_N[i];
-        a_.inv_tau[i][l] = c.inv_valve_tau[i];
-        const StrutCoefficients k = c.strut[i].coefficients();
-        a_.s_static[i][l] = k.static_stroke_m;
-        a_.s_max[i][l] = k.stroke_max_m;
-        a_.piston_area[i][l] = k.piston_area_m2;
-        a_.volume0[i][l] = k.volume0_m3;
-        a_.co_volume[i][l] = k.co_volume_m3;
-        a_.lock_volume[i][l] = k.co_volume_m3 + k.min_free_volume_m3;
-        a_.gas_A1[i][l] = k.gas_constant_K * k.piston_area_m2;
-        a_.attraction_A1[i][l] = k.attraction_Pa_m6 * k.piston_area_m2;
-        // The atmosphere's push and the static force, taken off the gas force in one go.
-        a_.gas_offset[i][l] = kAtmosphere_Pa * k.piston_area_m2 + c.strut_static_N[i];
-        a_.annulus[i][l] = k.annulus_area_m2;
-        a_.half_rho_A2[i][l] = k.half_rho_A2;
-        a_.orifice_coeff[i][l] = k.half_rho_A2 * k.annulus_area_m2 * k.annulus_area_m2;
-        a_.fixed_area[i][l] = k.fixed_area_m2;
-        a_.check_area[i][l] = k.check_area_m2;
-        a_.compression_area[i][l] = k.fixed_area_m2 + k.check_area_m2;
-        a_.valve_area[i][l] = k.valve_full_area_m2;
-        a_.inv_valve_area[i][l] = 1.0 / k.valve_full_area_m2;
-        a_.inv_tyre_static[i][l] = c.inv_tyre_static[i];
-        a_.inv_s_max[i][l] = c.inv_stroke_max[i];
-        a_.min_opening[i][l] = k.min_opening;
-        a_.relief[i][l] = k.relief_force_N;
-        a_.laminar[i][l] = k.laminar_Nspm;
-        a_.stop_k[i][l] = k.stop_stiffness_Npm;
-        a_.stop_c[i][l] = k.stop_damping_Nspm;
-        a_.hold_velocity[i][l] = k.hold_velocity_mps;
-        const ControlGains& g = c.gains;
-        a_.opening[i][l] = g.opening[i];
-        a_.k_body[i][l] = g.body[i];
-        a_.k_wheel[i][l] = g.wheel[i];
-        a_.k_heave[i][l] = g.heave[i];
-        a_.k_pitch[i][l] = g.pitch[i];
-        a_.k_roll[i][l] = g.roll[i];
-        a_.k_net_pitch[i][l] = g.net_pitch[i];
-        a_.k_net_roll[i][l] = g.net_roll[i];
         state_.xe[i][l] = lane.state.xe[i];
         x_cmd_[i][l] = lane.x_cmd[i];
       }
-      a_.mode[l] = c.gains.mode;
       all_wanted_force_ = all_wanted_force_ && c.gains.mode == ControlGains::wanted_force;
-      a_.inv_sprung[l] = c.inv_sprung;
-      a_.inv_pitch[l] = c.inv_pitch_inertia;
-      a_.inv_roll[l] = c.inv_roll_inertia;
-      a_.sprung_h_pitch[l] = c.sprung_h_pitch;
-      a_.sprung_h_roll[l] = c.sprung_h_roll;
-      a_.weight_h_pitch[l] = c.weight_h_pitch;
-      a_.weight_h_roll[l] = c.weight_h_roll;
       for (int k = 0; k < kDof; ++k) {
         state_.q[k][l] = lane.state.q[k];
         state_.qd[k][l] = lane.state.qd[k];
       }
     }
     for (int l = 0; l < count; ++l) has_points_ = has_points_ || !lanes[l].config.points.empty();
-    for (int l = 0; l < W; ++l) {
-      const bool counted = l < count && lanes[l].config.fatigue.enabled;
-      frame_on_ = frame_on_ || counted;
-      for (int k = 0; k < kFatigueChannels; ++k)
-        counter_[k][l] = counted ? &lanes[l].acc.frame.counters[k] : nullptr;
-      if (counted) counted_lanes_ |= std::uint64_t{1} << l;
-    }
     wheelbase_ = lanes[0].config.wheelbase_m;
     for (int l = 1; l < count; ++l) {
       if (lanes[l].config.wheelbase_m != wheelbase_)
@@ -205,7 +78,7 @@ class BlockKernel {
  private:
   // The state's rate; with kKeepForces, `f` receives the corner forces (first stage).
   template <bool kKeepForces>
-  void rate(const BlockState<W>& __restrict s, const BlockRoad& __restrict road, const Drive& d,
+  void rate(const BlockState<W>& __restrict s, const CornerRoad& __restrict road, const Drive& d,
             BlockRate<W>& __restrict r, BlockForces<W>& __restrict f) const;
   // The rest of an RK4 step at W > 1: one pass over the lanes per stage, the four corners,
   // the stage's rate, the RK4 sum and the next stage's state together. A middle stage
@@ -217,7 +90,7 @@ class BlockKernel {
   // `margin` gets each lane's least distance of a stroke inside [0, s_max] (see
   // run_stage()).
   template <bool kEnd, bool kStops>
-  [[gnu::noinline]] void fused_stage(const BlockState<W>& __restrict s, const BlockRoad& __restrict road,
+  [[gnu::noinline]] void fused_stage(const BlockState<W>& __restrict s, const CornerRoad& __restrict road,
                                      const Drive& d, const BlockRate<W>& __restrict prev,
                                      BlockRate<W>& __restrict out, double h_next, double dt,
                                      BlockState<W>& __restrict next, double* __restrict sum,
@@ -225,7 +98,7 @@ class BlockKernel {
   // The first stage at W > 1 in one pass: rate<true>() and the next stage's q and qd (its
   // valve states wait for the control law).
   template <bool kStops>
-  void fused_first_stage(const BlockRoad& __restrict road, const Drive& d, double h_next,
+  void fused_first_stage(const CornerRoad& __restrict road, const Drive& d, double h_next,
                          BlockRate<W>& __restrict k1, BlockForces<W>& __restrict f,
                          BlockState<W>& __restrict next, double* __restrict margin) const;
   // Runs a stage (a callable taking std::bool_constant<kStops> and the margins) of a block
@@ -254,10 +127,11 @@ class BlockKernel {
     return std::min(margin, std::min(stroke, a_.s_max[i][l] - stroke));
   }
   // The same stages at W = 1 (the corners vectorise), through the same lane arithmetic.
-  void corner_stages(const BlockRoad* roads, const Drive* d, const BlockRate<W>& k1,
+  void corner_stages(const CornerRoad* roads, const Drive* d, const BlockRate<W>& k1,
                      double dt, double* sum);
   // One corner of one lane at a stage: the strut and tyre forces and the wheel's
-  // acceleration (the arithmetic every path shares).
+  // acceleration (the arithmetic every loop shape of the kernel shares; the reference loop's
+  // differs, see the top of this file).
   // Forces as deviations from the static ones (spring, tyre, strut). `axle_q`, `axle_qd`:
   // the body's heave and its rate at the corner's axle (axle_point()), shared by its two
   // corners.
@@ -275,7 +149,7 @@ class BlockKernel {
   // it once the corner loop is unrolled.
   template <bool kStops>
   [[gnu::always_inline]] inline Corner stage_corner(int i, int l, const BlockState<W>& s,
-                                                    const BlockRoad& road) const {
+                                                    const CornerRoad& road) const {
     const int axle = i & ~1;
     return corner<kStops>(i, l, axle_point(axle, l, s.q[0][l], s.q[1][l]), axle_point(axle, l, s.qd[0][l], s.qd[1][l]),
                   s.q[2][l], s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
@@ -283,7 +157,7 @@ class BlockKernel {
   }
   // z - x theta at the axle of corner i (both corners of an axle sit at the same x).
   [[gnu::always_inline]] inline double axle_point(int i, int l, double z, double theta) const {
-    return std::fma(-a_.x[i][l], theta, z);
+    return at_axle<true>(a_.x[i][l], z, theta);
   }
   // The body's accelerations of lane l from its four strut force deviations.
   [[gnu::always_inline]] inline void body_acc(int l, const double (&dev)[kCorners], double q1, double q2,
@@ -302,11 +176,11 @@ class BlockKernel {
     }
     return locked > 0.0;
   }
-  // The gas volume as StrutModel::gas_locked() computes it (unfused), against the
-  // co-volume: 1 when the strut has locked, else `locked`.
+  // StrutModel::gas_locked()'s test (its unfused volume, not the force's fused one): 1 when
+  // the strut has locked, else `locked`.
   [[gnu::always_inline]] inline double lock_flag(int i, int l, double stroke, double locked) const {
-    const double volume = a_.volume0[i][l] - a_.piston_area[i][l] * stroke;
-    return volume <= a_.co_volume[i][l] ? 1.0 : locked;
+    const double volume = strut_law::gas_volume_m3(a_.volume0[i][l], a_.piston_area[i][l], stroke);
+    return strut_law::gas_locked(volume, a_.co_volume[i][l]) ? 1.0 : locked;
   }
   // The control law for every lane at once (fast struts only), with the valves' rates k1.xed
   // that follow from their commands and the valve states of the next stage at h_next.
@@ -323,44 +197,18 @@ class BlockKernel {
   template <bool kAllWantedForce>
   void control_pass(const BlockForces<W>& f, const Drive& d, BlockRate<W>& __restrict k1,
                     double h_next, BlockState<W>& __restrict next);
-  // The metrics of every lane at once (everything but the body points).
-  void accumulate_lanes(const BlockRate<W>& k1, const BlockForces<W>& f, const WkFilter& wk,
-                        double dt, bool in_window);
-  // The frame loads of every lane at once, from the first stage's forces and the road
-  // under the corners, the front axle at x_m.
-  void accumulate_frame_lanes(const BlockForces<W>& f, const BlockRoad& road, double x_m);
-  template <bool kFirst>
-  void frame_pass(const BlockForces<W>& f);
-  // Hands the turning points waiting in pending_ to their counters, in the order they came.
-  void flush_turns();
-  // Hands the block's sums to a lane's accumulator, for finish_metrics(); the window ended
-  // with the front axle at end_x_m.
-  void store_metrics(int l, Accumulator& a, double end_x_m) const;
   // The control law of one lane through StrutModel (struts of any kind).
   void control_lane(int l, const BlockForces<W>& forces, const Drive& d);
   // One row of the time series (lane 0).
   void record(TimeSeries& series, double t, const Drive& d, const BlockRate<W>& k1,
-              const BlockForces<W>& f, const BlockRoad& road) const;
+              const BlockForces<W>& f, const CornerRoad& road) const;
 
   Lane* lanes_;
   int count_;
   const LaneConfig* model_[W];
   BlockArrays<W> a_;
   BlockState<W> state_;
-  BlockMetrics<W> metrics_;
-  BlockFrame<W> frame_;
-  rainflow::Counter* counter_[kFatigueChannels][W];  // a lane's counters; null: not counted
-  bool frame_on_ = false;  // some lane counts its frame loads
-  std::uint64_t counted_lanes_ = 0;  // bit l: lane l counts them
-  struct PendingTurn {
-    double point;
-    rainflow::Counter* counter;
-  };
-  static constexpr int kPendingTurns = 1024;  // flushed when a full step of turns might not fit
-  static_assert(kPendingTurns > 2 * kFatigueChannels * W);
-  PendingTurn pending_[kPendingTurns];
-  int pending_count_ = 0;
-  static_assert(W <= 64, "a block's lanes are bits of one word");
+  BlockMetricSums<W> sums_;
   alignas(kLaneAlignment) double x_cmd_[kCorners][W];
   double wheelbase_ = 0.0;
   bool has_points_ = false;
@@ -368,21 +216,22 @@ class BlockKernel {
   int stop_steps_ = 0;  // steps left in which the stages keep the stops (run_stage())
 };
 
-// The arithmetic of one lane, shared by every loop shape. Products that feed a sum are
-// fused with std::fma (correctly rounded: the same bits scalar or in any vector width).
+// The arithmetic of one lane, shared by every loop shape (W) of the kernel. Products that
+// feed a sum are fused with std::fma (correctly rounded: the same bits scalar or in any
+// vector width), which the reference loop's StrutModel calls are not.
 template <int W, bool kFast>
 template <bool kStops>
 typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
     int i, int l, double axle_q, double axle_qd, double q2, double qd2, double zu, double zud,
     double xe, double road_height, double road_rate) const {
-  const double zs = std::fma(a_.y[i][l], q2, axle_q);
-  const double zsd = std::fma(a_.y[i][l], qd2, axle_qd);
+  const double zs = at_corner<true>(a_.y[i][l], q2, axle_q);
+  const double zsd = at_corner<true>(a_.y[i][l], qd2, axle_qd);
   Corner c;
   c.stroke = a_.s_static[i][l] + (zu - zs);
   c.velocity = zud - zsd;
   const double v = c.velocity;
   if constexpr (kFast) {
-    const double volume = std::fma(-a_.piston_area[i][l], c.stroke, a_.volume0[i][l]);
+    const double volume = strut_law::gas_volume_m3<true>(a_.volume0[i][l], a_.piston_area[i][l], c.stroke);
     const double opening = std::min(std::max(xe, a_.min_opening[i][l]), 1.0);  // std::clamp's values
     const double fixed = a_.fixed_area[i][l], compression = a_.compression_area[i][l];
     const double area = std::fma(a_.valve_area[i][l], opening, v > 0.0 ? compression : fixed);
@@ -415,31 +264,23 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
 template <int W, bool kFast>
 void BlockKernel<W, kFast>::body_acc(int l, const double (&dev)[kCorners], double q1, double q2,
                                      const Drive& d, double& heave, double& pitch, double& roll) const {
-  const double sum_f = (dev[0] + dev[1]) + (dev[2] + dev[3]);
-  const double sum_xf = std::fma(a_.x[3][l], dev[3], std::fma(a_.x[2][l], dev[2],
-                                 std::fma(a_.x[1][l], dev[1], a_.x[0][l] * dev[0])));
-  // Unfused, so equal left and right forces cancel exactly (no roll on a symmetric road).
-  const double sum_yf = (a_.y[0][l] * dev[0] + a_.y[1][l] * dev[1]) + (a_.y[2][l] * dev[2] + a_.y[3][l] * dev[3]);
-  const double pitch_moment =
-      std::fma(a_.weight_h_pitch[l], q1, std::fma(-a_.sprung_h_pitch[l], d.ax_mps2, -sum_xf));
-  const double roll_moment =
-      std::fma(a_.weight_h_roll[l], q2, std::fma(a_.sprung_h_roll[l], d.ay_mps2, sum_yf));
-  heave = sum_f * a_.inv_sprung[l];
-  pitch = pitch_moment * a_.inv_pitch[l];
-  roll = roll_moment * a_.inv_roll[l];
-}
-
-// The stage arithmetic of RK4, element by element (every loop shape uses these).
-inline double stage_value(double base, double rate, double h) { return std::fma(h, rate, base); }
-// k1 + 2 k2, then + 2 k3: the running RK4 sum.
-inline double rk4_sum(double sum, double rate) { return std::fma(2.0, rate, sum); }
-inline double rk4_end(double base, double sum, double k4, double dt) {
-  return std::fma(dt / 6, sum + k4, base);
+  double x[kCorners], y[kCorners];
+  for (int i = 0; i < kCorners; ++i) {
+    x[i] = a_.x[i][l];
+    y[i] = a_.y[i][l];
+  }
+  const BodyAccelerations acc =
+      body_accelerations<true>(x, y, dev, a_.inv_sprung[l], a_.inv_pitch[l], a_.inv_roll[l],
+                               a_.sprung_h_pitch[l], a_.sprung_h_roll[l], a_.weight_h_pitch[l],
+                               a_.weight_h_roll[l], q1, q2, d.ax_mps2, d.ay_mps2);
+  heave = acc.heave;
+  pitch = acc.pitch;
+  roll = acc.roll;
 }
 
 template <int W, bool kFast>
 template <bool kKeepForces>
-void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockRoad& __restrict road,
+void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const CornerRoad& __restrict road,
                                  const Drive& d, BlockRate<W>& __restrict r,
                                  BlockForces<W>& __restrict f) const {
   double dev[W][kCorners];
@@ -450,7 +291,7 @@ void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockR
                               s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
                               road.rate[i]);
       r.qdd[3 + i][l] = c.wheel_acc;
-      r.xed[i][l] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
+      r.xed[i][l] = valve_rate(x_cmd_[i][l], s.xe[i][l], a_.inv_tau[i][l]);
       dev[l][i] = c.strut_dev;
       if constexpr (kKeepForces) {
         f.stroke[i][l] = c.stroke;
@@ -471,7 +312,7 @@ void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const BlockR
 template <int W, bool kFast>
 template <bool kEnd, bool kStops>
 void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
-                                        const BlockRoad& __restrict road, const Drive& d,
+                                        const CornerRoad& __restrict road, const Drive& d,
                                         const BlockRate<W>& __restrict prev, BlockRate<W>& __restrict out,
                                         double h_next, double dt, BlockState<W>& __restrict next,
                                         double* __restrict sum, double* __restrict margin) {
@@ -483,7 +324,7 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
     for (int i = 0; i < kCorners; ++i) {
       const Corner c = stage_corner<kStops>(i, l, s, road);
       qdd[3 + i] = c.wheel_acc;
-      xed[i] = (x_cmd_[i][l] - s.xe[i][l]) * a_.inv_tau[i][l];
+      xed[i] = valve_rate(x_cmd_[i][l], s.xe[i][l], a_.inv_tau[i][l]);
       dev[i] = c.strut_dev;
       if constexpr (!kStops) least = stop_margin(i, l, c.stroke, least);
     }
@@ -493,28 +334,28 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
 #pragma GCC unroll 7
       for (int k = 0; k < kDof; ++k) {
         const double qd = s.qd[k][l];
-        out.qd[k][l] = rk4_sum(prev.qd[k][l], qd);
-        out.qdd[k][l] = rk4_sum(prev.qdd[k][l], qdd[k]);
-        next.q[k][l] = stage_value(state_.q[k][l], qd, h_next);
-        next.qd[k][l] = stage_value(state_.qd[k][l], qdd[k], h_next);
+        out.qd[k][l] = rk4_sum<true>(prev.qd[k][l], qd);
+        out.qdd[k][l] = rk4_sum<true>(prev.qdd[k][l], qdd[k]);
+        next.q[k][l] = stage_value<true>(state_.q[k][l], qd, h_next);
+        next.qd[k][l] = stage_value<true>(state_.qd[k][l], qdd[k], h_next);
       }
 #pragma GCC unroll 4
       for (int i = 0; i < kCorners; ++i) {
-        out.xed[i][l] = rk4_sum(prev.xed[i][l], xed[i]);
-        next.xe[i][l] = stage_value(state_.xe[i][l], xed[i], h_next);
+        out.xed[i][l] = rk4_sum<true>(prev.xed[i][l], xed[i]);
+        next.xe[i][l] = stage_value<true>(state_.xe[i][l], xed[i], h_next);
       }
     } else {
       double total = 0.0;
 #pragma GCC unroll 7
       for (int k = 0; k < kDof; ++k) {
-        const double q = rk4_end(state_.q[k][l], prev.qd[k][l], s.qd[k][l], dt);
-        const double qd = rk4_end(state_.qd[k][l], prev.qdd[k][l], qdd[k], dt);
+        const double q = rk4_end<true>(state_.q[k][l], prev.qd[k][l], s.qd[k][l], dt);
+        const double qd = rk4_end<true>(state_.qd[k][l], prev.qdd[k][l], qdd[k], dt);
         state_.q[k][l] = q;
         state_.qd[k][l] = qd;
         total += q + qd;
       }
 #pragma GCC unroll 4
-      for (int i = 0; i < kCorners; ++i) state_.xe[i][l] = rk4_end(state_.xe[i][l], prev.xed[i][l], xed[i], dt);
+      for (int i = 0; i < kCorners; ++i) state_.xe[i][l] = rk4_end<true>(state_.xe[i][l], prev.xed[i][l], xed[i], dt);
       sum[l] = total;
     }
   }
@@ -522,7 +363,7 @@ void BlockKernel<W, kFast>::fused_stage(const BlockState<W>& __restrict s,
 
 template <int W, bool kFast>
 template <bool kStops>
-void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad& __restrict road, const Drive& d,
+void BlockKernel<W, kFast>::fused_first_stage(const CornerRoad& __restrict road, const Drive& d,
                                               double h_next, BlockRate<W>& __restrict k1,
                                               BlockForces<W>& __restrict f,
                                               BlockState<W>& __restrict next,
@@ -553,14 +394,14 @@ void BlockKernel<W, kFast>::fused_first_stage(const BlockRoad& __restrict road, 
       const double qd = s.qd[k][l];
       k1.qd[k][l] = qd;
       k1.qdd[k][l] = qdd[k];
-      next.q[k][l] = stage_value(s.q[k][l], qd, h_next);
-      next.qd[k][l] = stage_value(qd, qdd[k], h_next);
+      next.q[k][l] = stage_value<true>(s.q[k][l], qd, h_next);
+      next.qd[k][l] = stage_value<true>(qd, qdd[k], h_next);
     }
   }
 }
 
 template <int W, bool kFast>
-void BlockKernel<W, kFast>::corner_stages(const BlockRoad* roads, const Drive* d,
+void BlockKernel<W, kFast>::corner_stages(const CornerRoad* roads, const Drive* d,
                                           const BlockRate<W>& k1, double dt, double* sum) {
   BlockState<W> stage;
   BlockRate<W> k, acc;
@@ -572,12 +413,12 @@ void BlockKernel<W, kFast>::corner_stages(const BlockRoad* roads, const Drive* d
       const BlockRate<W>& prev = n == 2 ? k1 : acc;
       for (int j = 0; j < kDof; ++j) {
         for (int l = 0; l < W; ++l) {
-          acc.qd[j][l] = rk4_sum(prev.qd[j][l], k.qd[j][l]);
-          acc.qdd[j][l] = rk4_sum(prev.qdd[j][l], k.qdd[j][l]);
+          acc.qd[j][l] = rk4_sum<true>(prev.qd[j][l], k.qd[j][l]);
+          acc.qdd[j][l] = rk4_sum<true>(prev.qdd[j][l], k.qdd[j][l]);
         }
       }
       for (int i = 0; i < kCorners; ++i) {
-        for (int l = 0; l < W; ++l) acc.xed[i][l] = rk4_sum(prev.xed[i][l], k.xed[i][l]);
+        for (int l = 0; l < W; ++l) acc.xed[i][l] = rk4_sum<true>(prev.xed[i][l], k.xed[i][l]);
       }
       add_scaled(state_, k, n == 2 ? dt / 2 : dt, stage);
     }
@@ -585,13 +426,13 @@ void BlockKernel<W, kFast>::corner_stages(const BlockRoad* roads, const Drive* d
   for (int l = 0; l < W; ++l) sum[l] = 0.0;
   for (int j = 0; j < kDof; ++j) {
     for (int l = 0; l < W; ++l) {
-      state_.q[j][l] = rk4_end(state_.q[j][l], acc.qd[j][l], k.qd[j][l], dt);
-      state_.qd[j][l] = rk4_end(state_.qd[j][l], acc.qdd[j][l], k.qdd[j][l], dt);
+      state_.q[j][l] = rk4_end<true>(state_.q[j][l], acc.qd[j][l], k.qd[j][l], dt);
+      state_.qd[j][l] = rk4_end<true>(state_.qd[j][l], acc.qdd[j][l], k.qdd[j][l], dt);
       sum[l] += state_.q[j][l] + state_.qd[j][l];
     }
   }
   for (int i = 0; i < kCorners; ++i) {
-    for (int l = 0; l < W; ++l) state_.xe[i][l] = rk4_end(state_.xe[i][l], acc.xed[i][l], k.xed[i][l], dt);
+    for (int l = 0; l < W; ++l) state_.xe[i][l] = rk4_end<true>(state_.xe[i][l], acc.xed[i][l], k.xed[i][l], dt);
   }
 }
 
@@ -600,12 +441,12 @@ void BlockKernel<W, kFast>::add_scaled(const BlockState<W>& s, const BlockRate<W
                                        BlockState<W>& out) {
   for (int k = 0; k < kDof; ++k) {
     for (int l = 0; l < W; ++l) {
-      out.q[k][l] = stage_value(s.q[k][l], r.qd[k][l], h);
-      out.qd[k][l] = stage_value(s.qd[k][l], r.qdd[k][l], h);
+      out.q[k][l] = stage_value<true>(s.q[k][l], r.qd[k][l], h);
+      out.qd[k][l] = stage_value<true>(s.qd[k][l], r.qdd[k][l], h);
     }
   }
   for (int i = 0; i < kCorners; ++i) {
-    for (int l = 0; l < W; ++l) out.xe[i][l] = stage_value(s.xe[i][l], r.xed[i][l], h);
+    for (int l = 0; l < W; ++l) out.xe[i][l] = stage_value<true>(s.xe[i][l], r.xed[i][l], h);
   }
 }
 
@@ -618,30 +459,24 @@ void BlockKernel<W, kFast>::control_pass(const BlockForces<W>& f, const Drive& d
   // One pass over the lanes with the four corners inside, so their division and root
   // chains overlap.
   for (int l = 0; l < W; ++l) {
-    double spring_pitch = 0, spring_roll = 0;
+    double x[kCorners], y[kCorners], spring_dev[kCorners];
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      spring_pitch = std::fma(-a_.x[i][l], f.spring_dev[i][l], spring_pitch);
-      spring_roll += a_.y[i][l] * f.spring_dev[i][l];  // unfused: left and right cancel exactly
+      x[i] = a_.x[i][l];
+      y[i] = a_.y[i][l];
+      spring_dev[i] = f.spring_dev[i][l];
     }
-    const double net_pitch = std::fma(a_.weight_h_pitch[l], state_.q[1][l],
-                                      std::fma(-a_.sprung_h_pitch[l], d.ax_mps2, spring_pitch));
-    const double net_roll = std::fma(a_.weight_h_roll[l], state_.q[2][l],
-                                     std::fma(a_.sprung_h_roll[l], d.ay_mps2, spring_roll));
+    const NetMoments net = net_moments<true>(x, y, spring_dev, a_.sprung_h_pitch[l], a_.sprung_h_roll[l],
+                                             a_.weight_h_pitch[l], a_.weight_h_roll[l], s.q[1][l],
+                                             s.q[2][l], d.ax_mps2, d.ay_mps2);
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      const double zsd = std::fma(a_.y[i][l], s.qd[2][l], std::fma(-a_.x[i][l], s.qd[1][l], s.qd[0][l]));
+      const double zsd = body_at_corner<true>(a_.x[i][l], a_.y[i][l], s.qd[0][l], s.qd[1][l], s.qd[2][l]);
       const double v = f.velocity[i][l];
       const double hold = x_cmd_[i][l];
-      // wanted_force_N() with its products fused.
-      const double wanted = std::fma(
-          a_.k_net_roll[i][l], net_roll,
-          std::fma(a_.k_net_pitch[i][l], net_pitch,
-                   std::fma(a_.k_roll[i][l], s.qd[2][l],
-                            std::fma(a_.k_pitch[i][l], s.qd[1][l],
-                                     std::fma(a_.k_heave[i][l], s.qd[0][l],
-                                              std::fma(a_.k_wheel[i][l], s.qd[3 + i][l],
-                                                       a_.k_body[i][l] * zsd))))));
+      const CornerGains k{a_.k_body[i][l], a_.k_wheel[i][l],     a_.k_heave[i][l],   a_.k_pitch[i][l],
+                          a_.k_roll[i][l], a_.k_net_pitch[i][l], a_.k_net_roll[i][l]};
+      const double wanted = wanted_force_N<true>(k, zsd, s.qd[3 + i][l], s.qd[0][l], s.qd[1][l], s.qd[2][l], net);
       // StrutModel's other force for these struts: laminar, plus the absent friction (0.0).
       const double other = a_.laminar[i][l] * v + 0.0;
       const double continuous = strut_law::valve_opening<true>(
@@ -659,199 +494,11 @@ void BlockKernel<W, kFast>::control_pass(const BlockForces<W>& f, const Drive& d
                                                               : continuous;
       }
       x_cmd_[i][l] = command;
-      const double xed = (command - s.xe[i][l]) * a_.inv_tau[i][l];
+      const double xed = valve_rate(command, s.xe[i][l], a_.inv_tau[i][l]);
       k1.xed[i][l] = xed;
-      next.xe[i][l] = stage_value(s.xe[i][l], xed, h_next);
+      next.xe[i][l] = stage_value<true>(s.xe[i][l], xed, h_next);
     }
   }
-}
-
-template <int W, bool kFast>
-void BlockKernel<W, kFast>::accumulate_lanes(const BlockRate<W>& k1, const BlockForces<W>& f,
-                                             const WkFilter& wk, double dt, bool in_window) {
-  BlockMetrics<W>& m = metrics_;
-  for (int l = 0; l < W; ++l) {  // the Wk weighting, as WkFilter::step
-    double x = k1.qdd[0][l];
-    for (int k = 0; k < 4; ++k) {
-      const Biquad& q = wk.sections[k];
-      const double y = std::fma(q.b0, x, m.wk_state[2 * k][l]);
-      m.wk_state[2 * k][l] = std::fma(q.b1, x, std::fma(-q.a1, y, m.wk_state[2 * k + 1][l]));
-      m.wk_state[2 * k + 1][l] = std::fma(q.b2, x, -(q.a2 * y));
-      x = y;
-    }
-    m.weighted[l] = x;
-  }
-  for (int i = 0; i < kCorners; ++i) {
-    for (int l = 0; l < W; ++l) {
-      const double s = f.stroke[i][l];
-      const double in_stop = (s > a_.s_max[i][l] || s < 0.0) ? 1.0 : 0.0;
-      if (in_window) m.hits[l] += (in_stop == 1.0 && m.in_stop[i][l] == 0.0) ? 1.0 : 0.0;
-      m.in_stop[i][l] = in_stop;
-    }
-  }
-  if (!in_window) return;
-  alignas(kLaneAlignment) double any_lift[W];
-  for (int l = 0; l < W; ++l) any_lift[l] = 0.0;
-  for (int i = 0; i < kCorners; ++i) {
-    for (int l = 0; l < W; ++l) {
-      const double s = f.stroke[i][l];
-      const double travel = s - a_.s_static[i][l];
-      m.sum_travel2[i][l] = std::fma(travel, travel, m.sum_travel2[i][l]);
-      const double ratio = (f.tyre[i][l] - a_.tyre_static[i][l]) * a_.inv_tyre_static[i][l];
-      m.sum_tyre2[i][l] = std::fma(ratio, ratio, m.sum_tyre2[i][l]);
-      const double use = s * a_.inv_s_max[i][l];
-      m.max_use[l] = std::max(m.max_use[l], use);
-      m.min_use[l] = std::min(m.min_use[l], use);
-      m.energy[l] = std::fma(f.damper[i][l] * f.velocity[i][l], dt, m.energy[l]);
-      any_lift[l] = f.tyre[i][l] <= 0.0 ? 1.0 : any_lift[l];
-    }
-  }
-  ++m.samples;
-  for (int l = 0; l < W; ++l) {
-    const double heave = k1.qdd[0][l], pitch = k1.qdd[1][l], roll = k1.qdd[2][l];
-    const double w = m.weighted[l];
-    m.lift[l] += any_lift[l];
-    m.sum_heave2[l] = std::fma(heave, heave, m.sum_heave2[l]);
-    m.sum_pitch2[l] = std::fma(pitch, pitch, m.sum_pitch2[l]);
-    m.sum_roll2[l] = std::fma(roll, roll, m.sum_roll2[l]);
-    m.peak_heave[l] = std::max(m.peak_heave[l], std::abs(heave));
-    m.peak_pitch[l] = std::max(m.peak_pitch[l], std::abs(pitch));
-    m.peak_roll[l] = std::max(m.peak_roll[l], std::abs(roll));
-    m.sum_wk2[l] = std::fma(w, w, m.sum_wk2[l]);
-    m.sum_wk4_dt[l] = std::fma(w * w * w * w, dt, m.sum_wk4_dt[l]);
-  }
-}
-
-template <int W, bool kFast>
-void BlockKernel<W, kFast>::accumulate_frame_lanes(const BlockForces<W>& f, const BlockRoad& road, double x_m) {
-  BlockFrame<W>& m = frame_;
-  const double road_twist = road_twist_m(road.height);
-  m.sum_road2 = std::fma(road_twist, road_twist, m.sum_road2);
-  m.peak_road = std::max(m.peak_road, std::abs(road_twist));
-  if (!m.started) {
-    m.started = true;
-    m.window_start_x_m = x_m;
-    frame_pass<true>(f);
-  } else {
-    frame_pass<false>(f);
-  }
-}
-
-template <int W, bool kFast>
-template <bool kFirst>
-void BlockKernel<W, kFast>::frame_pass(const BlockForces<W>& __restrict f) {
-  BlockFrame<W>& __restrict m = frame_;
-  // The twist and its sums over the lanes (it vectorises).
-  constexpr int kAll = kFatigueChannels * W;
-  alignas(kLaneAlignment) double twist_N[W];
-  for (int l = 0; l < W; ++l) {
-    double dev[kCorners], y[kCorners];
-#pragma GCC unroll 4
-    for (int i = 0; i < kCorners; ++i) {
-      dev[i] = f.strut[i][l] - a_.strut_static[i][l];
-      y[i] = a_.y[i][l];
-    }
-    const double twist = twist_load_N(dev), moment = twist_moment_Nm(y, dev);
-    twist_N[l] = twist;
-    m.sum_twist2[l] = std::fma(twist, twist, m.sum_twist2[l]);
-    m.peak_twist[l] = std::max(m.peak_twist[l], std::abs(twist));
-    m.sum_moment2[l] = std::fma(moment, moment, m.sum_moment2[l]);
-    m.peak_moment[l] = std::max(m.peak_moment[l], std::abs(moment));
-  }
-  // The channels' samples (frame_channels()): the strut forces as they lie in f, then the
-  // twist, so the turning-point test reads them without a copy.
-  static_assert(kTwistChannel == kCorners, "the strut forces, then the twist");
-  const double* __restrict strut_samples = &f.strut[0][0];
-  auto sample = [&](int j) { return j < kCorners * W ? strut_samples[j] : twist_N[j - kCorners * W]; };
-  double* __restrict last = &m.last[0][0];
-  double* __restrict slope = &m.slope[0][0];
-  if constexpr (kFirst) {  // the window's first sample starts every count (Counter::start)
-    for (int j = 0; j < kAll; ++j) {
-      last[j] = sample(j);
-      slope[j] = 0.0;
-    }
-    for (int k = 0; k < kFatigueChannels; ++k) {
-      for (int l = 0; l < W; ++l) {
-        if (counter_[k][l]) counter_[k][l]->start(last[k * W + l]);
-      }
-    }
-    return;
-  }
-  // Every channel of every lane through rainflow::passes_turn, in flat loops.
-  alignas(kLaneAlignment) double point[kAll];
-  alignas(kLaneAlignment) std::int64_t turned[kAll];
-  std::int64_t any[kFatigueChannels] = {};  // integer ORs: a sum of doubles would not vectorise
-  auto test = [&](int j, double x) {
-    double at = last[j], rate = slope[j];
-    point[j] = at;
-    turned[j] = rainflow::passes_turn(x, at, rate) ? 1 : 0;
-    last[j] = at;
-    slope[j] = rate;
-    return turned[j];
-  };
-  for (int k = 0; k < kCorners; ++k) {
-    std::int64_t turns = 0;
-    for (int l = 0; l < W; ++l) turns |= test(k * W + l, strut_samples[k * W + l]);
-    any[k] = turns;
-  }
-  for (int l = 0; l < W; ++l) any[kTwistChannel] |= test(kCorners * W + l, twist_N[l]);
-  // The points wait in one short list (written in order, so it stays in cache) and go to
-  // their counters in a batch: each counter is heap memory of its own lane, and reaching
-  // one in the middle of the step's work missed the cache at nearly every turn.
-  for (int k = 0; k < kFatigueChannels; ++k) {
-    if (any[k] == 0) continue;  // most steps, most channels: no lane turned
-    std::uint64_t bits = 0;
-#pragma omp simd reduction(| : bits)
-    for (int l = 0; l < W; ++l) bits |= static_cast<std::uint64_t>(turned[k * W + l]) << l;
-    for (bits &= counted_lanes_; bits != 0; bits &= bits - 1) {
-      const int l = __builtin_ctzll(bits);
-      pending_[pending_count_++] = {point[k * W + l], counter_[k][l]};
-    }
-  }
-  if (pending_count_ > kPendingTurns - kAll) flush_turns();
-}
-
-template <int W, bool kFast>
-void BlockKernel<W, kFast>::flush_turns() {
-  for (int n = 0; n < pending_count_; ++n) pending_[n].counter->push(pending_[n].point);
-  pending_count_ = 0;
-}
-
-template <int W, bool kFast>
-void BlockKernel<W, kFast>::store_metrics(int l, Accumulator& a, double end_x_m) const {
-  const BlockMetrics<W>& m = metrics_;
-  const BlockFrame<W>& frame = frame_;
-  Accumulator::Frame& af = a.frame;
-  af.sum_twist2 = frame.sum_twist2[l];
-  af.peak_twist = frame.peak_twist[l];
-  af.sum_moment2 = frame.sum_moment2[l];
-  af.peak_moment = frame.peak_moment[l];
-  af.sum_road2 = frame.sum_road2;
-  af.peak_road = frame.peak_road;
-  af.started = frame.started;
-  af.window_start_x_m = frame.window_start_x_m;
-  af.window_end_x_m = end_x_m;
-  for (int k = 0; k < kFatigueChannels; ++k) {
-    if (counter_[k][l]) counter_[k][l]->set_tail(frame.last[k][l], frame.slope[k][l]);
-  }
-  a.samples = m.samples;
-  a.sum_heave2 = m.sum_heave2[l];
-  a.sum_pitch2 = m.sum_pitch2[l];
-  a.sum_roll2 = m.sum_roll2[l];
-  a.peak_heave = m.peak_heave[l];
-  a.peak_pitch = m.peak_pitch[l];
-  a.peak_roll = m.peak_roll[l];
-  a.sum_wk2 = m.sum_wk2[l];
-  a.sum_wk4_dt = m.sum_wk4_dt[l];
-  for (int i = 0; i < kCorners; ++i) {
-    a.sum_travel2[i] = m.sum_travel2[i][l];
-    a.sum_tyre_ratio2[i] = m.sum_tyre2[i][l];
-  }
-  a.max_use = m.max_use[l];
-  a.min_use = m.min_use[l];
-  a.hits = static_cast<long>(m.hits[l]);
-  a.lift_samples = static_cast<long>(m.lift[l]);
-  a.energy_J = m.energy[l];
 }
 
 template <int W, bool kFast>
@@ -872,7 +519,7 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
     StepInputs in;  // the drive and road at the step's four stages
     step_inputs(scenario, wheelbase_, t, x, u, in);
     const std::array<Drive, 4>& d = in.drive;
-    const BlockRoad* roads = in.road;
+    const CornerRoad* roads = in.road;
     const bool in_window = t >= scenario.warmup_s - 1e-12;
 
     if constexpr (W == 1) {
@@ -889,10 +536,7 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
         Lane& lane = lanes_[l];
         for (int i = 0; i < kCorners && lane.running; ++i) {
           if (lane.config.strut[i].gas_locked(forces.stroke[i][l])) {
-            lane.result.status = RunStatus::diverged;
-            lane.result.reason = std::string("strut ") + corner_name(i) +
-                                 ": gas volume at its co-volume (strut locked) at t = " + format_time(t);
-            lane.running = false;
+            end_locked(lane, i, t);
             --running;
           }
         }
@@ -904,13 +548,13 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
       for (int l = 0; l < count_; ++l) control_lane(l, forces, d[0]);
       for (int i = 0; i < kCorners; ++i) {
         for (int l = 0; l < W; ++l) {
-          k1.xed[i][l] = (x_cmd_[i][l] - state_.xe[i][l]) * a_.inv_tau[i][l];
-          stage.xe[i][l] = stage_value(state_.xe[i][l], k1.xed[i][l], dt / 2);
+          k1.xed[i][l] = valve_rate(x_cmd_[i][l], state_.xe[i][l], a_.inv_tau[i][l]);
+          stage.xe[i][l] = stage_value<true>(state_.xe[i][l], k1.xed[i][l], dt / 2);
         }
       }
     }
-    accumulate_lanes(k1, forces, wk, dt, in_window);
-    if (frame_on_ && in_window) accumulate_frame_lanes(forces, roads[0], d[0].x_m);
+    sums_.add(a_, k1, forces, wk, dt, in_window);
+    if (sums_.frame_on() && in_window) sums_.add_frame(a_, forces, roads[0], d[0].x_m);
     if (has_points_) {
       for (int l = 0; l < count_; ++l)
         accumulate_points(lanes_[l], {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, wk, in_window);
@@ -934,9 +578,7 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
       for (int l = 0; l < count_; ++l) {
         Lane& lane = lanes_[l];
         if (lane.running && !std::isfinite(sum[l])) {
-          lane.result.status = RunStatus::diverged;
-          lane.result.reason = "the state became non-finite at t = " + format_time(t + dt);
-          lane.running = false;
+          end_nonfinite(lane, t + dt);
           --running;
         }
         // A lane that stopped is still integrated with the others (its numbers are never
@@ -948,10 +590,10 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
     }
     advance_drive(d, dt, x, u);
   }
-  flush_turns();
+  sums_.flush_turns();
   for (int l = 0; l < count_; ++l) {
     if (lanes_[l].result.status != RunStatus::ok) continue;
-    store_metrics(l, lanes_[l].acc, x);
+    sums_.store(l, lanes_[l].acc, x);
     finish_metrics(lanes_[l], dt);
   }
 }
@@ -978,13 +620,13 @@ void BlockKernel<W, kFast>::control_lane(int l, const BlockForces<W>& forces, co
 
 template <int W, bool kFast>
 void BlockKernel<W, kFast>::record(TimeSeries& series, double t, const Drive& d, const BlockRate<W>& k1,
-                                   const BlockForces<W>& f, const BlockRoad& road) const {
+                                   const BlockForces<W>& f, const CornerRoad& road) const {
   constexpr int l = 0;
   std::vector<double> row = {t, d.x_m};
   for (int k = 0; k < 3; ++k) row.push_back(state_.q[k][l]);
   for (int k = 0; k < 3; ++k) row.push_back(state_.qd[k][l]);
   for (int k = 0; k < 3; ++k) row.push_back(k1.qdd[k][l]);
-  row.push_back(metrics_.weighted[l]);
+  row.push_back(sums_.weighted(l));
   for (int i = 0; i < kCorners; ++i) {
     row.insert(row.end(), {state_.q[3 + i][l], f.stroke[i][l], f.velocity[i][l], f.strut[i][l],
                            f.damper[i][l], state_.xe[i][l], x_cmd_[i][l], f.tyre[i][l],

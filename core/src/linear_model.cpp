@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "hydroride/constants.hpp"
-#include "simulation_parts.hpp"
+#include "lane.hpp"
 
 namespace hydroride {
 

@@ -7,8 +7,9 @@
 
 #include <algorithm>
 
-#include "batch_kernel.hpp"
+#include "block_layout.hpp"
 #include "kernels.hpp"
+#include "lane.hpp"
 
 namespace hydroride {
 

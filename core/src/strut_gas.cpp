@@ -1,30 +1,20 @@
-// The van der Waals equation of the nitrogen charge (MODEL.md 3.1): the amount of gas a
-// precharge holds, and the pressure of that amount in a volume.
+// The precharge's gas (MODEL.md 3.1): the amount a precharge holds, solved from the van
+// der Waals law (strut_law::VdwResidual), and the pressure of an amount in a volume
+// (strut_law::gas_pressure_Pa, isothermal).
 #include <cmath>
 #include <stdexcept>
 
 #include "hydroride/constants.hpp"
 #include "hydroride/strut.hpp"
+#include "hydroride/strut_law.hpp"
 
 namespace hydroride {
 
-namespace {
-
-// Residual of (P + a n^2/V^2)(V - n b) - n R T and its derivative in n.
-struct VdwResidual {
-  double P, V, RT, a, b;
-  double value(double n) const { return (P + a * n * n / (V * V)) * (V - n * b) - n * RT; }
-  double slope(double n) const {
-    return 2.0 * a * n / (V * V) * (V - n * b) - (P + a * n * n / (V * V)) * b - RT;
-  }
-};
-
-}  // namespace
-
 double vdw_pressure_Pa(const VanDerWaalsConstants& c, double moles, double volume_m3,
                        double temperature_K) {
-  return moles * kGasConstant_J_per_molK * temperature_K / (volume_m3 - moles * c.b_m3_per_mol) -
-         c.a_Pa_m6_per_mol2 * moles * moles / (volume_m3 * volume_m3);
+  const double process_constant = moles * kGasConstant_J_per_molK * temperature_K;  // n R T
+  return strut_law::gas_pressure_Pa<true>(volume_m3, moles * c.b_m3_per_mol, 0.0,
+                                          c.a_Pa_m6_per_mol2 * moles * moles, process_constant, 1.0);
 }
 
 double vdw_moles(const VanDerWaalsConstants& c, double pressure_Pa, double volume_m3,
@@ -32,8 +22,8 @@ double vdw_moles(const VanDerWaalsConstants& c, double pressure_Pa, double volum
   if (!(pressure_Pa > 0.0 && volume_m3 > 0.0 && temperature_K > 0.0 && c.a_Pa_m6_per_mol2 >= 0.0 &&
         c.b_m3_per_mol >= 0.0))
     throw std::invalid_argument("vdw_moles: pressure, volume and temperature must be > 0, a and b >= 0");
-  const VdwResidual f{pressure_Pa, volume_m3, kGasConstant_J_per_molK * temperature_K,
-                      c.a_Pa_m6_per_mol2, c.b_m3_per_mol};
+  const strut_law::VdwResidual f{pressure_Pa, volume_m3, kGasConstant_J_per_molK * temperature_K,
+                                      c.a_Pa_m6_per_mol2, c.b_m3_per_mol};
   const double ideal = pressure_Pa * volume_m3 / f.RT;
 
   // The residual is P V > 0 at n = 0 and negative at n = V / b (or, with b = 0, somewhere

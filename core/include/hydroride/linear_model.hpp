@@ -61,7 +61,7 @@ struct LinearTruck {
   std::array<double, kCorners> linear_c_Nspm{};   // linear struts
   std::array<double, kCorners> valve_opening{};   // statistical: the fixed opening
   std::vector<StrutModel> struts;                 // per corner, for the damper law
-  // A wanted-force law's gains (the simulator's, see simulation_parts.hpp): F*_i =
+  // A wanted-force law's gains (the simulator's, see core/src/lane_maths.hpp): F*_i =
   // body zs_i' + wheel zu_i' + heave z' + pitch theta' + roll phi'
   // + net_pitch M_net,y + net_roll M_net,x.
   std::array<double, kCorners> k_body{}, k_wheel{}, k_heave{}, k_pitch{}, k_roll{},

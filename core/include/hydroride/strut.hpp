@@ -190,11 +190,11 @@ inline double StrutModel::spring_force_N(double stroke_m) const {
 }
 
 inline double StrutModel::gas_volume_m3(double stroke_m) const {
-  return volume0_m3_ - piston_area_m2_ * stroke_m;
+  return strut_law::gas_volume_m3(volume0_m3_, piston_area_m2_, stroke_m);
 }
 
 inline bool StrutModel::gas_locked(double stroke_m) const {
-  return type_ == StrutType::hydropneumatic && gas_volume_m3(stroke_m) <= co_volume_m3_;
+  return type_ == StrutType::hydropneumatic && strut_law::gas_locked(gas_volume_m3(stroke_m), co_volume_m3_);
 }
 
 inline double StrutModel::gas_pressure_Pa(double stroke_m) const {

@@ -1,10 +1,13 @@
 // The strut's force laws (MODEL.md 3) as plain functions of their coefficients, so the
 // one-strut model (StrutModel) and the simulator's batched kernel, which keeps the same
-// coefficients lane by lane, compute each force with the very same arithmetic.
+// coefficients lane by lane, compute each force from one written formula.
 //
 // Template flags select a branch at compile time where the batched kernel needs a loop
 // free of library calls (pow, tanh) to vectorise; the runtime callers pick the flag from
-// the coefficient, so both paths give identical numbers.
+// the coefficient, so both paths take the same branch. Where the kernel fuses products
+// (std::fma) and StrutModel does not, a function says so: those two agree to round-off.
+// Everything here is inline, allocation-free and never throws; a volume past the gas's
+// lock gives a huge finite force, and the caller's lock test (gas_locked()) ends the run.
 #pragma once
 
 #include <algorithm>
@@ -12,23 +15,74 @@
 
 namespace hydroride::strut_law {
 
-// Absolute gas pressure of the process law P = K / (V - n b)^gamma - a n^2 / V^2.
-// Past the lock the volume is held `min_free_m3` above n b: the force is then huge but
-// finite, and the caller's lock check is what ends the run.
+// ---- Gas spring (MODEL.md 3.1): the van der Waals law (P + a n^2/V^2)(V - n b)^gamma = K,
+// with gamma = 1 and K = n R T isothermal. Written here once, in its three uses: the
+// amount of gas of a precharge (vdw_residual), the pressure at a volume (gas_pressure_Pa,
+// isothermal_gas_law), the lock test (gas_locked).
+
+// The gas law as an equation in the amount n at pressure P, volume V, R T (isothermal):
+// (P + a n^2/V^2)(V - n b) - n R T, zero at the precharge's n, and its slope in n (for
+// Newton: StrutModel's set-up, vdw_moles()).
+struct VdwResidual {
+  double P, V, RT, a, b;
+  double value(double n) const { return (P + a * n * n / (V * V)) * (V - n * b) - n * RT; }
+  double slope(double n) const {
+    return 2.0 * a * n / (V * V) * (V - n * b) - (P + a * n * n / (V * V)) * b - RT;
+  }
+};
+
+// Gas volume at stroke s: V = V0 - A1 s. Plain in StrutModel and in every lock test; the
+// batched kernel's force takes it fused.
+template <bool kFused = false>
+inline double gas_volume_m3(double volume0_m3, double piston_area_m2, double stroke_m) {
+  if constexpr (kFused) {
+    return std::fma(-piston_area_m2, stroke_m, volume0_m3);
+  } else {
+    return volume0_m3 - piston_area_m2 * stroke_m;
+  }
+}
+// The strut has locked when its gas is at or below the co-volume n b (MODEL.md 6: the run
+// ends diverged).
+inline bool gas_locked(double volume_m3, double co_volume_m3) { return volume_m3 <= co_volume_m3; }
+
+// The isothermal pressure K / (V - n b) - a n^2 / V^2 as one fraction, numerator /
+// denominator = (K V^2 - a n^2 (V - n b)) / ((V - n b) V^2), so a caller pays one division
+// (the batched kernel shares it with the orifice force, gas_and_orifice()). The volume is
+// held at `lock_volume_m3` = n b + V_min at least: past the lock the pressure is huge but
+// finite. K and a n^2 may come premultiplied by a common factor (the kernel's A1: then the
+// fraction is a force). kFused fuses K V^2 into the numerator's difference (the kernel).
+struct GasLawFraction {
+  double numerator, denominator;
+};
+template <bool kFused>
+inline GasLawFraction isothermal_gas_law(double volume_m3, double lock_volume_m3, double co_volume_m3,
+                                         double process_constant, double attraction) {
+  const double volume = std::max(volume_m3, lock_volume_m3);
+  const double free_volume = volume - co_volume_m3;
+  const double volume2 = volume * volume;
+  const double numerator = kFused ? std::fma(process_constant, volume2, -(attraction * free_volume))
+                                  : process_constant * volume2 - attraction * free_volume;
+  return {numerator, free_volume * volume2};
+}
+
+// Absolute gas pressure of the process law P = K / (V - n b)^gamma - a n^2 / V^2, the
+// volume held `min_free_m3` above n b at least.
 template <bool kIsothermal>
 inline double gas_pressure_Pa(double volume_m3, double co_volume_m3, double min_free_m3,
                               double attraction_Pa_m6, double process_constant,
                               [[maybe_unused]] double exponent) {
-  const double volume = std::max(volume_m3, co_volume_m3 + min_free_m3);
-  const double free_volume = volume - co_volume_m3;
-  const double volume2 = volume * volume;
   if constexpr (kIsothermal) {
-    // K / (V - nb) - a n^2 / V^2 over one common denominator: one division, not two.
-    return (process_constant * volume2 - attraction_Pa_m6 * free_volume) / (free_volume * volume2);
+    const GasLawFraction p = isothermal_gas_law<false>(volume_m3, co_volume_m3 + min_free_m3, co_volume_m3,
+                                                       process_constant, attraction_Pa_m6);
+    return p.numerator / p.denominator;
   } else {
-    return process_constant * std::pow(free_volume, -exponent) - attraction_Pa_m6 / volume2;
+    const double volume = std::max(volume_m3, co_volume_m3 + min_free_m3);
+    const double free_volume = volume - co_volume_m3;
+    return process_constant * std::pow(free_volume, -exponent) - attraction_Pa_m6 / (volume * volume);
   }
 }
+
+// ---- Damper and stops (MODEL.md 3.2, 3.3).
 
 // The elastomer stops cannot pull: beyond s_max the force only pushes the strut out
 // (>= 0), below 0 it only pulls it in (<= 0), even when a fast rebound would make
@@ -105,13 +159,14 @@ inline double onoff_opening(double body_velocity_mps, double velocity_mps, doubl
   return std::abs(velocity_mps) < hold_velocity_mps ? hold : wanted;
 }
 
-// The gas force (isothermal, less an offset: the atmosphere's push and the static force)
-// and the square-law orifice force together, with one division for both: the batched
-// kernel's common case, where divisions bound the speed. The coefficients come
-// premultiplied (lock volume n b + V_min, K A1, a n^2 A1, (rho A2 / 2) A2^2) and the
-// products are fused (std::fma, correctly rounded, so every vector width gives the same
-// bits). Equal to gas_pressure_Pa<true> A1 - offset and orifice_force_N<true> up to
-// round-off.
+// ---- The batched kernel's fused form of the common strut (isothermal gas, square-law
+// orifices): the gas force less an offset (the atmosphere's push and the static force),
+// (P - P_atm) A1 - F_static, from the gas law's fraction (isothermal_gas_law), and the
+// orifice force, with one division for both (divisions bound the kernel's speed). The
+// coefficients come premultiplied (lock volume n b + V_min, K A1, a n^2 A1,
+// (rho A2 / 2) A2^2) and the products are fused (std::fma, correctly rounded, so every
+// vector width gives the same bits). Equal to gas_pressure_Pa<true> A1 - offset and
+// orifice_force_N<true> to round-off, not bit for bit.
 struct GasAndOrifice {
   double gas_N, orifice_N;
 };
@@ -119,15 +174,12 @@ inline GasAndOrifice gas_and_orifice(double volume_m3, double lock_volume_m3, do
                                      double gas_constant_A1, double attraction_A1,
                                      double offset_N, double velocity_mps, double flow_area,
                                      double orifice_coefficient, double relief_force_N) {
-  const double volume = std::max(volume_m3, lock_volume_m3);
-  const double free_volume = volume - co_volume_m3;
-  const double volume2 = volume * volume;
-  const double gas_denominator = free_volume * volume2;
+  const GasLawFraction gas_A1 =
+      isothermal_gas_law<true>(volume_m3, lock_volume_m3, co_volume_m3, gas_constant_A1, attraction_A1);
   const double area2 = flow_area * flow_area;
-  const double inv = 1.0 / (gas_denominator * area2);
-  const double gas = std::fma(std::fma(gas_constant_A1, volume2, -(attraction_A1 * free_volume)),
-                              area2 * inv, -offset_N);
-  const double force = orifice_coefficient * (velocity_mps * velocity_mps) * (gas_denominator * inv);
+  const double inv = 1.0 / (gas_A1.denominator * area2);
+  const double gas = std::fma(gas_A1.numerator, area2 * inv, -offset_N);
+  const double force = orifice_coefficient * (velocity_mps * velocity_mps) * (gas_A1.denominator * inv);
   return {gas, std::copysign(std::min(force, relief_force_N), velocity_mps)};
 }
 

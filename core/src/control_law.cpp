@@ -1,0 +1,81 @@
+// The control laws (MODEL.md 5): a candidate's law reduced to per-corner gains, and the
+// valve commands of one control sample through StrutModel's inverse valve map.
+#include "control_law.hpp"
+
+#include <algorithm>
+
+#include "hydroride/strut_law.hpp"
+#include "lane_maths.hpp"
+
+namespace hydroride::detail {
+
+// A body moment M is realised with no net vertical force: pitch -M / (2L) on each front
+// strut and +M / (2L) on each rear strut, roll +-M w_axle / t_axle on the left / right
+// strut of each axle.
+ControlGains control_gains(const LaneConfig& c) {
+  const ControllerParams& p = c.control;
+  ControlGains g;
+  if (p.law == ControlLaw::passive) g.mode = ControlGains::fixed_opening;
+  if (p.law == ControlLaw::skyhook_onoff) g.mode = ControlGains::on_off;
+  for (int i = 0; i < kCorners; ++i) {
+    g.opening[i] = std::clamp(p.passive_opening, c.strut[i].min_opening(), 1.0);
+    const double pitch_share = (corner_axle(i) == Axle::front ? -1.0 : 1.0) / (2.0 * c.wheelbase_m);
+    const double roll_share = (corner_is_left(i) ? 1.0 : -1.0) * c.axle_weight[i] / c.strut_spacing[i];
+    switch (p.law) {
+      case ControlLaw::skyhook:
+        g.body[i] = -c.c_sky[i];
+        break;
+      case ControlLaw::groundhook:
+        g.wheel[i] = c.c_gnd[i];
+        break;
+      case ControlLaw::hybrid:
+        g.body[i] = -p.hybrid_alpha * c.c_sky[i];
+        g.wheel[i] = (1.0 - p.hybrid_alpha) * c.c_gnd[i];
+        break;
+      case ControlLaw::modal_skyhook:
+        g.heave[i] = -c.c_heave * c.axle_weight[i] / 2.0;
+        g.pitch[i] = -c.c_pitch * pitch_share;
+        g.roll[i] = -c.c_roll * roll_share;
+        break;
+      case ControlLaw::compensated_skyhook:
+        g.body[i] = -c.c_sky[i];
+        g.net_pitch[i] = -p.k_pitch * pitch_share;  // M_c = -k M_net
+        g.net_roll[i] = -p.k_roll * roll_share;
+        break;
+      case ControlLaw::passive:
+      case ControlLaw::skyhook_onoff:
+        break;
+    }
+  }
+  return g;
+}
+
+void control(const LaneConfig& c, const LaneState& s, const CornerForces& f, const Drive& drive,
+             std::array<double, kCorners>& x_cmd) {
+  double x[kCorners], y[kCorners], spring_dev[kCorners];
+  for (int i = 0; i < kCorners; ++i) {
+    x[i] = c.x[i];
+    y[i] = c.y[i];
+    spring_dev[i] = f.spring_dev[i];
+  }
+  const NetMoments net = net_moments<false>(x, y, spring_dev, c.sprung_h_pitch, c.sprung_h_roll,
+                                            c.weight_h_pitch, c.weight_h_roll, s.q[1], s.q[2],
+                                            drive.ax_mps2, drive.ay_mps2);
+  const ControlGains& g = c.gains;
+  for (int i = 0; i < kCorners; ++i) {
+    const double zsd = body_at_corner<false>(c.x[i], c.y[i], s.qd[0], s.qd[1], s.qd[2]);
+    const double v = f.velocity[i];
+    const StrutModel& strut = c.strut[i];
+    if (g.mode == ControlGains::fixed_opening) {
+      x_cmd[i] = g.opening[i];
+    } else if (g.mode == ControlGains::on_off) {
+      x_cmd[i] = strut_law::onoff_opening(zsd, v, x_cmd[i], strut.hold_velocity_mps(), strut.min_opening());
+    } else {
+      const CornerGains k{g.body[i], g.wheel[i], g.heave[i], g.pitch[i], g.roll[i], g.net_pitch[i], g.net_roll[i]};
+      const double wanted = wanted_force_N<false>(k, zsd, s.qd[3 + i], s.qd[0], s.qd[1], s.qd[2], net);
+      x_cmd[i] = strut.opening_for_force(wanted, v, x_cmd[i]);
+    }
+  }
+}
+
+}  // namespace hydroride::detail
