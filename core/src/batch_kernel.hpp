@@ -155,6 +155,16 @@ class BlockKernel {
                   s.q[2][l], s.qd[2][l], s.q[3 + i][l], s.qd[3 + i][l], s.xe[i][l], road.height[i],
                   road.rate[i]);
   }
+  // Keeps corner i of lane l's forces for control, metrics and recording (the tyre and
+  // strut ones absolute).
+  [[gnu::always_inline]] inline void keep_forces(int i, int l, const Corner& c, BlockForces<W>& f) const {
+    f.stroke[i][l] = c.stroke;
+    f.velocity[i][l] = c.velocity;
+    f.spring_dev[i][l] = c.spring_dev;
+    f.damper[i][l] = c.damper;
+    f.tyre[i][l] = c.tyre_dev + a_.tyre_static[i][l];
+    f.strut[i][l] = c.strut_dev + a_.strut_static[i][l];
+  }
   // z - x theta at the axle of corner i (both corners of an axle sit at the same x).
   [[gnu::always_inline]] inline double axle_point(int i, int l, double z, double theta) const {
     return at_axle<true>(a_.x[i][l], z, theta);
@@ -293,14 +303,7 @@ void BlockKernel<W, kFast>::rate(const BlockState<W>& __restrict s, const Corner
       r.qdd[3 + i][l] = c.wheel_acc;
       r.xed[i][l] = valve_rate(x_cmd_[i][l], s.xe[i][l], a_.inv_tau[i][l]);
       dev[l][i] = c.strut_dev;
-      if constexpr (kKeepForces) {
-        f.stroke[i][l] = c.stroke;
-        f.velocity[i][l] = c.velocity;
-        f.spring_dev[i][l] = c.spring_dev;
-        f.damper[i][l] = c.damper;
-        f.tyre[i][l] = c.tyre_dev + a_.tyre_static[i][l];
-        f.strut[i][l] = c.strut_dev + a_.strut_static[i][l];
-      }
+      if constexpr (kKeepForces) keep_forces(i, l, c, f);
     }
   }
   for (int l = 0; l < W; ++l) body_acc(l, dev[l], s.q[1][l], s.q[2][l], d, r.qdd[0][l], r.qdd[1][l], r.qdd[2][l]);
@@ -378,12 +381,7 @@ void BlockKernel<W, kFast>::fused_first_stage(const CornerRoad& __restrict road,
       if constexpr (!kStops) least = stop_margin(i, l, c.stroke, least);
       qdd[3 + i] = c.wheel_acc;
       dev[i] = c.strut_dev;
-      f.stroke[i][l] = c.stroke;
-      f.velocity[i][l] = c.velocity;
-      f.spring_dev[i][l] = c.spring_dev;
-      f.damper[i][l] = c.damper;
-      f.tyre[i][l] = c.tyre_dev + a_.tyre_static[i][l];
-      f.strut[i][l] = c.strut_dev + a_.strut_static[i][l];
+      keep_forces(i, l, c, f);
       locked = lock_flag(i, l, c.stroke, locked);
     }
     f.locked[l] = locked;
