@@ -242,9 +242,8 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
   const double v = c.velocity;
   if constexpr (kFast) {
     const double volume = strut_law::gas_volume_m3<true>(a_.volume0[i][l], a_.piston_area[i][l], c.stroke);
-    const double opening = std::min(std::max(xe, a_.min_opening[i][l]), 1.0);  // std::clamp's values
-    const double fixed = a_.fixed_area[i][l], compression = a_.compression_area[i][l];
-    const double area = std::fma(a_.valve_area[i][l], opening, v > 0.0 ? compression : fixed);
+    const double area = strut_law::flow_area_fused_m2(v, xe, a_.min_opening[i][l], a_.fixed_area[i][l],
+                                                      a_.compression_area[i][l], a_.valve_area[i][l]);
     const auto gas = strut_law::gas_and_orifice(volume, a_.lock_volume[i][l], a_.co_volume[i][l],
                                                 a_.gas_A1[i][l], a_.attraction_A1[i][l],
                                                 a_.gas_offset[i][l], v, area, a_.orifice_coeff[i][l],
@@ -264,10 +263,10 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
     c.damper = strut.damper_force_N(v, xe);
   }
   c.strut_dev = c.spring_dev + c.damper;
-  // The tyre cannot pull: its force k (h - zu) + c (h' - zu') + F_static stays >= 0.
-  c.tyre_dev = std::max(a_.neg_tyre_static[i][l],
-                        std::fma(a_.tyre_c[i][l], road_rate - zud, a_.tyre_k[i][l] * (road_height - zu)));
-  c.wheel_acc = (c.tyre_dev - c.strut_dev) * a_.inv_unsprung[i][l];
+  c.tyre_dev = tyre_force<true>(a_.tyre_k[i][l], a_.tyre_c[i][l], a_.tyre_static[i][l], a_.neg_tyre_static[i][l],
+                                road_height - zu, road_rate - zud)
+                   .deviation_N;
+  c.wheel_acc = wheel_acceleration(c.tyre_dev, c.strut_dev, a_.inv_unsprung[i][l]);
   return c;
 }
 

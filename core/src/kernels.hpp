@@ -2,9 +2,9 @@
 // translation unit so the block one can be built for the widest vectors (see
 // core/CMakeLists.txt) while the lone one keeps the compiler's scalar tuning.
 // Both run prepared, running lanes (prepare_lane()) to the end of the scenario and leave
-// each lane's result in lane.result (ok with its metrics, or diverged with a reason); they
-// do not throw for a lane that fails. Cost: about one lane-step of the reference loop per
-// lane and step, less at full width (the lanes share the vector registers).
+// each lane's result in lane.result (ok with its metrics, or diverged with a reason); a
+// lane that fails does not make them throw. run_block_lanes() throws std::logic_error when
+// the lanes' wheelbases differ. Cost: see batch_kernel.hpp (`hydroride bench` times it).
 #pragma once
 
 #include <string>

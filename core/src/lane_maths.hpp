@@ -18,6 +18,7 @@
 // throws: the kernel's inner loops inline it.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "hydroride/vehicle.hpp"
@@ -49,6 +50,35 @@ template <bool kFused>
 [[gnu::always_inline]] inline double body_at_corner(double x_m, double y_m, double heave, double pitch,
                                                     double roll) {
   return at_corner<kFused>(y_m, roll, at_axle<kFused>(x_m, heave, pitch));
+}
+
+// The tyre's force (MODEL.md 2): k (h - zu) + c (h' - zu') + F_static, and it cannot
+// pull (>= 0), as the absolute force and its deviation from F_static. The kernel fuses the
+// damping product into the deviation and floors that at -F_static (`neg_static_N`, kept
+// premultiplied); the reference adds F_static first, floors the absolute force at 0 and
+// takes the deviation back off it.
+struct TyreForce {
+  double absolute_N, deviation_N;
+};
+template <bool kFused>
+[[gnu::always_inline]] inline TyreForce tyre_force(double stiffness_Npm, double damping_Nspm, double static_N,
+                                                   double neg_static_N, double deflection_m,
+                                                   double deflection_rate_mps) {
+  if constexpr (kFused) {
+    const double deviation =
+        std::max(neg_static_N, std::fma(damping_Nspm, deflection_rate_mps, stiffness_Npm * deflection_m));
+    return {deviation + static_N, deviation};
+  } else {
+    const double absolute =
+        std::max(0.0, static_N + stiffness_Npm * deflection_m + damping_Nspm * deflection_rate_mps);
+    return {absolute, absolute - static_N};
+  }
+}
+
+// A wheel's acceleration from its tyre's and strut's force deviations: (dF_tyre - dF_strut) / m_u,
+// the static forces balancing (MODEL.md 2).
+[[gnu::always_inline]] inline double wheel_acceleration(double tyre_dev_N, double strut_dev_N, double inv_unsprung) {
+  return (tyre_dev_N - strut_dev_N) * inv_unsprung;
 }
 
 // The body's accelerations (MODEL.md 2) from the four strut force deviations dF_i:

@@ -36,11 +36,10 @@ void evaluate_rate(const LaneConfig& c, const LaneState& s, const CornerRoad& ro
     const double spring = c.strut[i].spring_force_N(stroke) + c.strut[i].stop_force_N(stroke, velocity);
     const double damper = c.strut[i].damper_force_N(velocity, s.xe[i]);
     const double strut_dev = spring + damper - c.strut_static_N[i];
-    // The tyre cannot pull: k (h - zu) + c (h' - zu') + F_static, floored at 0. (The kernel
-    // works with its deviation from F_static, floored at -F_static.)
-    const double tyre = std::max(0.0, c.tyre_static_N[i] + c.tyre_k[i] * (road.height[i] - zu) +
-                                          c.tyre_c[i] * (road.rate[i] - zud));
-    rate.qdd[3 + i] = ((tyre - c.tyre_static_N[i]) - strut_dev) * c.inv_unsprung[i];
+    const TyreForce tyre_force_N = tyre_force<false>(c.tyre_k[i], c.tyre_c[i], c.tyre_static_N[i],
+                                                     -c.tyre_static_N[i], road.height[i] - zu, road.rate[i] - zud);
+    const double tyre = tyre_force_N.absolute_N;
+    rate.qdd[3 + i] = wheel_acceleration(tyre_force_N.deviation_N, strut_dev, c.inv_unsprung[i]);
     rate.xed[i] = valve_rate(x_cmd[i], s.xe[i], c.inv_valve_tau[i]);
     dev[i] = strut_dev;
     if (forces) {

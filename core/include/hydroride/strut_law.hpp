@@ -104,6 +104,15 @@ inline double flow_area_m2(double velocity_mps, double opening, double min_openi
   return fixed_area_m2 + (velocity_mps > 0.0 ? check_area_m2 : 0.0) + valve_full_area_m2 * x;
 }
 
+// flow_area_m2() as the batched kernel takes it: the fixed and check areas summed once
+// (compression_area_m2 = fixed + check) and the valve's product fused. Equal to
+// flow_area_m2() to round-off.
+inline double flow_area_fused_m2(double velocity_mps, double opening, double min_opening, double fixed_area_m2,
+                                 double compression_area_m2, double valve_full_area_m2) {
+  const double x = std::min(std::max(opening, min_opening), 1.0);  // std::clamp's values
+  return std::fma(valve_full_area_m2, x, velocity_mps > 0.0 ? compression_area_m2 : fixed_area_m2);
+}
+
 // Orifice force sign(v) (rho A2 / 2) (A2 |v| / C)^n_e, its magnitude capped at the relief
 // force A2 dP_relief.
 template <bool kSquareLaw>
