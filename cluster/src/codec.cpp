@@ -1,12 +1,17 @@
-// Field by field, in declaration order. Each type's tripwires sit above its encoder: the
-// structured binding fails to compile when a field is added or removed (the count is
-// exact), the sizeof check when a field changes type; both mean "update encode and
-// decode below, then the numbers in the tripwire".
+// The parameter structs (strut, axle, load case, truck, controller) travel as their
+// parameter tables list them; the rest field by field, in declaration order. Each
+// hand-coded type's tripwires sit above its encoder: the structured binding fails to
+// compile when a field is added or removed (the count is exact), the sizeof check when a
+// field changes type; both mean "update encode and decode below, then the numbers in the
+// tripwire".
 #include "hydroride/cluster/codec.hpp"
 
 #include <cstring>
 #include <memory>
+#include <span>
 #include <stdexcept>
+
+#include "hydroride/parameter_tables.hpp"
 
 namespace hydroride::cluster {
 
@@ -95,87 +100,59 @@ Enum get_enum(ByteReader& in, Enum last) {
 #define HYDRORIDE_CODEC_SIZE(type, bytes) static_assert(true)
 #endif
 
-// ---- Struts.
+// ---- Parameter structs: every entry of their tables (hydroride/parameter_tables.hpp), in
+// the table's order; the tables' own static_asserts hold them to their structs.
 
-HYDRORIDE_CODEC_SIZE(VanDerWaalsConstants, 16);
-HYDRORIDE_CODEC_SIZE(StrutParams, 272);
-[[maybe_unused]] void strut_field_count(const StrutParams& p) {
-  [[maybe_unused]] const auto& [f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15, f16, f17, f18,
-                                f19, f20, f21, f22, f23, f24, f25, f26, f27, f28, f29, f30, f31, f32, f33] = p;
-  [[maybe_unused]] const auto& [a, b] = p.gas_constants;
+template <class S>
+void encode_parameters(ByteWriter& out, std::span<const Param<S>> table, const S& s) {
+  for (const Param<S>& p : table) {
+    switch (p.type) {
+      case ParamType::real: out.f64(p.real_of(s)); break;
+      case ParamType::count: out.i32(s.*p.count); break;
+      case ParamType::choice: out.i32(p.get_choice(s)); break;
+      case ParamType::preset: break;  // no member: the values it set travel as reals
+    }
+  }
 }
 
-void encode_strut(ByteWriter& out, const StrutParams& p) {
-  put_enum(out, p.type);
-  for (const double v : {p.bore_m, p.rod_m, p.stroke_m, p.oil_density_kgpm3, p.precharge_Pa, p.gas_volume_m3,
-                         p.precharge_temperature_K, p.gas_constants.a_Pa_m6_per_mol2, p.gas_constants.b_m3_per_mol})
-    out.f64(v);
-  put_enum(out, p.gas_process);
-  out.f64(p.polytropic_exponent);
-  out.i32(p.orifice_count);
-  out.f64(p.orifice_diameter_m);
-  out.f64(p.orifice_discharge_coeff);
-  out.i32(p.check_valve_count);
-  for (const double v : {p.check_ball_radius_m, p.check_port_diameter_m, p.check_lift_m, p.check_discharge_coeff,
-                         p.valve_diameter_m, p.valve_discharge_coeff, p.valve_min_opening, p.valve_time_constant_s,
-                         p.relief_pressure_Pa, p.flow_exponent, p.laminar_damping_Nspm, p.friction_force_N,
-                         p.friction_velocity_mps, p.hold_velocity_mps, p.bumpstop_stiffness_Npm,
-                         p.bumpstop_damping_Nspm, p.spring_stiffness_Npm, p.damping_Nspm})
-    out.f64(v);
-}
-
-StrutParams decode_strut(ByteReader& in) {
-  StrutParams p;
-  p.type = get_enum(in, StrutType::linear);
-  for (double* v : {&p.bore_m, &p.rod_m, &p.stroke_m, &p.oil_density_kgpm3, &p.precharge_Pa, &p.gas_volume_m3,
-                    &p.precharge_temperature_K, &p.gas_constants.a_Pa_m6_per_mol2, &p.gas_constants.b_m3_per_mol})
-    *v = in.f64();
-  p.gas_process = get_enum(in, GasProcess::polytropic);
-  p.polytropic_exponent = in.f64();
-  p.orifice_count = in.i32();
-  p.orifice_diameter_m = in.f64();
-  p.orifice_discharge_coeff = in.f64();
-  p.check_valve_count = in.i32();
-  for (double* v : {&p.check_ball_radius_m, &p.check_port_diameter_m, &p.check_lift_m, &p.check_discharge_coeff,
-                    &p.valve_diameter_m, &p.valve_discharge_coeff, &p.valve_min_opening, &p.valve_time_constant_s,
-                    &p.relief_pressure_Pa, &p.flow_exponent, &p.laminar_damping_Nspm, &p.friction_force_N,
-                    &p.friction_velocity_mps, &p.hold_velocity_mps, &p.bumpstop_stiffness_Npm,
-                    &p.bumpstop_damping_Nspm, &p.spring_stiffness_Npm, &p.damping_Nspm})
-    *v = in.f64();
-  return p;
+template <class S>
+void decode_parameters(ByteReader& in, std::span<const Param<S>> table, S& s) {
+  for (const Param<S>& p : table) {
+    switch (p.type) {
+      case ParamType::real: p.real_of(s) = in.f64(); break;
+      case ParamType::count: s.*p.count = in.i32(); break;
+      case ParamType::choice: {
+        const std::int32_t k = in.i32();
+        if (k < 0 || k >= static_cast<std::int32_t>(p.choices.size()))
+          throw std::runtime_error("cluster codec: an enum value out of range (the ranks run different hydroride builds?)");
+        p.set_choice(s, k);
+        break;
+      }
+      case ParamType::preset: break;
+    }
+  }
 }
 
 // ---- The truck.
 
-HYDRORIDE_CODEC_SIZE(AxleParams, 32);
-HYDRORIDE_CODEC_SIZE(LoadCase, 72);
 HYDRORIDE_CODEC_SIZE(BodyPoint, 56);
 HYDRORIDE_CODEC_SIZE(SnCurve, 24);
 HYDRORIDE_CODEC_SIZE(FatigueParams, 136);
-HYDRORIDE_CODEC_SIZE(TruckParams, 824);
 [[maybe_unused]] void truck_field_count(const TruckParams& t) {
-  [[maybe_unused]] const auto& [a1, a2, a3, a4] = t.front;
-  [[maybe_unused]] const auto& [l1, l2, l3, l4, l5, l6] = t.load_cases.front();
   [[maybe_unused]] const auto& [p1, p2, p3, p4] = t.points.front();
   [[maybe_unused]] const auto& [f1, f2, f3] = t.fatigue;
   [[maybe_unused]] const auto& [n1, n2, n3] = t.fatigue.channels.front();
-  [[maybe_unused]] const auto& [t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11] = t;
 }
 
 void encode_truck(ByteWriter& out, const TruckParams& t) {
-  for (const double v : {t.wheelbase_m, t.pitch_centre_height_m, t.roll_centre_height_m, t.road_track_m}) out.f64(v);
-  for (const AxleParams* a : {&t.front, &t.rear}) {
-    for (const double v : {a->unsprung_mass_kg, a->tyre_stiffness_Npm, a->tyre_damping_Nspm, a->strut_spacing_m})
-      out.f64(v);
-  }
-  encode_strut(out, t.strut_front);
-  encode_strut(out, t.strut_rear);
+  encode_parameters(out, truck_parameters(), t);
+  for (const AxleParams* a : {&t.front, &t.rear}) encode_parameters(out, axle_parameters(), *a);
+  encode_parameters(out, strut_parameters(), t.strut_front);
+  encode_parameters(out, strut_parameters(), t.strut_rear);
   out.u64(t.load_cases.size());
   for (const LoadCase& l : t.load_cases) {
     out.str(l.name);
-    for (const double v : {l.sprung_mass_kg, l.front_axle_share, l.pitch_inertia_kgm2, l.roll_inertia_kgm2,
-                           l.cg_height_m})
-      out.f64(v);
+    encode_parameters(out, load_case_parameters(), l);
   }
   out.u64(t.points.size());
   for (const BodyPoint& p : t.points) {
@@ -199,19 +176,14 @@ std::size_t element_count(ByteReader& in) {
 
 TruckParams decode_truck(ByteReader& in) {
   TruckParams t;
-  for (double* v : {&t.wheelbase_m, &t.pitch_centre_height_m, &t.roll_centre_height_m, &t.road_track_m}) *v = in.f64();
-  for (AxleParams* a : {&t.front, &t.rear}) {
-    for (double* v : {&a->unsprung_mass_kg, &a->tyre_stiffness_Npm, &a->tyre_damping_Nspm, &a->strut_spacing_m})
-      *v = in.f64();
-  }
-  t.strut_front = decode_strut(in);
-  t.strut_rear = decode_strut(in);
+  decode_parameters(in, truck_parameters(), t);
+  for (AxleParams* a : {&t.front, &t.rear}) decode_parameters(in, axle_parameters(), *a);
+  decode_parameters(in, strut_parameters(), t.strut_front);
+  decode_parameters(in, strut_parameters(), t.strut_rear);
   t.load_cases.resize(element_count(in));
   for (LoadCase& l : t.load_cases) {
     l.name = in.str();
-    for (double* v : {&l.sprung_mass_kg, &l.front_axle_share, &l.pitch_inertia_kgm2, &l.roll_inertia_kgm2,
-                      &l.cg_height_m})
-      *v = in.f64();
+    decode_parameters(in, load_case_parameters(), l);
   }
   t.points.resize(element_count(in));
   for (BodyPoint& p : t.points) {
@@ -228,32 +200,18 @@ TruckParams decode_truck(ByteReader& in) {
 
 // ---- The controller.
 
-HYDRORIDE_CODEC_SIZE(ControllerParams, 128);
-[[maybe_unused]] void controller_field_count(const ControllerParams& c) {
-  [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13] = c;
-}
-
 void encode_controller(ByteWriter& out, const ControllerParams& c) {
   out.str(c.name);
-  put_enum(out, c.law);
-  for (const double v : {c.passive_opening, c.c_sky_front_Nspm, c.c_sky_rear_Nspm, c.c_gnd_front_Nspm,
-                         c.c_gnd_rear_Nspm, c.hybrid_alpha, c.c_heave_Nspm, c.c_pitch_Nmspr, c.c_roll_Nmspr,
-                         c.k_pitch, c.k_roll})
-    out.f64(v);
+  encode_parameters(out, controller_parameters(), c);
 }
 
 ControllerParams decode_controller(ByteReader& in) {
   ControllerParams c;
   c.name = in.str();
-  c.law = get_enum(in, ControlLaw::compensated_skyhook);
-  for (double* v : {&c.passive_opening, &c.c_sky_front_Nspm, &c.c_sky_rear_Nspm, &c.c_gnd_front_Nspm,
-                    &c.c_gnd_rear_Nspm, &c.hybrid_alpha, &c.c_heave_Nspm, &c.c_pitch_Nmspr, &c.c_roll_Nmspr,
-                    &c.k_pitch, &c.k_roll})
-    *v = in.f64();
+  decode_parameters(in, controller_parameters(), c);
   return c;
 }
 
-HYDRORIDE_CODEC_SIZE(Candidate, 952);
 [[maybe_unused]] void candidate_field_count(const Candidate& c) {
   [[maybe_unused]] const auto& [truck, controller] = c;
 }

@@ -1,33 +1,21 @@
 #include "hydroride/controller.hpp"
 
-#include <array>
-#include <utility>
+#include <iterator>
 
 namespace hydroride {
 
-namespace {
-constexpr std::array<std::pair<ControlLaw, const char*>, 7> kLawNames{{
-    {ControlLaw::passive, "passive"},
-    {ControlLaw::skyhook, "skyhook"},
-    {ControlLaw::skyhook_onoff, "skyhook_onoff"},
-    {ControlLaw::groundhook, "groundhook"},
-    {ControlLaw::hybrid, "hybrid"},
-    {ControlLaw::modal_skyhook, "modal_skyhook"},
-    {ControlLaw::compensated_skyhook, "compensated_skyhook"},
-}};
-}  // namespace
+static_assert(std::size(kControlLawNames) == static_cast<std::size_t>(ControlLaw::compensated_skyhook) + 1,
+              "a control law without a name in kControlLawNames");
 
 const char* control_law_name(ControlLaw law) {
-  for (const auto& [value, name] : kLawNames) {
-    if (value == law) return name;
-  }
-  return "?";
+  const auto index = static_cast<std::size_t>(law);
+  return index < std::size(kControlLawNames) ? kControlLawNames[index].data() : "?";
 }
 
 bool parse_control_law(const std::string& name, ControlLaw& law) {
-  for (const auto& [value, law_name] : kLawNames) {
-    if (name == law_name) {
-      law = value;
+  for (std::size_t k = 0; k < std::size(kControlLawNames); ++k) {
+    if (name == kControlLawNames[k]) {
+      law = static_cast<ControlLaw>(k);
       return true;
     }
   }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hydroride/parameter_tables.hpp"
+
 namespace hydroride {
 
 namespace {
@@ -18,79 +20,11 @@ std::vector<std::string_view> split(std::string_view key) {
   }
 }
 
-double* axle_value(AxleParams& a, std::string_view field) {
-  if (field == "unsprung_mass_kg") return &a.unsprung_mass_kg;
-  if (field == "tyre_stiffness_Npm") return &a.tyre_stiffness_Npm;
-  if (field == "tyre_damping_Nspm") return &a.tyre_damping_Nspm;
-  if (field == "strut_spacing_m") return &a.strut_spacing_m;
-  return nullptr;
-}
-
-double* load_value(LoadCase& l, std::string_view field) {
-  if (field == "sprung_mass_kg") return &l.sprung_mass_kg;
-  if (field == "front_axle_share") return &l.front_axle_share;
-  if (field == "pitch_inertia_kgm2") return &l.pitch_inertia_kgm2;
-  if (field == "roll_inertia_kgm2") return &l.roll_inertia_kgm2;
-  if (field == "cg_height_m") return &l.cg_height_m;
-  return nullptr;
-}
-
-double* strut_value(StrutParams& s, std::string_view field) {
-  struct Entry { std::string_view name; double StrutParams::*member; };
-  static constexpr Entry kEntries[] = {
-      {"bore_m", &StrutParams::bore_m},
-      {"rod_m", &StrutParams::rod_m},
-      {"stroke_m", &StrutParams::stroke_m},
-      {"oil_density_kgpm3", &StrutParams::oil_density_kgpm3},
-      {"precharge_Pa", &StrutParams::precharge_Pa},
-      {"gas_volume_m3", &StrutParams::gas_volume_m3},
-      {"precharge_temperature_K", &StrutParams::precharge_temperature_K},
-      {"polytropic_exponent", &StrutParams::polytropic_exponent},
-      {"orifice_diameter_m", &StrutParams::orifice_diameter_m},
-      {"orifice_discharge_coeff", &StrutParams::orifice_discharge_coeff},
-      {"check_ball_radius_m", &StrutParams::check_ball_radius_m},
-      {"check_port_diameter_m", &StrutParams::check_port_diameter_m},
-      {"check_lift_m", &StrutParams::check_lift_m},
-      {"check_discharge_coeff", &StrutParams::check_discharge_coeff},
-      {"valve_diameter_m", &StrutParams::valve_diameter_m},
-      {"valve_discharge_coeff", &StrutParams::valve_discharge_coeff},
-      {"valve_min_opening", &StrutParams::valve_min_opening},
-      {"valve_time_constant_s", &StrutParams::valve_time_constant_s},
-      {"relief_pressure_Pa", &StrutParams::relief_pressure_Pa},
-      {"flow_exponent", &StrutParams::flow_exponent},
-      {"laminar_damping_Nspm", &StrutParams::laminar_damping_Nspm},
-      {"friction_force_N", &StrutParams::friction_force_N},
-      {"friction_velocity_mps", &StrutParams::friction_velocity_mps},
-      {"bumpstop_stiffness_Npm", &StrutParams::bumpstop_stiffness_Npm},
-      {"bumpstop_damping_Nspm", &StrutParams::bumpstop_damping_Nspm},
-      {"spring_stiffness_Npm", &StrutParams::spring_stiffness_Npm},
-      {"damping_Nspm", &StrutParams::damping_Nspm},
-  };
-  for (const auto& entry : kEntries) {
-    if (entry.name == field) return &(s.*entry.member);
-  }
-  return nullptr;
-}
-
-double* controller_value(ControllerParams& p, std::string_view field) {
-  struct Entry { std::string_view name; double ControllerParams::*member; };
-  static constexpr Entry kEntries[] = {
-      {"passive_opening", &ControllerParams::passive_opening},
-      {"c_sky_front_Nspm", &ControllerParams::c_sky_front_Nspm},
-      {"c_sky_rear_Nspm", &ControllerParams::c_sky_rear_Nspm},
-      {"c_gnd_front_Nspm", &ControllerParams::c_gnd_front_Nspm},
-      {"c_gnd_rear_Nspm", &ControllerParams::c_gnd_rear_Nspm},
-      {"hybrid_alpha", &ControllerParams::hybrid_alpha},
-      {"c_heave_Nspm", &ControllerParams::c_heave_Nspm},
-      {"c_pitch_Nmspr", &ControllerParams::c_pitch_Nmspr},
-      {"c_roll_Nmspr", &ControllerParams::c_roll_Nmspr},
-      {"k_pitch", &ControllerParams::k_pitch},
-      {"k_roll", &ControllerParams::k_roll},
-  };
-  for (const auto& entry : kEntries) {
-    if (entry.name == field) return &(p.*entry.member);
-  }
-  return nullptr;
+// The designable (real) parameter `field` of `s` in its table, or nullptr.
+template <class S>
+double* table_value(std::span<const Param<S>> table, S& s, std::string_view field) {
+  const Param<S>* param = find_param(table, field);
+  return param && param->designable() ? &param->real_of(s) : nullptr;
 }
 
 }  // namespace
@@ -99,29 +33,23 @@ double* candidate_value(Candidate& candidate, std::string_view key) {
   const auto parts = split(key);
   TruckParams& truck = candidate.truck;
   if (parts[0] == "truck") {
-    if (parts.size() == 2) {
-      if (parts[1] == "wheelbase_m") return &truck.wheelbase_m;
-      if (parts[1] == "pitch_centre_height_m") return &truck.pitch_centre_height_m;
-      if (parts[1] == "roll_centre_height_m") return &truck.roll_centre_height_m;
-      if (parts[1] == "road_track_m") return &truck.road_track_m;
-      return nullptr;
-    }
-    if (parts.size() == 3 && parts[1] == "front") return axle_value(truck.front, parts[2]);
-    if (parts.size() == 3 && parts[1] == "rear") return axle_value(truck.rear, parts[2]);
+    if (parts.size() == 2) return table_value(truck_parameters(), truck, parts[1]);
+    if (parts.size() == 3 && parts[1] == "front") return table_value(axle_parameters(), truck.front, parts[2]);
+    if (parts.size() == 3 && parts[1] == "rear") return table_value(axle_parameters(), truck.rear, parts[2]);
     if (parts.size() == 4 && parts[1] == "load_case") {
       for (auto& load : truck.load_cases) {
-        if (load.name == parts[2]) return load_value(load, parts[3]);
+        if (load.name == parts[2]) return table_value(load_case_parameters(), load, parts[3]);
       }
     }
     return nullptr;
   }
   if (parts[0] == "strut" && parts.size() == 3) {
-    if (parts[1] == "front") return strut_value(truck.strut_front, parts[2]);
-    if (parts[1] == "rear") return strut_value(truck.strut_rear, parts[2]);
+    if (parts[1] == "front") return table_value(strut_parameters(), truck.strut_front, parts[2]);
+    if (parts[1] == "rear") return table_value(strut_parameters(), truck.strut_rear, parts[2]);
     return nullptr;
   }
   if (parts[0] == "controller" && parts.size() == 3 && parts[1] == candidate.controller.name)
-    return controller_value(candidate.controller, parts[2]);
+    return table_value(controller_parameters(), candidate.controller, parts[2]);
   return nullptr;
 }
 

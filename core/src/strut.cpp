@@ -3,6 +3,8 @@
 // the coefficients the inline force functions of strut.hpp use.
 #include "hydroride/strut.hpp"
 
+#include "hydroride/parameter_tables.hpp"
+
 #include <cstdarg>
 #include <cstdio>
 #include <exception>
@@ -23,51 +25,16 @@ std::string printf_string(const char* format, ...) {
 }
 
 // The first parameter that makes the model meaningless (NaN areas, division by zero), or
-// "" when there is none. Files are validated with keys by the loader; this guards values
-// that reach the model another way (an optimiser's candidate, a test).
+// "" when there is none: the table's bounds and rules (parameter_tables.hpp), the ones
+// the file loader applies with the file's name. They guard values that reach the model
+// another way (an optimiser's candidate, a test).
 std::string parameter_problem(const StrutParams& p, double operating_temperature_K) {
-  struct Rule {
-    bool ok;
-    const char* what;
-  };
-  const bool gas = p.type == StrutType::hydropneumatic;
-  const bool polytropic = p.gas_process == GasProcess::polytropic;
-  const Rule rules[] = {
-      {p.stroke_m > 0.0, "stroke_m must be > 0"},
-      {p.bore_m > 0.0, "bore_m must be > 0"},
-      {p.rod_m > 0.0 && p.rod_m < p.bore_m, "rod_m must be within (0, bore_m)"},
-      {p.oil_density_kgpm3 > 0.0, "oil_density_kgpm3 must be > 0"},
-      {!gas || p.precharge_Pa > 0.0, "precharge_Pa must be > 0"},
-      {!gas || p.gas_volume_m3 > 0.0, "gas_volume_m3 must be > 0"},
-      {!gas || p.precharge_temperature_K > 0.0, "precharge_temperature_K must be > 0"},
-      {!gas || operating_temperature_K > 0.0, "the operating temperature must be > 0 K"},
-      {!gas || (p.gas_constants.a_Pa_m6_per_mol2 >= 0.0 && p.gas_constants.b_m3_per_mol >= 0.0),
-       "the van der Waals constants must be >= 0"},
-      {!gas || !polytropic || p.polytropic_exponent >= 1.0, "polytropic_exponent must be >= 1"},
-      {p.orifice_count >= 0 && p.check_valve_count >= 0, "valve counts must be >= 0"},
-      {p.orifice_count == 0 || (p.orifice_diameter_m > 0.0 && p.orifice_discharge_coeff > 0.0),
-       "orifice diameter and discharge coefficient must be > 0"},
-      {p.check_valve_count == 0 ||
-           (p.check_ball_radius_m > 0.0 && p.check_port_diameter_m > 0.0 &&
-            p.check_port_diameter_m < 2.0 * p.check_ball_radius_m && p.check_lift_m >= 0.0 &&
-            p.check_discharge_coeff > 0.0),
-       "check valve: need 0 < port diameter < 2 ball radius, lift >= 0, coefficient > 0"},
-      {p.valve_diameter_m > 0.0 && p.valve_discharge_coeff > 0.0,
-       "valve diameter and discharge coefficient must be > 0"},
-      {p.valve_min_opening > 0.0 && p.valve_min_opening <= 1.0, "valve_min_opening must be within (0, 1]"},
-      {p.valve_time_constant_s > 0.0, "valve_time_constant_s must be > 0"},
-      {p.relief_pressure_Pa > 0.0, "relief_pressure_Pa must be > 0"},
-      {p.flow_exponent > 0.0, "flow_exponent must be > 0"},
-      {p.laminar_damping_Nspm >= 0.0 && p.friction_force_N >= 0.0, "laminar damping and friction must be >= 0"},
-      {p.friction_velocity_mps > 0.0, "friction_velocity_mps must be > 0"},
-      {p.hold_velocity_mps >= 0.0, "hold_velocity_mps must be >= 0"},
-      {p.bumpstop_stiffness_Npm >= 0.0 && p.bumpstop_damping_Nspm >= 0.0, "bump-stop coefficients must be >= 0"},
-      {gas || (p.spring_stiffness_Npm >= 0.0 && p.damping_Nspm >= 0.0),
-       "linear spring_stiffness_Npm and damping_Nspm must be >= 0"},
-  };
-  for (const auto& rule : rules) {
-    if (!rule.ok) return rule.what;
+  if (const ParamProblem problem = strut_parameter_problem(p)) {
+    const Param<StrutParams>* param = find_param(strut_parameters(), problem.key);
+    return problem.key + " = " + value_text(*param, p) + ": " + problem.expectation;
   }
+  if (p.type == StrutType::hydropneumatic && !(operating_temperature_K > 0.0))
+    return "the operating temperature must be > 0 K";
   return "";
 }
 

@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/parameter_tables.hpp"
 #include "hydroride/studies/atomic_file.hpp"
 
 namespace hydroride::optimize {
@@ -37,8 +38,6 @@ std::string toml_float(double value) {
   if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
   return text;
 }
-
-std::string toml_string(const char* value) { return std::string("\"") + value + "\""; }
 
 std::string toml_key(std::string_view key) {
   const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
@@ -135,51 +134,20 @@ void write_fit_json(const std::filesystem::path& file, const DamperFit& fit, con
 }
 
 std::string strut_toml(const StrutParams& p) {
+  // Every key of the strut's kind, in its parameter table's order. The van der Waals
+  // constants go as explicit numbers (they override any named set and read back exactly),
+  // so the named set itself is not written.
   std::ostringstream out;
-  const auto line = [&out](const char* key, const std::string& value) { out << key << " = " << value << "\n"; };
-  const auto real = [&line](const char* key, double value) { line(key, toml_float(value)); };
-  if (p.type == StrutType::linear) {
-    line("type", toml_string("linear"));
-    real("bore_m", p.bore_m);
-    real("rod_m", p.rod_m);
-    real("stroke_m", p.stroke_m);
-    real("spring_stiffness_Npm", p.spring_stiffness_Npm);
-    real("damping_Nspm", p.damping_Nspm);
-  } else {
-    line("type", toml_string("hydropneumatic"));
-    real("bore_m", p.bore_m);
-    real("rod_m", p.rod_m);
-    real("stroke_m", p.stroke_m);
-    real("oil_density_kgpm3", p.oil_density_kgpm3);
-    real("precharge_Pa", p.precharge_Pa);
-    real("gas_volume_m3", p.gas_volume_m3);
-    real("precharge_temperature_K", p.precharge_temperature_K);
-    // Explicit constants: they override any named set and read back exactly.
-    real("vdw_a_Pa_m6_per_mol2", p.gas_constants.a_Pa_m6_per_mol2);
-    real("vdw_b_m3_per_mol", p.gas_constants.b_m3_per_mol);
-    line("gas_process", toml_string(p.gas_process == GasProcess::polytropic ? "polytropic" : "isothermal"));
-    real("polytropic_exponent", p.polytropic_exponent);
-    line("orifice_count", std::to_string(p.orifice_count));
-    real("orifice_diameter_m", p.orifice_diameter_m);
-    real("orifice_discharge_coeff", p.orifice_discharge_coeff);
-    line("check_valve_count", std::to_string(p.check_valve_count));
-    real("check_ball_radius_m", p.check_ball_radius_m);
-    real("check_port_diameter_m", p.check_port_diameter_m);
-    real("check_lift_m", p.check_lift_m);
-    real("check_discharge_coeff", p.check_discharge_coeff);
-    real("valve_diameter_m", p.valve_diameter_m);
-    real("valve_discharge_coeff", p.valve_discharge_coeff);
-    real("valve_min_opening", p.valve_min_opening);
-    real("relief_pressure_Pa", p.relief_pressure_Pa);
-    real("flow_exponent", p.flow_exponent);
-    real("laminar_damping_Nspm", p.laminar_damping_Nspm);
-    real("friction_force_N", p.friction_force_N);
-    real("friction_velocity_mps", p.friction_velocity_mps);
+  const unsigned kind = strut_kind(p);
+  for (const Param<StrutParams>& param : strut_parameters()) {
+    if (!param.applies_to(kind)) continue;
+    switch (param.type) {
+      case ParamType::real: out << param.key << " = " << toml_float(param.real_of(p)) << "\n"; break;
+      case ParamType::count: out << param.key << " = " << p.*param.count << "\n"; break;
+      case ParamType::choice: out << param.key << " = \"" << param.choices[param.get_choice(p)] << "\"\n"; break;
+      case ParamType::preset: break;
+    }
   }
-  real("valve_time_constant_s", p.valve_time_constant_s);
-  real("hold_velocity_mps", p.hold_velocity_mps);
-  real("bumpstop_stiffness_Npm", p.bumpstop_stiffness_Npm);
-  real("bumpstop_damping_Nspm", p.bumpstop_damping_Nspm);
   return out.str();
 }
 

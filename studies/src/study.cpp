@@ -9,6 +9,8 @@
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/metrics.hpp"
+#include "hydroride/parameter_tables.hpp"
+#include "hydroride/studies/parameter_reader.hpp"
 #include "hydroride/studies/road_csv.hpp"
 #include "hydroride/studies/scenario_set.hpp"
 #include "hydroride/studies/scenario_limits.hpp"
@@ -34,17 +36,7 @@ ControllerParams read_controller(TableReader table, const std::string& name) {
     if (table.has("law")) table.fail("law", expected);
     table.fail_table(expected + "; name the law with law = \"...\"");
   }
-  p.passive_opening = table.in_range_or("passive_opening", 0.0, 1.0, p.passive_opening);
-  p.c_sky_front_Nspm = table.non_negative_or("c_sky_front_Nspm", p.c_sky_front_Nspm);
-  p.c_sky_rear_Nspm = table.non_negative_or("c_sky_rear_Nspm", p.c_sky_rear_Nspm);
-  p.c_gnd_front_Nspm = table.non_negative_or("c_gnd_front_Nspm", p.c_gnd_front_Nspm);
-  p.c_gnd_rear_Nspm = table.non_negative_or("c_gnd_rear_Nspm", p.c_gnd_rear_Nspm);
-  p.hybrid_alpha = table.in_range_or("hybrid_alpha", 0.0, 1.0, p.hybrid_alpha);
-  p.c_heave_Nspm = table.non_negative_or("c_heave_Nspm", p.c_heave_Nspm);
-  p.c_pitch_Nmspr = table.non_negative_or("c_pitch_Nmspr", p.c_pitch_Nmspr);
-  p.c_roll_Nmspr = table.non_negative_or("c_roll_Nmspr", p.c_roll_Nmspr);
-  p.k_pitch = table.in_range_or("k_pitch", 0.0, 10.0, p.k_pitch);
-  p.k_roll = table.in_range_or("k_roll", 0.0, 10.0, p.k_roll);
+  read_parameters(table, controller_parameters(), p);  // the law again, and the gains
   table.finish();
   return p;
 }

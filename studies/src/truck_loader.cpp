@@ -1,4 +1,10 @@
+// Reads a truck file: the parameters of [truck], its axles and load cases through their
+// parameter tables (hydroride/parameter_tables.hpp), its body points and fatigue settings
+// here, and both struts (strut_loader.cpp).
 #include "hydroride/studies/truck_loader.hpp"
+
+#include "hydroride/parameter_tables.hpp"
+#include "hydroride/studies/parameter_reader.hpp"
 
 namespace hydroride::studies {
 
@@ -6,10 +12,7 @@ namespace {
 
 AxleParams read_axle(TableReader table) {
   AxleParams axle;
-  axle.unsprung_mass_kg = table.positive("unsprung_mass_kg");
-  axle.tyre_stiffness_Npm = table.positive("tyre_stiffness_Npm");
-  axle.tyre_damping_Nspm = table.non_negative_or("tyre_damping_Nspm", 0.0);
-  axle.strut_spacing_m = table.positive("strut_spacing_m");
+  read_parameters(table, axle_parameters(), axle);
   table.finish();
   return axle;
 }
@@ -17,13 +20,7 @@ AxleParams read_axle(TableReader table) {
 LoadCase read_load_case(TableReader table, const std::string& name) {
   LoadCase load;
   load.name = name;
-  load.sprung_mass_kg = table.positive("sprung_mass_kg");
-  const double share = table.number("front_axle_share");
-  if (!(share > 0.0 && share < 1.0)) table.fail("front_axle_share", "must be within (0, 1)");
-  load.front_axle_share = share;
-  load.pitch_inertia_kgm2 = table.positive("pitch_inertia_kgm2");
-  load.roll_inertia_kgm2 = table.positive("roll_inertia_kgm2");
-  load.cg_height_m = table.positive("cg_height_m");
+  read_parameters(table, load_case_parameters(), load);
   table.finish();
   return load;
 }
@@ -86,10 +83,7 @@ TruckParams read_truck(const StudyDocument& document) {
   TableReader root = TableReader::root(document);
   TableReader truck_table = root.table("truck");
   TruckParams truck;
-  truck.wheelbase_m = truck_table.positive("wheelbase_m");
-  truck.pitch_centre_height_m = truck_table.non_negative_or("pitch_centre_height_m", 0.0);
-  truck.roll_centre_height_m = truck_table.non_negative_or("roll_centre_height_m", 0.0);
-  truck.road_track_m = truck_table.positive("road_track_m");
+  read_parameters(truck_table, truck_parameters(), truck);
   truck.front = read_axle(truck_table.table("front"));
   truck.rear = read_axle(truck_table.table("rear"));
 

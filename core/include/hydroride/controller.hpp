@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace hydroride {
 
@@ -16,6 +17,10 @@ enum class ControlLaw {
   modal_skyhook,        // heave, pitch and roll skyhook forces distributed to the struts
   compensated_skyhook,  // skyhook plus the paper's torque compensation (eqs. 19-22)
 };
+
+// The laws' names in files, in the enum's order.
+inline constexpr std::string_view kControlLawNames[] = {
+    "passive", "skyhook", "skyhook_onoff", "groundhook", "hybrid", "modal_skyhook", "compensated_skyhook"};
 
 const char* control_law_name(ControlLaw law);
 // Parses a law name; false when unknown.

@@ -24,10 +24,12 @@ inline constexpr bool corner_is_left(int corner) { return corner % 2 == 0; }
 const char* corner_name(int corner);  // "front_left", ...
 const char* axle_name(Axle axle);     // "front", "rear"
 
+// The defaults of these structs are those a truck file gets for a key it leaves out
+// (parameter_tables.hpp); a required key's default only shows in `hydroride params`.
 struct AxleParams {           // per corner of the axle
   double unsprung_mass_kg = 7000.0;
   double tyre_stiffness_Npm = 6.0e6;
-  double tyre_damping_Nspm = 5.0e3;
+  double tyre_damping_Nspm = 0.0;
   double strut_spacing_m = 4.0;  // lateral distance between the axle's two struts
 };
 
@@ -50,8 +52,8 @@ struct BodyPoint {
 
 struct TruckParams {
   double wheelbase_m = 5.9;
-  double pitch_centre_height_m = 1.0;
-  double roll_centre_height_m = 1.5;
+  double pitch_centre_height_m = 0.0;
+  double roll_centre_height_m = 0.0;
   double road_track_m = 5.3;  // lateral spacing of the two wheel tracks
   AxleParams front, rear;
   StrutParams strut_front, strut_rear;

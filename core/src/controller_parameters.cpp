@@ -1,0 +1,53 @@
+// The controller's parameter table (parameter_tables.hpp): [controller.<name>].
+#include "hydroride/parameter_tables.hpp"
+
+namespace hydroride {
+
+namespace {
+
+using C = ControllerParams;
+constexpr bool kOptional = false;
+
+constexpr Param<C> law_choice() {
+  Param<C> p;
+  p.key = "law";
+  p.type = ParamType::choice;
+  p.choices = kControlLawNames;
+  p.get_choice = [](const C& c) { return static_cast<int>(c.law); };
+  p.set_choice = [](C& c, int k) { c.law = static_cast<ControlLaw>(k); };
+  p.unit = "-";
+  p.meaning = "control law (default: the controller's name)";
+  return p;
+}
+
+// A modal gain whose default -1 means "derive it from the corner c_sky" (controller.hpp).
+constexpr Param<C> modal(std::string_view key, double C::*member, std::string_view unit, std::string_view meaning) {
+  Param<C> p = real_param(key, member, unit, non_negative(), kOptional, meaning);
+  p.sentinel_default = true;
+  return p;
+}
+
+constexpr Param<C> kController[] = {
+    law_choice(),
+    real_param("passive_opening", &C::passive_opening, "-", closed(0.0, 1.0), kOptional,
+               "valve opening of the passive law, and every law's start"),
+    real_param("c_sky_front_Nspm", &C::c_sky_front_Nspm, "N s/m", non_negative(), kOptional, "skyhook gain, front struts"),
+    real_param("c_sky_rear_Nspm", &C::c_sky_rear_Nspm, "N s/m", non_negative(), kOptional, "skyhook gain, rear struts"),
+    real_param("c_gnd_front_Nspm", &C::c_gnd_front_Nspm, "N s/m", non_negative(), kOptional, "groundhook gain, front struts"),
+    real_param("c_gnd_rear_Nspm", &C::c_gnd_rear_Nspm, "N s/m", non_negative(), kOptional, "groundhook gain, rear struts"),
+    real_param("hybrid_alpha", &C::hybrid_alpha, "-", closed(0.0, 1.0), kOptional, "hybrid: alpha skyhook + (1 - alpha) groundhook"),
+    modal("c_heave_Nspm", &C::c_heave_Nspm, "N s/m", "modal skyhook heave gain (default: sum of c_sky)"),
+    modal("c_pitch_Nmspr", &C::c_pitch_Nmspr, "N m s/rad", "modal skyhook pitch gain (default: sum of c_sky x_i^2)"),
+    modal("c_roll_Nmspr", &C::c_roll_Nmspr, "N m s/rad", "modal skyhook roll gain (default: sum of c_sky y_i^2)"),
+    real_param("k_pitch", &C::k_pitch, "-", closed(0.0, 10.0), kOptional, "pitch torque compensation gain (1: the paper's balance)"),
+    real_param("k_roll", &C::k_roll, "-", closed(0.0, 10.0), kOptional, "roll torque compensation gain (1: the paper's balance)"),
+};
+// The name is the controller's table key, not a parameter.
+static_assert(member_count<ControllerParams>() == sizeof kController / sizeof kController[0] + 1,
+              "a ControllerParams member is missing from its parameter table (core/src/controller_parameters.cpp)");
+
+}  // namespace
+
+std::span<const Param<ControllerParams>> controller_parameters() { return kController; }
+
+}  // namespace hydroride
