@@ -16,7 +16,7 @@ int run_command_line(int argc, char** argv) {
       "hydroride: simulate, tune and fit the semi-active hydro-pneumatic suspension of a\n"
       "mining truck (7-DOF truck, van der Waals struts, ISO 8608 roads, skyhook control).\n"
       "SI units throughout; pressures are absolute. `hydroride <command> --help` explains\n"
-      "each command."};
+      "each command; `hydroride params` lists every parameter a truck or study file sets."};
   app.require_subcommand(1);
   hydroride::app::register_strut_command(app);
   hydroride::app::register_road_command(app);

@@ -6,8 +6,12 @@
 // and `hydroride params`.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+
 #include <bit>
 #include <cstdint>
+#include <cstdio>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -251,7 +255,7 @@ TEST_CASE("every real parameter is a design key naming exactly its field; counts
   CHECK(keys > 60);
 }
 
-TEST_CASE("--set reaches every field through the loader, and only that field") {
+TEST_CASE("a --set of any field reaches that field through the loader, and only it") {
   const Distinct base = distinct_candidate(0);
   const Distinct wanted = distinct_candidate(1);
   const std::string text = truck_toml(base);
@@ -354,4 +358,17 @@ TEST_CASE("hydroride params lists every key of every table with its unit") {
       CHECK_FALSE(p.meaning.empty());
     }
   });
+}
+
+TEST_CASE("hydroride params prints the reference and exits 0") {
+  const std::string command = std::string("\"") + HYDRORIDE_BINARY + "\" params";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  REQUIRE(pipe);
+  std::string output;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0;) output.append(buffer, n);
+  const int status = pclose(pipe.release());
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(output == parameter_reference());
 }

@@ -1,3 +1,4 @@
+// Design keys and the design space: keys resolved through the parameter tables.
 #include "hydroride/design_space.hpp"
 
 #include <cmath>
@@ -20,7 +21,8 @@ std::vector<std::string_view> split(std::string_view key) {
   }
 }
 
-// The designable (real) parameter `field` of `s` in its table, or nullptr.
+// The designable parameter `field` of `s` in its table, or nullptr: every real parameter
+// of the tables (`hydroride params`) is a design key; counts and choices are not.
 template <class S>
 double* table_value(std::span<const Param<S>> table, S& s, std::string_view field) {
   const Param<S>* param = find_param(table, field);
