@@ -21,5 +21,6 @@ void register_fit_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_bench_data_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_modes_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_rainflow_command(CLI::App& app, cluster::CellExecutor& executor);
+void register_params_command(CLI::App& app, cluster::CellExecutor& executor);
 
 }  // namespace hydroride::app

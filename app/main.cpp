@@ -40,6 +40,8 @@ const Command kCommands[] = {
     {"bench", "Time the batched evaluator; writes its figures to results/bench", hydroride::app::register_bench_command},
     {"rainflow", "Rainflow-count one column of a CSV (ASTM E1049), e.g. the frame twist",
      hydroride::app::register_rainflow_command},
+    {"params", "Every parameter a truck or study file sets: unit, default, bounds, meaning",
+     hydroride::app::register_params_command},
 };
 
 class CommandListFormatter final : public CLI::Formatter {
@@ -63,7 +65,7 @@ int run_command_line(int argc, char** argv, hydroride::cluster::CellExecutor& ex
       "hydroride: simulate, tune and fit the semi-active hydro-pneumatic suspension of a\n"
       "mining truck (7-DOF truck, van der Waals struts, ISO 8608 roads, skyhook control).\n"
       "SI units throughout; pressures are absolute. `hydroride <command> --help` explains\n"
-      "each command."};
+      "each command; `hydroride params` lists every parameter a truck or study file sets."};
   app.require_subcommand(1);
   app.formatter(std::make_shared<CommandListFormatter>());
   for (const Command& command : kCommands) command.add(app, executor);

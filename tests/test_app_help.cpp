@@ -35,7 +35,7 @@ TEST_CASE("hydroride --help gives every command one line") {
   REQUIRE(code == 0);
   const auto lines = command_lines(help);
   const std::vector<std::string> commands = {"strut", "road", "simulate", "optimize", "pareto",
-                                             "fit", "bench-data", "modes", "bench", "rainflow"};
+                                             "fit", "bench-data", "modes", "bench", "rainflow", "params"};
   REQUIRE(lines.size() >= commands.size());
   for (const auto& command : commands) {
     INFO(command);
