@@ -25,6 +25,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 # Boost.Math (headers only): Student's t and normal quantiles for the scenario-set intervals.
 find_package(Boost REQUIRED)
+# OpenTURNS: distributions, designs of experiments and Sobol estimators of `sensitivity`
+# and `uncertainty` (optimize/uq).
+find_package(OpenTURNS REQUIRED)
 set(HYDRORIDE_HAVE_PAGMO OFF)
 if(HYDRORIDE_WITH_PAGMO)
   find_package(Pagmo CONFIG QUIET)
@@ -91,12 +94,12 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS hydroride_core hydroride_cluster hydroride_studies hydroride_optimize hydroride_build_flags hydroride
+install(TARGETS hydroride_core hydroride_cluster hydroride_studies hydroride_optimize hydroride_uq hydroride_build_flags hydroride
   EXPORT hydrorideTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY core/include/ cluster/include/ studies/include/ optimize/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ cluster/include/ studies/include/ optimize/include/ optimize/uq/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT hydrorideTargets NAMESPACE hydroride::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hydroride)
 configure_package_config_file(cmake/hydrorideConfig.cmake.in

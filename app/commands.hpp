@@ -15,5 +15,7 @@ void register_fit_command(CLI::App& app);
 void register_bench_data_command(CLI::App& app);
 void register_modes_command(CLI::App& app);
 void register_rainflow_command(CLI::App& app);
+void register_sensitivity_command(CLI::App& app);
+void register_uncertainty_command(CLI::App& app);
 
 }  // namespace hydroride::app

@@ -28,6 +28,8 @@ int run_command_line(int argc, char** argv) {
   hydroride::app::register_modes_command(app);
   hydroride::app::register_bench_command(app);
   hydroride::app::register_rainflow_command(app);
+  hydroride::app::register_sensitivity_command(app);
+  hydroride::app::register_uncertainty_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -468,7 +468,7 @@ Study load_study(const StudyDocument& document) {
   study.truck = read_truck(document);
   TableReader root = TableReader::root(document);
   for (const char* section : {"truck", "strut", "design", "objective", "constraint", "optimize", "pareto", "scenario",
-                              "scenario_set", "validation"})
+                              "scenario_set", "validation", "uncertain", "sensitivity", "uncertainty"})
     root.skip(section);
   std::vector<std::string> controller_order, scenario_order;
   if (auto info = root.optional_table("study")) {
