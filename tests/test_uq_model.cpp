@@ -14,7 +14,8 @@ namespace {
 
 const char* kStudy = R"(
 [study]
-controllers = ["compensated_skyhook"]
+controllers = ["passive", "compensated_skyhook"]
+[controller.passive]
 [controller.compensated_skyhook]
 [scenario.short_c]
 road_class = "C"
@@ -62,7 +63,7 @@ TEST_CASE("A sample's payload and gas temperature on the candidate run as the sc
       l.study, l.spec,
       optimize::uq::read_uncertain(l.document, optimize::base_candidate(l.study, l.spec), l.spec), false);
   REQUIRE(model.input_names() == std::vector<std::string>{"payload", "temperature"});
-  const double payload = 0.7, temperature = 318.0;
+  const double payload = 0.7, temperature = 303.0;  // hotter tops the empty truck out
   OT::Sample rows(1, 2);
   rows(0, 0) = payload;
   rows(0, 1) = temperature;
@@ -85,7 +86,7 @@ TEST_CASE("A sample's payload and gas temperature on the candidate run as the sc
     ++compared;
   }
   CHECK(compared > 10);
-  // The temperature matters here: at 318 K the truck sits visibly higher than at 293 K.
+  // The temperature matters here: at 303 K the truck sits visibly higher than at 293 K.
   Scenario cold = scenario;
   cold.gas_temperature_K = 293.15;
   CHECK(simulate(cold, optimize::base_candidate(l.study, l.spec)).metric("rms_heave_acc_mps2") !=
@@ -100,8 +101,11 @@ TEST_CASE("A UQ batch gives the same bits at 1 and 2 threads", "[uq]") {
   OT::Sample rows(5, 2);
   for (int i = 0; i < 5; ++i) {
     rows(i, 0) = 0.5 + 0.1 * i;
-    rows(i, 1) = 270.0 + 12.0 * i;
+    rows(i, 1) = 280.0 + 5.0 * i;
   }
   const auto one = model.evaluate(rows, 1), two = model.evaluate(rows, 2);
-  for (int i = 0; i < 5; ++i) CHECK(one[i].metrics == two[i].metrics);
+  for (int i = 0; i < 5; ++i) {
+    REQUIRE(one[i].status == RunStatus::ok);
+    CHECK(one[i].metrics == two[i].metrics);
+  }
 }
