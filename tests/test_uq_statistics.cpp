@@ -70,18 +70,23 @@ TEST_CASE("A known event rate lies inside its Wilson interval in at least 90 of 
   CHECK(covered <= 99);  // a 95% interval, not one wide enough to cover anything
 }
 
-TEST_CASE("Quantile intervals cover the true quantile, LHS samples are reproducible", "[uq]") {
+TEST_CASE("Quantile and variance intervals cover the truth, LHS samples are reproducible", "[uq]") {
+  // U ~ Uniform(0, 1): the 95% quantile is 0.95, the variance 1/12; 100 seeded samples of 400.
   OT::Distribution u = OT::Uniform(0.0, 1.0);
   u.setDescription(OT::Description(1, "u"));
-  int covered = 0;
+  int covered = 0, variance_covered = 0;
   for (int seed = 1; seed <= 100; ++seed) {
     const OT::Sample sample = propagation_sample(u, 400, false, 1000 + seed);
     std::vector<double> values(sample.getSize());
     for (std::size_t i = 0; i < values.size(); ++i) values[i] = sample(i, 0);
     const auto q = quantile_interval(values, 0.95);
     if (q.estimate.low <= 0.95 && 0.95 <= q.estimate.high) ++covered;
+    const auto v = variance_interval(values);
+    if (v.low <= 1.0 / 12.0 && 1.0 / 12.0 <= v.high) ++variance_covered;
   }
   CHECK(covered >= 90);
+  CHECK(variance_covered >= 90);
+  CHECK(variance_covered <= 99);
   const OT::Sample one = propagation_sample(u, 50, true, 9), two = propagation_sample(u, 50, true, 9);
   for (std::size_t i = 0; i < 50; ++i) CHECK(one(i, 0) == two(i, 0));
 }
