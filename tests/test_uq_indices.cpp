@@ -13,11 +13,18 @@ using namespace hydroride::optimize::uq;
 
 namespace {
 
+// "x1", "x2", ... (built by append: GCC 12 warns falsely on "x" + std::to_string(i)).
+std::string input_name(int i) {
+  std::string name = "x";
+  name += std::to_string(i + 1);
+  return name;
+}
+
 OT::Distribution independent(const OT::Distribution& marginal, int dimension) {
   OT::Collection<OT::Distribution> marginals(dimension, marginal);
   OT::ComposedDistribution joint(marginals);
   OT::Description names(dimension);
-  for (int i = 0; i < dimension; ++i) names[i] = "x" + std::to_string(i + 1);
+  for (int i = 0; i < dimension; ++i) names[i] = input_name(i);
   joint.setDescription(names);
   return joint;
 }
@@ -26,7 +33,7 @@ OT::Distribution independent(const OT::Distribution& marginal, int dimension) {
 template <typename Formula>
 OT::Function model_of(int dimension, Formula formula, int& batch_calls) {
   std::vector<std::string> inputs;
-  for (int i = 0; i < dimension; ++i) inputs.push_back("x" + std::to_string(i + 1));
+  for (int i = 0; i < dimension; ++i) inputs.push_back(input_name(i));
   return batch_function(
       [formula, &batch_calls](const OT::Sample& x) {
         ++batch_calls;
