@@ -6,6 +6,8 @@
 // std and 5/50/95% quantiles with 95% intervals (sample_statistics.hpp), per event its
 // probability with a Wilson interval, and, with a baseline, the paired difference design
 // - baseline of each output and of each event's indicator with Student-t intervals.
+// The intervals treat the samples as independent draws: exact in law for Monte Carlo,
+// conservative for LHS (whose stratification makes means vary less than that).
 //
 // A sample that does not run on some scenario (a payload or temperature where the truck
 // cannot stand) is counted, with its own probability and interval, and left out of the
