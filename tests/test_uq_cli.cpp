@@ -176,7 +176,7 @@ TEST_CASE("uncertainty: a design against itself on common random numbers differs
   CHECK(fs::exists(out / "samples.csv"));
 }
 
-TEST_CASE("sensitivity and uncertainty: bad studies are one line naming the key, exit code 2", "[uq][cli]") {
+TEST_CASE("sensitivity: bad studies are one line naming the key, exit code 2", "[uq][cli]") {
   require_one_line_error("sensitivity", with("keys = [\"strut.front.precharge_Pa\", \"strut.rear.precharge_Pa\"]",
                                              "key = \"strut.front.precharge_psi\""),
                          "uncertain.precharge_tolerance.key");
@@ -188,9 +188,14 @@ TEST_CASE("sensitivity and uncertainty: bad studies are one line naming the key,
   require_one_line_error("sensitivity", with("bootstrap = 20", "bootstrap = 3"), "sensitivity.bootstrap");
   require_one_line_error("sensitivity", with("[\"rms_heave_acc_mps2\", \"rms_pitch_acc_radps2\"]", "[\"rms_heave\"]"),
                          "sensitivity.metrics");
+  require_one_line_error("sensitivity", with("[sensitivity]", "[sensitivity_typo]"), "sensitivity");
+}
+
+TEST_CASE("uncertainty: bad studies are one line naming the key, exit code 2", "[uq][cli]") {
   require_one_line_error("uncertainty", with("samples = 40", "samples = 5"), "uncertainty.samples");
   require_one_line_error("uncertainty", with("event = \"> 0.5\"", "event = \"about 0.5\""), "uncertainty.events[0].event");
   require_one_line_error("uncertainty", with("metric = \"max_stroke_use\", event", "metric = \"stroke\", event"),
                          "uncertainty.events[0].metric");
-  require_one_line_error("sensitivity", with("[sensitivity]", "[sensitivity_typo]"), "sensitivity");
+  require_one_line_error("uncertainty", with("distribution = \"uniform\"\nlower = 0.8", "distribution = \"uniform\"\nlower = -0.8"),
+                         "uncertain.payload.distribution");
 }

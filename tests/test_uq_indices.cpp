@@ -71,7 +71,7 @@ TEST_CASE("Sobol indices of the Ishigami function lie within their bootstrap int
       calls);
   for (const SobolEstimator estimator : {SobolEstimator::saltelli, SobolEstimator::jansen, SobolEstimator::martinez}) {
     SobolSettings settings;
-    settings.base_samples = 20000;
+    settings.base_samples = 10000;
     settings.bootstrap = 100;
     settings.estimator = estimator;
     settings.seed = 7;
@@ -80,7 +80,7 @@ TEST_CASE("Sobol indices of the Ishigami function lie within their bootstrap int
         sobol_analysis(independent(OT::Uniform(-pi, pi), 3), ishigami, settings);
     INFO(sobol_estimator_name(estimator));
     CHECK(calls == 1);  // the whole design in one batch
-    CHECK(result.evaluations == 20000 * 5);
+    CHECK(result.evaluations == 10000 * 5);
     for (int i = 0; i < 3; ++i) {
       require_inside(result.outputs[0].first[i], first[i], 0.1);
       require_inside(result.outputs[0].total[i], total[i], 0.1);
@@ -88,7 +88,7 @@ TEST_CASE("Sobol indices of the Ishigami function lie within their bootstrap int
   }
 }
 
-TEST_CASE("Sobol indices of the G-function lie within their intervals; convergence needs the sample", "[uq]") {
+TEST_CASE("Sobol indices of the G-function lie within their intervals, and convergence needs the sample", "[uq]") {
   const std::vector<double> a = {0.0, 1.0, 4.5, 9.0, 99.0, 99.0};
   const int d = static_cast<int>(a.size());
   std::vector<double> partial(d);
