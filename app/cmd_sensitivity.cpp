@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "commands.hpp"
-#include "hydroride/optimize/optimize_spec.hpp"
-#include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
+#include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/optimize/uq/sensitivity_report.hpp"
 #include "hydroride/optimize/uq/sensitivity_run.hpp"
 #include "hydroride/studies/run_lock.hpp"
@@ -26,7 +26,7 @@ struct SensitivityOptions {
   int threads = 0;
 };
 
-void run_sensitivity_command(const SensitivityOptions& options) {
+void run_sensitivity_command(const SensitivityOptions& options, cluster::CellExecutor& executor) {
   const studies::StudyDocument document = studies::study_document(options.study, options.overrides);
   studies::Study study = studies::load_study(document);
   if (study.name.empty()) study.name = std::filesystem::path(options.study).stem().string();
@@ -38,6 +38,7 @@ void run_sensitivity_command(const SensitivityOptions& options) {
   run_options.out = out;
   run_options.resume = options.resume;
   run_options.threads = options.threads;
+  run_options.executor = &executor;
   run_options.progress = optimize::ProgressLine::stderr_is_terminal();
   const optimize::uq::SensitivityRun run = optimize::uq::run_sensitivity(document, study, spec, run_options);
   optimize::uq::write_sensitivity_outputs(out, run);
@@ -60,7 +61,7 @@ void run_sensitivity_command(const SensitivityOptions& options) {
 
 }  // namespace
 
-void register_sensitivity_command(CLI::App& app) {
+void register_sensitivity_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<SensitivityOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sensitivity",
@@ -90,7 +91,7 @@ void register_sensitivity_command(CLI::App& app) {
                   "Override a study value, e.g. --set sensitivity.sobol_samples=200 (repeatable)");
   cmd->add_option("--threads", options->threads, "Threads evaluating the samples (0: all cores)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->callback([options] { run_sensitivity_command(*options); });
+  cmd->callback([options, &executor] { run_sensitivity_command(*options, executor); });
 }
 
 }  // namespace hydroride::app

@@ -8,8 +8,8 @@
 #include "commands.hpp"
 #include "design_file.hpp"
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/optimize_spec.hpp"
-#include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
+#include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/optimize/uq/uncertainty_report.hpp"
 #include "hydroride/optimize/uq/uncertainty_run.hpp"
 #include "hydroride/studies/run_lock.hpp"
@@ -51,7 +51,7 @@ std::string label_of(const std::string& file, const std::string& fallback) {
   return file.empty() || file == "study" ? fallback : std::filesystem::path(file).stem().string();
 }
 
-void run_uncertainty_command(const UncertaintyOptions& options) {
+void run_uncertainty_command(const UncertaintyOptions& options, cluster::CellExecutor& executor) {
   std::vector<std::unique_ptr<LoadedDesign>> loaded;
   loaded.push_back(std::make_unique<LoadedDesign>(load_design(options, options.design)));
   std::string design_label = options.design.empty() ? "study" : label_of(options.design, "design");
@@ -76,6 +76,7 @@ void run_uncertainty_command(const UncertaintyOptions& options) {
   run_options.out = out;
   run_options.resume = options.resume;
   run_options.threads = options.threads;
+  run_options.executor = &executor;
   run_options.progress = optimize::ProgressLine::stderr_is_terminal();
   const optimize::uq::UncertaintyRun run = optimize::uq::run_uncertainty(designs, run_options);
   optimize::uq::write_uncertainty_outputs(out, run);
@@ -98,7 +99,7 @@ void run_uncertainty_command(const UncertaintyOptions& options) {
 
 }  // namespace
 
-void register_uncertainty_command(CLI::App& app) {
+void register_uncertainty_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<UncertaintyOptions>();
   CLI::App* cmd = app.add_subcommand(
       "uncertainty",
@@ -131,7 +132,7 @@ void register_uncertainty_command(CLI::App& app) {
                   "Override a study value, e.g. --set uncertainty.samples=200 (repeatable)");
   cmd->add_option("--threads", options->threads, "Threads evaluating the samples (0: all cores)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->callback([options] { run_uncertainty_command(*options); });
+  cmd->callback([options, &executor] { run_uncertainty_command(*options, executor); });
 }
 
 }  // namespace hydroride::app

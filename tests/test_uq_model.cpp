@@ -67,7 +67,8 @@ TEST_CASE("A sample's payload and gas temperature on the candidate run as the sc
   OT::Sample rows(1, 2);
   rows(0, 0) = payload;
   rows(0, 1) = temperature;
-  const auto results = model.evaluate(rows, 1);
+  cluster::LocalExecutor local;
+  const auto results = model.evaluate(rows, local, 1);
   REQUIRE(results[0].status == RunStatus::ok);
 
   // The same run with the keys on the scenario itself.
@@ -103,7 +104,8 @@ TEST_CASE("A UQ batch gives the same bits at 1 and 2 threads", "[uq]") {
     rows(i, 0) = 0.5 + 0.1 * i;
     rows(i, 1) = 280.0 + 5.0 * i;
   }
-  const auto one = model.evaluate(rows, 1), two = model.evaluate(rows, 2);
+  cluster::LocalExecutor local;
+  const auto one = model.evaluate(rows, local, 1), two = model.evaluate(rows, local, 2);
   for (int i = 0; i < 5; ++i) {
     REQUIRE(one[i].status == RunStatus::ok);
     CHECK(one[i].metrics == two[i].metrics);

@@ -6,4 +6,4 @@ add_library(hydroride::uq ALIAS hydroride_uq)
 target_include_directories(hydroride_uq PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hydroride_uq PUBLIC hydroride_optimize OT)
+target_link_libraries(hydroride_uq PUBLIC hydroride_optimize_common OT)

@@ -85,7 +85,7 @@ std::vector<PointResult> SampleRecorder::run(const UqModel& model, const OT::Sam
     for (std::size_t i = 0; i < count; ++i) {
       for (std::size_t j = 0; j < d; ++j) batch(i, j) = rows(done + i, j);
     }
-    std::vector<PointResult> answered = model.evaluate(batch, options_.threads);
+    std::vector<PointResult> answered = model.evaluate(batch, *options_.executor, options_.threads);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (std::size_t i = 0; i < count; ++i) {
       LoggedEvaluation row;

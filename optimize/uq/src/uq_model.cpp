@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hydroride/design_space.hpp"
+#include "hydroride/optimize/common/batch_evaluator.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/strut.hpp"
 #include "hydroride/vehicle.hpp"
@@ -109,7 +110,8 @@ Candidate UqModel::candidate(const double* row, std::string& problem) const {
   return c;
 }
 
-std::vector<PointResult> UqModel::evaluate(const OT::Sample& rows, int threads) const {
+std::vector<PointResult> UqModel::evaluate(const OT::Sample& rows, cluster::CellExecutor& executor,
+                                          int threads) const {
   const std::size_t n = rows.getSize();
   std::vector<Candidate> candidates;
   std::vector<std::size_t> runnable;
@@ -130,7 +132,7 @@ std::vector<PointResult> UqModel::evaluate(const OT::Sample& rows, int threads) 
     runnable.push_back(i);
     candidates.push_back(std::move(c));
   }
-  std::vector<PointResult> ran = problem_->evaluate(candidates, threads);
+  std::vector<PointResult> ran = SimulatorEvaluator(*problem_, executor, threads).run(candidates);
   for (std::size_t m = 0; m < runnable.size(); ++m) results[runnable[m]] = std::move(ran[m]);
   return results;
 }

@@ -24,8 +24,8 @@
 
 #include <openturns/OT.hxx>
 
-#include "hydroride/optimize/evaluation_log.hpp"
-#include "hydroride/optimize/progress_line.hpp"
+#include "hydroride/optimize/common/evaluation_log.hpp"
+#include "hydroride/optimize/common/progress_line.hpp"
 #include "hydroride/optimize/uq/uq_model.hpp"
 #include "hydroride/studies/study_document.hpp"
 
@@ -37,6 +37,7 @@ struct SampleRunOptions {
   int threads = 0;
   bool progress = false;
   int batch = 4096;
+  cluster::CellExecutor* executor = nullptr;  // where the runs go (run_main's); required
 };
 
 class SampleRecorder {

@@ -1,7 +1,7 @@
 // The hydroride model as the sensitivity and uncertainty studies see it: a row of input
 // values (the design variables' unit-cube coordinates, then the uncertain parameters'
 // values, in that order) becomes one candidate, and a sample of rows becomes one batch
-// through DesignProblem::evaluate (the cell executor: this process's threads or the
+// through the SimulatorEvaluator (the cell executor: this process's threads or the
 // ranks of an MPI job), every candidate on every evaluated scenario. Outputs are metrics
 // aggregated over the scenarios with their weights.
 //
@@ -20,7 +20,8 @@
 
 #include <openturns/OT.hxx>
 
-#include "hydroride/optimize/design_problem.hpp"
+#include "hydroride/cluster/cell_executor.hpp"
+#include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/uq/uq_spec.hpp"
 #include "hydroride/studies/study.hpp"
 
@@ -51,8 +52,9 @@ class UqModel {
   Candidate candidate(const double* row, std::string& problem) const;
   // The physical value of input i at row value `value` (design variables: from unit).
   double physical_value(int input, double value) const;
-  // Every row on every evaluated scenario, `threads` per process (<= 0: all cores).
-  std::vector<PointResult> evaluate(const OT::Sample& rows, int threads) const;
+  // Every row on every evaluated scenario through `executor` (SimulatorEvaluator),
+  // `threads` per process (<= 0: all cores).
+  std::vector<PointResult> evaluate(const OT::Sample& rows, cluster::CellExecutor& executor, int threads) const;
   // The output of a point: its metric aggregated over the scenarios; NaN unless it ran.
   double output(const OutputSpec& output, const PointResult& point) const;
 

@@ -58,7 +58,7 @@
 
 #include <openturns/OT.hxx>
 
-#include "hydroride/optimize/optimize_spec.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
 #include "hydroride/optimize/uq/morris.hpp"
 #include "hydroride/optimize/uq/sobol_analysis.hpp"
 #include "hydroride/simulate.hpp"

@@ -1,0 +1,62 @@
+// The design problem as the drivers see it: a point of the design space becomes a
+// candidate (physical values or unit-cube coordinates), and the problem names the
+// scenarios and metrics every candidate is run on. It runs nothing itself: the batch
+// evaluator (batch_evaluator.hpp) does.
+//
+// Cost: building one copies the study's evaluated scenarios; the mappings are O(dimension).
+// Throws InputError for a study controller it does not run (study_candidate).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hydroride/design_space.hpp"
+#include "hydroride/metrics.hpp"
+#include "hydroride/optimize/common/optimize_spec.hpp"
+#include "hydroride/scenario.hpp"
+#include "hydroride/simulate.hpp"
+#include "hydroride/studies/study.hpp"
+
+namespace hydroride::optimize {
+
+// One candidate on every evaluated scenario (what the batch evaluator answers).
+struct PointResult {
+  RunStatus status = RunStatus::ok;          // ok only when every scenario ran ok
+  std::string reason;                        // the first failure, naming its scenario or load case
+  std::vector<std::vector<double>> metrics;  // [scenario][metric]; NaN where a scenario failed
+};
+
+class DesignProblem {
+ public:
+  DesignProblem(const studies::Study& study, const OptimizeSpec& spec);
+
+  int dimension() const { return space_.dimension(); }
+  const DesignSpace& space() const { return space_; }
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+  const std::vector<std::string>& scenario_names() const { return scenario_names_; }
+  const std::vector<std::string>& metric_names() const { return metric_names_; }
+  const Candidate& base() const { return base_; }
+
+  // Unit-cube coordinates to physical values and back (per DesignSpace's scale).
+  std::vector<double> values_of_unit(const std::vector<double>& unit) const;
+  std::vector<double> unit_of_values(const std::vector<double>& values) const;
+  // The base candidate with the variables set to `values` (physical units).
+  Candidate candidate(const std::vector<double>& values) const;
+  // A controller of the study on the study's truck: the reference, the passive truck.
+  Candidate study_candidate(const std::string& controller) const;
+
+
+ private:
+  const studies::Study* study_;
+  Candidate base_;
+  DesignSpace space_;
+  std::vector<Scenario> scenarios_;
+  std::vector<std::string> scenario_names_;
+  std::vector<std::string> metric_names_;
+};
+
+// Why the candidate cannot stand in some load case of its truck (the static stroke of a
+// strut outside its free stroke, or a locked gas), or "" when every load case stands.
+std::string static_infeasibility(const Candidate& candidate);
+
+}  // namespace hydroride::optimize

@@ -1,0 +1,226 @@
+// The run driver: reference designs, concurrent searches fed by the broker, every
+// evaluation through the logged evaluator (recorded and, on resume, replayed), progress,
+// and the assembled result.
+#include "hydroride/optimize/study/optimize_run.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include <time.h>
+
+#include "hydroride/optimize/common/batch_evaluator.hpp"
+#include "hydroride/optimize/common/design_problem.hpp"
+#include "hydroride/optimize/common/validation.hpp"
+#include "hydroride/optimize/common/run_context.hpp"
+#include "hydroride/optimize/common/run_directory.hpp"
+
+namespace hydroride::optimize {
+
+namespace {
+
+using detail::RunContext;
+using detail::SearchPoints;
+
+struct ReferenceDesign {
+  std::string phase;
+  Candidate candidate;
+  std::vector<double> values;  // NaN for designs outside the design space
+};
+
+// The reference, the passive truck (unless it is the reference) and the start design.
+std::vector<ReferenceDesign> reference_designs(const studies::Study& study, const OptimizeSpec& spec,
+                                               const DesignProblem& problem) {
+  const std::vector<double> none(spec.variables.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<ReferenceDesign> designs;
+  designs.push_back({"reference", problem.study_candidate(spec.objective.reference), none});
+  const ControllerParams* passive = nullptr;
+  for (const auto& c : study.controllers) {
+    if (c.name == "passive") passive = &c;
+  }
+  for (const auto& c : study.controllers) {
+    if (!passive && c.law == ControlLaw::passive) passive = &c;
+  }
+  if (passive && passive->name != spec.objective.reference)
+    designs.push_back({"passive", problem.study_candidate(passive->name), none});
+  designs.push_back({"start", problem.candidate(spec.start), spec.start});
+  return designs;
+}
+
+const ControllerParams* passive_controller(const studies::Study& study) {
+  for (const auto& c : study.controllers) {
+    if (c.name == "passive") return &c;
+  }
+  for (const auto& c : study.controllers) {
+    if (c.law == ControlLaw::passive) return &c;
+  }
+  return nullptr;
+}
+
+double process_cpu_time_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The failsafe design on the training scenarios, and the best and reference designs on
+// the validation scenarios.
+EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spec, const SimulatorEvaluator& simulator,
+                            cluster::CellExecutor& executor, const OptimizeRun& run, int threads) {
+  const DesignProblem& problem = simulator.problem();
+  EndEvaluations end;
+  const LoggedEvaluation& best = run.evaluations[run.best];
+  const Candidate design = problem.candidate(best.values);
+  Candidate failsafe;
+  end.has_failsafe = failsafe_candidate(study, spec, design, failsafe);
+  if (end.has_failsafe) end.failsafe = simulator.run({failsafe}).front();
+  const ValidationView view = validation_view(study, spec);
+  if (view.empty()) return end;
+  const DesignProblem validation(view.study, view.spec);
+  std::vector<Candidate> batch{design, validation.study_candidate(spec.objective.reference)};
+  const ControllerParams* passive = passive_controller(study);
+  if (passive) batch.push_back(validation.study_candidate(passive->name));
+  if (end.has_failsafe) batch.push_back(failsafe);
+  auto results = SimulatorEvaluator(validation, executor, threads).run(batch);
+  end.validated = true;
+  end.best = results[0];
+  end.reference = results[1];
+  if (passive) end.passive = results[2];
+  if (end.has_failsafe) end.failsafe_validation = results.back();
+  if (end.reference.status == RunStatus::ok) {
+    const Scorer scorer(view.spec, validation.metric_names(), validation.scenario_names(), end.reference);
+    end.best_score = scorer.score(end.best);
+    end.reference_score = scorer.score(end.reference);
+  }
+  return end;
+}
+
+}  // namespace
+
+bool failsafe_candidate(const studies::Study& study, const OptimizeSpec& spec, const Candidate& design,
+                        Candidate& failsafe) {
+  bool hardware = false;
+  for (const auto& v : spec.variables) {
+    for (const auto& key : v.keys) hardware = hardware || key.rfind("controller.", 0) != 0;
+  }
+  const ControllerParams* passive = passive_controller(study);
+  if (!hardware || !passive) return false;
+  failsafe = {design.truck, *passive};
+  return true;
+}
+
+std::string study_fingerprint(const studies::StudyDocument& document) {
+  return detail::document_fingerprint("optimize", document);
+}
+
+OptimizeRun run_optimization(const studies::StudyDocument& document, const studies::Study& study,
+                             const OptimizeSpec& spec, const RunOptions& options, cluster::CellExecutor& executor) {
+  const double cpu_start_s = process_cpu_time_s();
+  const DesignProblem problem(study, spec);
+  std::vector<std::string> variable_names, constraint_names;
+  for (const auto& v : spec.variables) variable_names.push_back(v.name);
+  for (const auto& c : spec.constraints) constraint_names.push_back(c.name);
+  EvaluationLog log(options.out / "evaluations.csv", variable_names, problem.scenario_names(),
+                    problem.metric_names(), constraint_names);
+  SimulatorEvaluator simulator(problem, executor, options.threads);
+  LoggedEvaluator logged(simulator, log,
+                         detail::open_run_directory(options.out, log, study_fingerprint(document), study.name,
+                                                    options.resume));
+  // Every score is normalised by the reference design's, the first row evaluated.
+  std::optional<Scorer> scorer;
+  logged.score_with([&](LoggedEvaluation& row) {
+    if (!scorer) scorer.emplace(spec, problem.metric_names(), problem.scenario_names(), row.result);
+    row.score = scorer->score(row.result);
+  });
+
+  const auto plan = plan_searches(spec.settings, problem.unit_of_values(spec.start));
+  long budget = 0;
+  const bool polish = spec.settings.local != "none";
+  for (std::size_t k = 0; k < plan.size(); ++k)
+    budget += spec.settings.max_evaluations + (polish ? spec.settings.local_evaluations : 0);
+  RunContext run(logged, spec.settings, options.progress, budget);
+
+  // The reference designs: search -1, one batch, the reference first.
+  const auto designs = reference_designs(study, spec, problem);
+  std::vector<LoggedEvaluation> reference_rows(designs.size());
+  std::vector<Candidate> reference_candidates;
+  for (std::size_t k = 0; k < designs.size(); ++k) {
+    reference_rows[k].search = -1;
+    reference_rows[k].eval = static_cast<int>(k);
+    reference_rows[k].phase = designs[k].phase;
+    reference_rows[k].values = designs[k].values;
+    reference_candidates.push_back(designs[k].candidate);
+  }
+  logged.evaluate(reference_rows, reference_candidates);
+  for (const auto& row : reference_rows) run.record(row);
+
+  // The searches, each in its own thread; this thread serves their evaluations.
+  // A batch's rows are recorded in search order, so evaluations.csv is the same file on
+  // every run of the study.
+  detail::RowBroker broker(
+      [&](std::vector<LoggedEvaluation>& rows) {
+        std::vector<Candidate> candidates;
+        for (const auto& row : rows) candidates.push_back(problem.candidate(row.values));
+        logged.evaluate(rows, candidates);
+        for (const auto& row : rows) run.record(row);
+        return rows;
+      },
+      static_cast<int>(plan.size()));
+  std::vector<SearchReport> reports(plan.size());
+  std::vector<std::unique_ptr<SearchPoints>> points;
+  for (const auto& spec_k : plan)
+    points.push_back(std::make_unique<SearchPoints>(spec_k.id, problem, broker, run, logged.recorded_rows(spec_k.id)));
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    threads.emplace_back([&, k] {
+      try {
+        reports[k].spec = plan[k];
+        reports[k].outcome = run_search(plan[k], spec.settings, static_cast<int>(spec.constraints.size()), *points[k]);
+      } catch (...) {
+        run.fail(std::current_exception());
+      }
+      broker.leave();
+    });
+  }
+  broker.serve([&run](int) { run.draw_progress(false); });
+  for (auto& t : threads) t.join();
+  run.draw_progress(true);
+  run.end_progress();
+  if (run.error()) std::rethrow_exception(run.error());
+  logged.check_replay_complete();
+
+  OptimizeRun result;
+  result.session_time_s = logged.session_s();
+  result.total_time_s = logged.now_s();
+  result.session_evaluations = logged.session_evaluations();
+  result.evaluations = run.take_rows();
+  result.replayed_evaluations = static_cast<int>(result.evaluations.size()) - result.session_evaluations;
+  std::stable_sort(result.evaluations.begin(), result.evaluations.end(),
+                   [](const LoggedEvaluation& a, const LoggedEvaluation& b) {
+                     return a.search != b.search ? a.search < b.search : a.eval < b.eval;
+                   });
+  for (std::size_t i = 0; i < result.evaluations.size(); ++i) {
+    const auto& row = result.evaluations[i];
+    const int index = static_cast<int>(i);
+    if (row.search < 0) {
+      if (row.phase == "reference") result.reference = index;
+      if (row.phase == "passive") result.passive = index;
+      if (row.phase == "start") result.start = index;
+      continue;
+    }
+    if (result.best < 0 || better(row.score, result.evaluations[result.best].score)) result.best = index;
+    ++reports[row.search].evaluations;
+  }
+  if (result.passive < 0 && problem.study_candidate(spec.objective.reference).controller.law == ControlLaw::passive)
+    result.passive = result.reference;
+  result.searches = std::move(reports);
+  result.reference_objective = scorer->reference_objective();
+  result.failure_objective = scorer->failure_objective();
+  if (result.best >= 0) result.end = evaluate_end(study, spec, simulator, executor, result, options.threads);
+  result.cpu_time_s = process_cpu_time_s() - cpu_start_s;
+  return result;
+}
+
+}  // namespace hydroride::optimize
