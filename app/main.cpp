@@ -40,13 +40,17 @@ const Command kCommands[] = {
     {"bench", "Time the batched evaluator; writes its figures to results/bench", hydroride::app::register_bench_command},
     {"rainflow", "Rainflow-count one column of a CSV (ASTM E1049), e.g. the frame twist",
      hydroride::app::register_rainflow_command},
+    {"sensitivity", "Which parameters matter: Morris and Sobol indices (OpenTURNS), resumable",
+     hydroride::app::register_sensitivity_command},
+    {"uncertainty", "Propagate uncertain parameters through one or two designs, resumable",
+     hydroride::app::register_uncertainty_command},
     {"params", "Every parameter a truck or study file sets: unit, default, bounds, meaning",
      hydroride::app::register_params_command},
 };
 
 class CommandListFormatter final : public CLI::Formatter {
  public:
-  static constexpr int kNameWidth = 12;  // "bench-data" and two spaces
+  static constexpr int kNameWidth = 13;  // "uncertainty" and two spaces
 
   std::string make_subcommand(const CLI::App* sub) const override {
     const std::string& description = sub->get_description();

@@ -51,3 +51,7 @@ add_library(hydroride_optimize INTERFACE)
 add_library(hydroride::optimize ALIAS hydroride_optimize)
 target_link_libraries(hydroride_optimize INTERFACE hydroride_optimize_common hydroride_optimize_study
   hydroride_optimize_pareto hydroride_optimize_fit)
+
+# uq/: `hydroride sensitivity` and `uncertainty` on OpenTURNS (hydroride_uq, not part of
+# hydroride_optimize: only the app and its tests link OpenTURNS).
+add_subdirectory(uq)

@@ -35,7 +35,8 @@ TEST_CASE("hydroride --help gives every command one line") {
   REQUIRE(code == 0);
   const auto lines = command_lines(help);
   const std::vector<std::string> commands = {"strut", "road", "simulate", "optimize", "pareto",
-                                             "fit", "bench-data", "modes", "bench", "rainflow", "params"};
+                                             "fit", "bench-data", "modes", "bench", "rainflow", "params",
+                                             "sensitivity", "uncertainty"};
   REQUIRE(lines.size() >= commands.size());
   for (const auto& command : commands) {
     INFO(command);

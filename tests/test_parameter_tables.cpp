@@ -19,7 +19,7 @@
 #include "hydroride/cluster/codec.hpp"
 #include "hydroride/design_space.hpp"
 #include "hydroride/input_error.hpp"
-#include "hydroride/optimize/damper_fit_output.hpp"
+#include "hydroride/optimize/fit/damper_fit_output.hpp"
 #include "hydroride/parameter_tables.hpp"
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/study_document.hpp"
