@@ -15,7 +15,7 @@ OT::Description description_of(const std::vector<std::string>& names) {
 
 }  // namespace
 
-BatchEvaluation::BatchEvaluation(BatchEvaluator evaluator, const std::vector<std::string>& inputs,
+BatchEvaluation::BatchEvaluation(SampleFunction evaluator, const std::vector<std::string>& inputs,
                                  const std::vector<std::string>& outputs)
     : evaluator_(std::move(evaluator)), input_dimension_(inputs.size()), output_dimension_(outputs.size()) {
   setInputDescription(description_of(inputs));
@@ -42,7 +42,7 @@ OT::Point BatchEvaluation::operator()(const OT::Point& point) const {
   return (*this)(one)[0];
 }
 
-OT::Function batch_function(BatchEvaluator evaluator, const std::vector<std::string>& inputs,
+OT::Function batch_function(SampleFunction evaluator, const std::vector<std::string>& inputs,
                             const std::vector<std::string>& outputs) {
   return OT::Function(new BatchEvaluation(std::move(evaluator), inputs, outputs));
 }

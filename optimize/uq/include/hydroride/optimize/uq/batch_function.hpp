@@ -18,11 +18,11 @@
 
 namespace hydroride::optimize::uq {
 
-using BatchEvaluator = std::function<OT::Sample(const OT::Sample&)>;
+using SampleFunction = std::function<OT::Sample(const OT::Sample&)>;
 
 class BatchEvaluation final : public OT::EvaluationImplementation {
  public:
-  BatchEvaluation(BatchEvaluator evaluator, const std::vector<std::string>& inputs,
+  BatchEvaluation(SampleFunction evaluator, const std::vector<std::string>& inputs,
                   const std::vector<std::string>& outputs);
 
   BatchEvaluation* clone() const override { return new BatchEvaluation(*this); }
@@ -34,13 +34,13 @@ class BatchEvaluation final : public OT::EvaluationImplementation {
   int batch_calls() const { return *batch_calls_; }
 
  private:
-  BatchEvaluator evaluator_;
+  SampleFunction evaluator_;
   OT::UnsignedInteger input_dimension_, output_dimension_;
   std::shared_ptr<int> batch_calls_ = std::make_shared<int>(0);  // shared by clones
 };
 
 // The OpenTURNS function of a batch evaluator.
-OT::Function batch_function(BatchEvaluator evaluator, const std::vector<std::string>& inputs,
+OT::Function batch_function(SampleFunction evaluator, const std::vector<std::string>& inputs,
                             const std::vector<std::string>& outputs);
 
 }  // namespace hydroride::optimize::uq
