@@ -17,6 +17,10 @@ endfunction()
 hydroride_mpi_same_outputs(simulate ${HYDRORIDE_TINY_STUDY})
 hydroride_mpi_same_outputs(optimize ${HYDRORIDE_TINY_STUDY})
 hydroride_mpi_same_outputs(pareto ${HYDRORIDE_TINY_STUDY})
+# Sobol and Morris, and propagation, on a 3 s road: the same indices and moments.
+set(HYDRORIDE_TINY_UQ_STUDY ${CMAKE_CURRENT_SOURCE_DIR}/tiny_uq_study.toml)
+hydroride_mpi_same_outputs(sensitivity ${HYDRORIDE_TINY_UQ_STUDY})
+hydroride_mpi_same_outputs(uncertainty ${HYDRORIDE_TINY_UQ_STUDY})
 
 foreach(np 2 3)
   add_test(NAME mpi_bad_study_np${np} COMMAND ${HYDRORIDE_MPI_TESTS}/bad_study.sh $<TARGET_FILE:hydroride> ${np})
