@@ -2,7 +2,7 @@
 // bridge that lets OpenTURNS' designs of experiments and estimators drive hydroride's
 // batched, threaded (or MPI) evaluation of candidates. OpenTURNS calls
 // operator()(const Sample&) once per sample it evaluates; the batch evaluator decides
-// how to cut it (DesignProblem::evaluate spreads it over cells). A single point is a
+// how to cut it (SimulatorEvaluator spreads it over the executor's cells). A single point is a
 // batch of one.
 //
 // The batch evaluator must return one row per input row with output_dimension columns;
