@@ -14,7 +14,8 @@ fail() {
 
 # The content of an output file with its wall-clock fields removed: those differ between
 # any two runs, MPI or not. evaluations.csv: its last column, time_s. summary.md: the
-# "... s in all (last session ... s)" phrase and the CPU time. Every other byte must be identical.
+# "... s in all (last session ... s)" phrase, the CPU time, and the sensitivity summary's
+# "(... replayed from evaluations.csv), ... s." session time. Every other byte must be identical.
 # (A new command whose files hold times adds its rule here.)
 without_times() {
   local file=$1
@@ -23,7 +24,8 @@ without_times() {
       if head -n 1 "$file" | grep -q ',time_s$'; then sed 's/,[^,]*$//' "$file"; else cat "$file"; fi ;;
     *summary.md)
       sed -E -e 's/[0-9.]+ s in all \(last session [0-9.]+ s\)/<time>/' \
-        -e 's/CPU time of the last session [0-9.]+ s/<cpu time>/' "$file" ;;
+        -e 's/CPU time of the last session [0-9.]+ s/<cpu time>/' \
+        -e 's/(replayed from evaluations\.csv\), )[0-9.]+ s\./\1<time>./' "$file" ;;
     *)
       cat "$file" ;;
   esac
