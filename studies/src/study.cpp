@@ -51,10 +51,7 @@ Manoeuvre read_manoeuvre(TableReader& table, const std::string& prefix) {
 }
 
 RoadLevel read_level(TableReader& table) {
-  const std::string level = table.choice_or("road_level", {"mean", "lower", "upper"}, "mean");
-  if (level == "lower") return RoadLevel::lower;
-  if (level == "upper") return RoadLevel::upper;
-  return RoadLevel::mean;
+  return *road_level_named(table.choice_or("road_level", {"mean", "lower", "upper"}, "mean"));
 }
 
 std::string format(double value) {
@@ -436,6 +433,16 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
 }
 
 }  // namespace
+
+const ControllerParams* passive_controller(const Study& study) {
+  for (const auto& c : study.controllers) {
+    if (c.name == "passive") return &c;
+  }
+  for (const auto& c : study.controllers) {
+    if (c.law == ControlLaw::passive) return &c;
+  }
+  return nullptr;
+}
 
 std::vector<int> select_scenarios(const std::vector<std::string>& names, const std::vector<Scenario>& scenarios,
                                   const std::vector<ScenarioInfo>& info, const std::string& key) {

@@ -168,16 +168,10 @@ const std::string& controller_of(const studies::Study& study, const OptimizeSpec
   const std::string& phase = run.evaluations[row].phase;
   if (phase == "reference") return spec.objective.reference;
   if (phase == "passive") {
-    for (const auto& c : study.controllers) {
-      if (c.name == "passive") return c.name;
-    }
-    for (const auto& c : study.controllers) {
-      if (c.law == ControlLaw::passive) return c.name;
-    }
+    if (const ControllerParams* passive = studies::passive_controller(study)) return passive->name;
   }
   return spec.controller;
 }
-
 
 std::string validation_violations(const OptimizeSpec& spec, const Score& score) {
   if (!score.ran) return "it did not run on them";

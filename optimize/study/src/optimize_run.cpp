@@ -36,27 +36,11 @@ std::vector<ReferenceDesign> reference_designs(const studies::Study& study, cons
   const std::vector<double> none(spec.variables.size(), std::numeric_limits<double>::quiet_NaN());
   std::vector<ReferenceDesign> designs;
   designs.push_back({"reference", problem.study_candidate(spec.objective.reference), none});
-  const ControllerParams* passive = nullptr;
-  for (const auto& c : study.controllers) {
-    if (c.name == "passive") passive = &c;
-  }
-  for (const auto& c : study.controllers) {
-    if (!passive && c.law == ControlLaw::passive) passive = &c;
-  }
+  const ControllerParams* passive = studies::passive_controller(study);
   if (passive && passive->name != spec.objective.reference)
     designs.push_back({"passive", problem.study_candidate(passive->name), none});
   designs.push_back({"start", problem.candidate(spec.start), spec.start});
   return designs;
-}
-
-const ControllerParams* passive_controller(const studies::Study& study) {
-  for (const auto& c : study.controllers) {
-    if (c.name == "passive") return &c;
-  }
-  for (const auto& c : study.controllers) {
-    if (c.law == ControlLaw::passive) return &c;
-  }
-  return nullptr;
 }
 
 double process_cpu_time_s() {
@@ -80,7 +64,7 @@ EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spe
   if (view.empty()) return end;
   const DesignProblem validation(view.study, view.spec);
   std::vector<Candidate> batch{design, validation.study_candidate(spec.objective.reference)};
-  const ControllerParams* passive = passive_controller(study);
+  const ControllerParams* passive = studies::passive_controller(study);
   if (passive) batch.push_back(validation.study_candidate(passive->name));
   if (end.has_failsafe) batch.push_back(failsafe);
   auto results = SimulatorEvaluator(validation, executor, threads).run(batch);
@@ -105,7 +89,7 @@ bool failsafe_candidate(const studies::Study& study, const OptimizeSpec& spec, c
   for (const auto& v : spec.variables) {
     for (const auto& key : v.keys) hardware = hardware || key.rfind("controller.", 0) != 0;
   }
-  const ControllerParams* passive = passive_controller(study);
+  const ControllerParams* passive = studies::passive_controller(study);
   if (!hardware || !passive) return false;
   failsafe = {design.truck, *passive};
   return true;

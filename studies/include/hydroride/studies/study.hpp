@@ -68,6 +68,10 @@ struct Study {
 std::vector<int> select_scenarios(const std::vector<std::string>& names, const std::vector<Scenario>& scenarios,
                                   const std::vector<ScenarioInfo>& info, const std::string& key);
 
+// The study's passive controller, the reference of designs and of ratios: the one named
+// "passive", else the first with the passive law; nullptr when it has none.
+const ControllerParams* passive_controller(const Study& study);
+
 // The study file (none: just the embedded reference truck) layered over the embedded
 // reference truck, with `overrides` ("key=value") applied.
 StudyDocument study_document(const std::filesystem::path& path, const std::vector<std::string>& overrides);
