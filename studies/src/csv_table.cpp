@@ -5,12 +5,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
-#include <system_error>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/text_file.hpp"
 
 namespace hydroride::studies {
 
@@ -209,16 +207,7 @@ CsvTable parse_csv_table(std::string_view text, std::string source, const CsvOpt
 }
 
 CsvTable read_csv_table(const std::filesystem::path& path, const CsvOptions& options) {
-  const std::string source = path.string();
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw InputError(source + ": is a directory, expected a CSV file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(source + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(source + ": cannot read the file");
-  return parse_csv_table(text.str(), source, options);
+  return parse_csv_table(read_text_file(path, "a CSV file"), path.string(), options);
 }
 
 }  // namespace hydroride::studies

@@ -1,9 +1,9 @@
 #include "hydroride/studies/study_document.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <system_error>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/text_file.hpp"
 
 namespace hydroride::studies {
 
@@ -77,12 +77,9 @@ StudyDocument StudyDocument::load(const std::filesystem::path& path, IncludeStac
   for (const auto& open : stack) {
     if (open == canonical) throw InputError(name + ": includes itself (include cycle)");
   }
-  std::ifstream in(path);
-  if (!in) throw InputError(name + ": cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_text_file(path, "a study file (TOML)");
   stack.push_back(canonical);
-  StudyDocument document = build(parse_text(text.str(), name), name, path.parent_path(), stack);
+  StudyDocument document = build(parse_text(text, name), name, path.parent_path(), stack);
   stack.pop_back();
   return document;
 }

@@ -3,15 +3,13 @@
 // checks that only bench data needs (opening range, motion).
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <initializer_list>
 #include <optional>
-#include <sstream>
-#include <system_error>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/fit/bench_data.hpp"
 #include "hydroride/studies/csv_table.hpp"
+#include "hydroride/studies/text_file.hpp"
 
 namespace hydroride::optimize {
 
@@ -211,16 +209,7 @@ BenchData parse_bench_csv(std::string_view text, std::string source, const Bench
 }
 
 BenchData read_bench_csv(const std::filesystem::path& path, const BenchReadOptions& options) {
-  const std::string source = path.string();
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw InputError(source + ": is a directory, expected a bench CSV file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(source + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(source + ": cannot read the file");
-  return parse_bench_csv(text.str(), source, options);
+  return parse_bench_csv(studies::read_text_file(path, "a bench CSV file"), path.string(), options);
 }
 
 }  // namespace hydroride::optimize

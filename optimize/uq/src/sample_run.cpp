@@ -3,11 +3,11 @@
 
 #include <chrono>
 #include <cstdint>
-#include <fstream>
 #include <sstream>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/text_file.hpp"
 
 namespace hydroride::optimize::uq {
 
@@ -21,13 +21,6 @@ std::string fingerprint(const studies::StudyDocument& document, const std::strin
   std::ostringstream out;
   out << command << " " << std::hex << hash << "\n";
   return out.str();
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace
@@ -47,14 +40,12 @@ SampleRecorder::SampleRecorder(const SampleRunOptions& options, const studies::S
   if (exists && !options_.resume)
     throw InputError(log_->file().string() + " exists: continue that run with --resume, or choose another --out");
   if (exists) {
-    if (read_text(print_file) != print)
+    if (studies::read_text_file(print_file) != print)
       throw InputError(options_.out.string() + ": the recorded run is not of this study and command (" +
                        print_file.string() + " differs): choose another --out");
     for (auto& row : log_->resume()) recorded_[row.search].push_back(std::move(row));
   } else {
-    studies::AtomicFile file(print_file);
-    file.stream() << print;
-    file.commit();
+    studies::write_file_atomically(print_file, print);
     log_->create();
   }
 }

@@ -157,16 +157,8 @@ std::string summary_markdown(const SensitivityRun& run) {
 }  // namespace
 
 void write_sensitivity_outputs(const std::filesystem::path& dir, const SensitivityRun& run) {
-  {
-    studies::AtomicFile file(dir / "sensitivity.json");
-    file.stream() << to_json(run).dump(2) << "\n";
-    file.commit();
-  }
-  {
-    studies::AtomicFile file(dir / "summary.md");
-    file.stream() << summary_markdown(run);
-    file.commit();
-  }
+  studies::write_file_atomically(dir / "sensitivity.json", to_json(run).dump(2) + "\n");
+  studies::write_file_atomically(dir / "summary.md", summary_markdown(run));
   if (run.sobol) {
     studies::AtomicFile file(dir / "sobol_indices.csv");
     auto& out = file.stream();

@@ -147,16 +147,8 @@ std::string summary_markdown(const UncertaintyRun& run) {
 }  // namespace
 
 void write_uncertainty_outputs(const std::filesystem::path& dir, const UncertaintyRun& run) {
-  {
-    studies::AtomicFile file(dir / "uncertainty.json");
-    file.stream() << to_json(run).dump(2) << "\n";
-    file.commit();
-  }
-  {
-    studies::AtomicFile file(dir / "summary.md");
-    file.stream() << summary_markdown(run);
-    file.commit();
-  }
+  studies::write_file_atomically(dir / "uncertainty.json", to_json(run).dump(2) + "\n");
+  studies::write_file_atomically(dir / "summary.md", summary_markdown(run));
   studies::AtomicFile file(dir / "samples.csv");
   auto& out = file.stream();
   out << "sample";
