@@ -8,18 +8,6 @@ namespace {
 using C = ControllerParams;
 constexpr bool kOptional = false;
 
-constexpr Param<C> law_choice() {
-  Param<C> p;
-  p.key = "law";
-  p.type = ParamType::choice;
-  p.choices = kControlLawNames;
-  p.get_choice = [](const C& c) { return static_cast<int>(c.law); };
-  p.set_choice = [](C& c, int k) { c.law = static_cast<ControlLaw>(k); };
-  p.unit = "-";
-  p.meaning = "control law (default: the controller's name)";
-  return p;
-}
-
 // A modal gain whose default -1 means "derive it from the corner c_sky" (controller.hpp).
 constexpr Param<C> modal(std::string_view key, double C::*member, std::string_view unit, std::string_view meaning) {
   Param<C> p = real_param(key, member, unit, non_negative(), kOptional, meaning);
@@ -28,7 +16,7 @@ constexpr Param<C> modal(std::string_view key, double C::*member, std::string_vi
 }
 
 constexpr Param<C> kController[] = {
-    law_choice(),
+    choice_param<C, &C::law>("law", kControlLawNames, kAnyKind, "control law (default: the controller's name)"),
     real_param("passive_opening", &C::passive_opening, "-", closed(0.0, 1.0), kOptional,
                "valve opening of the passive law, and every law's start"),
     real_param("c_sky_front_Nspm", &C::c_sky_front_Nspm, "N s/m", non_negative(), kOptional, "skyhook gain, front struts"),

@@ -248,14 +248,9 @@ Iso8608Harmonics iso8608_harmonics(const Iso8608Params& p, double length_m, doub
 
 RoadProfile iso8608_harmonic(const Iso8608Params& p, double x_start_m, double length_m, double dx_m,
                              std::uint64_t seed) {
-  if (!std::isfinite(x_start_m)) invalid("road x_start_m must be finite");
+  RoadProfile profile = zero_road_grid(x_start_m, length_m, dx_m);
   const Iso8608Harmonics h = iso8608_harmonics(p, length_m, dx_m, seed);
-  RoadProfile profile;
-  profile.x_start_m = x_start_m;
-  profile.dx_m = dx_m;
-  const std::size_t samples = road_sample_count(length_m, dx_m);
-  profile.z_left_m.assign(samples, 0.0);
-  profile.z_right_m.assign(samples, 0.0);
+  const std::size_t samples = profile.z_left_m.size();
   const TrackPhasors c = track_phasors(h);
   if (h.fft_size > 0) {
     synthesise_fft(h, c, profile);

@@ -18,16 +18,6 @@ constexpr double kMaxSamples = 1e9;
 
 [[noreturn]] void invalid(const std::string& what) { throw std::invalid_argument(what); }
 
-RoadProfile empty_grid(double x_start_m, double length_m, double dx_m) {
-  if (!std::isfinite(x_start_m)) invalid("road x_start_m must be finite");
-  RoadProfile profile;
-  profile.x_start_m = x_start_m;
-  profile.dx_m = dx_m;
-  const std::size_t n = road_sample_count(length_m, dx_m);
-  profile.z_left_m.assign(n, 0.0);
-  profile.z_right_m.assign(n, 0.0);
-  return profile;
-}
 
 double grid_x_m(const RoadProfile& profile, std::size_t k) {
   return profile.x_start_m + static_cast<double>(k) * profile.dx_m;
@@ -69,6 +59,17 @@ std::size_t road_sample_count(double length_m, double dx_m) {
   return static_cast<std::size_t>(std::max(steps, 0.0)) + 1;
 }
 
+RoadProfile zero_road_grid(double x_start_m, double length_m, double dx_m) {
+  if (!std::isfinite(x_start_m)) invalid("road x_start_m must be finite");
+  RoadProfile profile;
+  profile.x_start_m = x_start_m;
+  profile.dx_m = dx_m;
+  const std::size_t n = road_sample_count(length_m, dx_m);
+  profile.z_left_m.assign(n, 0.0);
+  profile.z_right_m.assign(n, 0.0);
+  return profile;
+}
+
 const char* road_level_name(RoadLevel level) {
   switch (level) {
     case RoadLevel::lower: return "lower";
@@ -78,6 +79,13 @@ const char* road_level_name(RoadLevel level) {
   return "mean";
 }
 
+std::optional<RoadLevel> road_level_named(std::string_view name) {
+  for (const RoadLevel level : {RoadLevel::lower, RoadLevel::mean, RoadLevel::upper}) {
+    if (name == road_level_name(level)) return level;
+  }
+  return std::nullopt;
+}
+
 RoadProfile long_slope(double height_m, double wavelength_m, double bump_start_m, double x_start_m,
                        double length_m, double dx_m) {
   if (!std::isfinite(height_m)) invalid("long slope height_m must be finite");
@@ -85,7 +93,7 @@ RoadProfile long_slope(double height_m, double wavelength_m, double bump_start_m
     invalid("long slope wavelength_m = " + std::to_string(wavelength_m) + ": must be > 0");
   }
   if (!std::isfinite(bump_start_m)) invalid("long slope bump_start_m must be finite");
-  RoadProfile profile = empty_grid(x_start_m, length_m, dx_m);
+  RoadProfile profile = zero_road_grid(x_start_m, length_m, dx_m);
   for (std::size_t k = 0; k < profile.z_left_m.size(); ++k) {
     const double s_m = grid_x_m(profile, k) - bump_start_m;
     if (s_m < 0.0 || s_m > wavelength_m) continue;
@@ -111,7 +119,7 @@ RoadProfile resample_profile(const std::vector<double>& x_m, const std::vector<d
       invalid("resample_profile: x is not strictly increasing at point " + std::to_string(i));
     }
   }
-  RoadProfile profile = empty_grid(x_m.front(), x_m.back() - x_m.front(), dx_m);
+  RoadProfile profile = zero_road_grid(x_m.front(), x_m.back() - x_m.front(), dx_m);
   std::size_t i = 0;  // data interval [x_i, x_{i+1}] holding the grid point
   for (std::size_t k = 0; k < profile.z_left_m.size(); ++k) {
     const double x = grid_x_m(profile, k);

@@ -72,18 +72,6 @@ constexpr P precharge() {
   return p;
 }
 
-constexpr P type_choice() {
-  P p;
-  p.key = "type";
-  p.type = ParamType::choice;
-  p.choices = kTypeNames;
-  p.get_choice = [](const S& s) { return static_cast<int>(s.type); };
-  p.set_choice = [](S& s, int k) { s.type = static_cast<StrutType>(k); };
-  p.unit = "-";
-  p.meaning = "hydropneumatic (gas spring and orifice damper) or linear (k, c: closed-form checks)";
-  return p;
-}
-
 constexpr P gas_set() {
   P p;
   p.key = "gas_constants";
@@ -100,21 +88,9 @@ constexpr P gas_set() {
   return p;
 }
 
-constexpr P process_choice() {
-  P p;
-  p.key = "gas_process";
-  p.type = ParamType::choice;
-  p.choices = kProcessNames;
-  p.get_choice = [](const S& s) { return static_cast<int>(s.gas_process); };
-  p.set_choice = [](S& s, int k) { s.gas_process = static_cast<GasProcess>(k); };
-  p.unit = "-";
-  p.kinds = G;
-  p.meaning = "gas law about the static state: isothermal, or polytropic with polytropic_exponent";
-  return p;
-}
-
 constexpr P kStrut[] = {
-    type_choice(),
+    choice_param<S, &S::type>("type", kTypeNames, A,
+                              "hydropneumatic (gas spring and orifice damper) or linear (k, c: closed-form checks)"),
     real("bore_m", &S::bore_m, "m", positive(), A, G, "gas piston diameter: A1 = pi bore^2 / 4"),
     real("rod_m", &S::rod_m, "m", positive(), A, G, "rod diameter: the annulus A2 = pi (bore^2 - rod^2) / 4 carries the damper flow"),
     real("stroke_m", &S::stroke_m, "m", positive(), A, A, "free stroke s_max between the bump stops"),
@@ -127,7 +103,8 @@ constexpr P kStrut[] = {
         "van der Waals attraction a (overrides gas_constants)"),
     vdw("vdw_b_m3_per_mol", [](S& s) -> double& { return s.gas_constants.b_m3_per_mol; }, "m^3/mol",
         "van der Waals co-volume b (overrides gas_constants)"),
-    process_choice(),
+    choice_param<S, &S::gas_process>("gas_process", kProcessNames, G,
+                                     "gas law about the static state: isothermal, or polytropic with polytropic_exponent"),
     real("polytropic_exponent", &S::polytropic_exponent, "-", closed(1.0, 2.0), G, 0, "gamma of the polytropic process"),
     count("orifice_count", &S::orifice_count, "number N_d of fixed damping orifices"),
     needed_if(real("orifice_diameter_m", &S::orifice_diameter_m, "m", positive(), G, 0, "orifice diameter d_d"), "orifice_count"),

@@ -54,9 +54,7 @@ struct Checker {
     return c;
   }
   RoadLevel level(const std::string& text) const {
-    if (text == "lower") return RoadLevel::lower;
-    if (text == "mean") return RoadLevel::mean;
-    if (text == "upper") return RoadLevel::upper;
+    if (const auto named = road_level_named(text)) return *named;
     reject(name("level"), "\"" + text + "\"", "must be lower, mean or upper");
   }
 };

@@ -10,19 +10,19 @@ namespace hydroride::studies {
 
 namespace {
 
-AxleParams read_axle(TableReader table) {
-  AxleParams axle;
-  read_parameters(table, axle_parameters(), axle);
+// A table read whole through its parameter table into `value`: finish() rejects any key
+// no parameter reads.
+template <class S>
+S read_whole_table(TableReader table, std::span<const Param<S>> parameters, S value = {}) {
+  read_parameters(table, parameters, value);
   table.finish();
-  return axle;
+  return value;
 }
 
 LoadCase read_load_case(TableReader table, const std::string& name) {
   LoadCase load;
   load.name = name;
-  read_parameters(table, load_case_parameters(), load);
-  table.finish();
-  return load;
+  return read_whole_table(std::move(table), load_case_parameters(), std::move(load));
 }
 
 BodyPoint read_point(TableReader table, const std::string& name) {
@@ -84,8 +84,8 @@ TruckParams read_truck(const StudyDocument& document) {
   TableReader truck_table = root.table("truck");
   TruckParams truck;
   read_parameters(truck_table, truck_parameters(), truck);
-  truck.front = read_axle(truck_table.table("front"));
-  truck.rear = read_axle(truck_table.table("rear"));
+  truck.front = read_whole_table(truck_table.table("front"), axle_parameters());
+  truck.rear = read_whole_table(truck_table.table("rear"), axle_parameters());
 
   TableReader loads = truck_table.table("load_case");
   for (const auto& name : loads.keys()) truck.load_cases.push_back(read_load_case(loads.table(name), name));

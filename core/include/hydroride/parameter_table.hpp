@@ -18,6 +18,8 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 
 namespace hydroride {
 
@@ -102,6 +104,24 @@ constexpr Param<S> real_param(std::string_view key, double S::*member, std::stri
   p.unit = unit;
   p.bounds = bounds;
   p.required_for = required ? kAnyKind : 0u;
+  p.meaning = meaning;
+  return p;
+}
+
+// An enum member of S, named in files by `choices`, which list the enum's values in order.
+// The member is a template argument so that the accessors stay plain function pointers.
+template <class S, auto Member>
+constexpr Param<S> choice_param(std::string_view key, std::span<const std::string_view> choices, unsigned kinds,
+                                std::string_view meaning) {
+  using Enum = std::remove_reference_t<decltype(std::declval<S&>().*Member)>;
+  Param<S> p;
+  p.key = key;
+  p.type = ParamType::choice;
+  p.choices = choices;
+  p.get_choice = [](const S& s) { return static_cast<int>(s.*Member); };
+  p.set_choice = [](S& s, int k) { s.*Member = static_cast<Enum>(k); };
+  p.unit = "-";
+  p.kinds = kinds;
   p.meaning = meaning;
   return p;
 }

@@ -15,6 +15,8 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace hydroride {
@@ -65,8 +67,13 @@ inline double RoadProfile::x_end_m() const {
 // rounded up). Throws std::invalid_argument unless length >= 0 and dx > 0 are finite.
 std::size_t road_sample_count(double length_m, double dx_m);
 
+// A grid of road_sample_count(length, dx) zero heights on both tracks from x_start, for a
+// generator to fill. Throws std::invalid_argument for a non-finite x_start or a bad grid.
+RoadProfile zero_road_grid(double x_start_m, double length_m, double dx_m);
+
 enum class RoadLevel { lower, mean, upper };  // ISO 8608 class: half, geometric mean, double
 const char* road_level_name(RoadLevel level);  // "lower", "mean", "upper"
+std::optional<RoadLevel> road_level_named(std::string_view name);  // nothing for another name
 
 inline constexpr double kIso8608N0_cycles_per_m = 0.1;       // reference spatial frequency n0
 inline constexpr double kFilteredNoiseN00_cycles_per_m = 0.011;  // n00 of MODEL.md 4.1

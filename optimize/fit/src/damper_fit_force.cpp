@@ -14,13 +14,13 @@ namespace {
 // accepts them (the paper's K_e = 1.75 must stay reachable); the laminar, friction and
 // relief ranges span every strut of a 100-400 t truck with a decade to spare.
 constexpr std::array<CoefficientInfo, kCoefficients> kInfo{{
-    {"orifice_discharge_coeff", "K_d", 0.01, 2.0, 1.0},
-    {"check_discharge_coeff", "K_c", 0.01, 2.0, 1.0},
-    {"valve_discharge_coeff", "K_e", 0.01, 2.0, 1.0},
-    {"flow_exponent", "n_e", 1.0, 3.0, 1.0},
-    {"laminar_damping_Nspm", "c_lin", 0.0, 1.0e7, 1.0e4},
-    {"friction_force_N", "F_fric", 0.0, 1.0e5, 1.0e3},
-    {"relief_pressure_Pa", "dP_relief", 1.0e6, 1.0e8, 1.0e7},
+    {"orifice_discharge_coeff", "K_d", 0.01, 2.0, 1.0, &StrutParams::orifice_discharge_coeff},
+    {"check_discharge_coeff", "K_c", 0.01, 2.0, 1.0, &StrutParams::check_discharge_coeff},
+    {"valve_discharge_coeff", "K_e", 0.01, 2.0, 1.0, &StrutParams::valve_discharge_coeff},
+    {"flow_exponent", "n_e", 1.0, 3.0, 1.0, &StrutParams::flow_exponent},
+    {"laminar_damping_Nspm", "c_lin", 0.0, 1.0e7, 1.0e4, &StrutParams::laminar_damping_Nspm},
+    {"friction_force_N", "F_fric", 0.0, 1.0e5, 1.0e3, &StrutParams::friction_force_N},
+    {"relief_pressure_Pa", "dP_relief", 1.0e6, 1.0e8, 1.0e7, &StrutParams::relief_pressure_Pa},
 }};
 
 }  // namespace
@@ -39,24 +39,12 @@ std::optional<std::size_t> coefficient_index(std::string_view key) {
 
 DamperCoefficients<double> coefficients_of(const StrutParams& strut) {
   DamperCoefficients<double> c{};
-  c[kOrificeDischarge] = strut.orifice_discharge_coeff;
-  c[kCheckDischarge] = strut.check_discharge_coeff;
-  c[kValveDischarge] = strut.valve_discharge_coeff;
-  c[kFlowExponent] = strut.flow_exponent;
-  c[kLaminarDamping] = strut.laminar_damping_Nspm;
-  c[kFrictionForce] = strut.friction_force_N;
-  c[kReliefPressure] = strut.relief_pressure_Pa;
+  for (std::size_t k = 0; k < kCoefficients; ++k) c[k] = strut.*kInfo[k].member;
   return c;
 }
 
 StrutParams with_coefficients(StrutParams strut, const DamperCoefficients<double>& c) {
-  strut.orifice_discharge_coeff = c[kOrificeDischarge];
-  strut.check_discharge_coeff = c[kCheckDischarge];
-  strut.valve_discharge_coeff = c[kValveDischarge];
-  strut.flow_exponent = c[kFlowExponent];
-  strut.laminar_damping_Nspm = c[kLaminarDamping];
-  strut.friction_force_N = c[kFrictionForce];
-  strut.relief_pressure_Pa = c[kReliefPressure];
+  for (std::size_t k = 0; k < kCoefficients; ++k) strut.*kInfo[k].member = c[k];
   return strut;
 }
 

@@ -45,6 +45,7 @@ struct CoefficientInfo {
   double lower;
   double upper;
   double solver_scale;
+  double StrutParams::*member;  // where the strut keeps it
 };
 
 const CoefficientInfo& coefficient_info(std::size_t index);
