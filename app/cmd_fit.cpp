@@ -166,28 +166,28 @@ void run_fit(const FitCommandOptions& options) {
 
 void register_fit_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<FitCommandOptions>();
-  CLI::App* command = app.add_subcommand(
-      "fit",
-      "Fit one axle's damper coefficients (MODEL.md 3.2, 8) to bench data with Ceres.\n"
-      "The bench CSV has a header with velocity_m_per_s (or velocity_mm_per_s), force_N (or\n"
-      "force_kN) and optionally valve_opening (x_e, 0..1), stroke_m, temperature_K.\n"
-      "Signs: compression-positive (v > 0 and F > 0 in compression, hydroride's) unless the\n"
-      "file has a line `# convention = rebound-positive` or --convention says so (v > 0 and\n"
-      "F > 0 in rebound, as many dynamometers record); such data are negated on reading.\n"
-      "The fit is repeated on the mirrored data, and when that fits markedly better a warning\n"
-      "(and fit.json's \"mirrored\") asks whether the table is in the other convention.\n"
-      "Several bench files (openings or temperatures measured apart) are fitted together;\n"
-      "--opening and --temperature-K take one value for all or one per file. The geometry comes from the strut file; the model says which\n"
-      "coefficients are free: orifice = orifice_discharge_coeff, check_discharge_coeff,\n"
-      "valve_discharge_coeff; full = those and flow_exponent, laminar_damping_Nspm,\n"
-      "friction_force_N, relief_pressure_Pa. Writes DIR/fit.json (value, std_error and ci95\n"
-      "of each coefficient, rmse_N, r2, max_residual_N, samples_used, samples_rejected,\n"
-      "termination, the solver's report, correlations, warnings), DIR/fitted_strut.toml (the\n"
-      "truck with the fitted strut: `strut --truck` and studies accept it), and\n"
-      "DIR/fit_samples.csv, DIR/fit_curve.csv for scripts/plot_fit.py. Coefficients the data\n"
-      "cannot determine or tell apart are named in a warning on stderr. Every file is written\n"
-      "whole or not at all (a temporary file renamed over the old one), and DIR/hydroride.lock\n"
-      "is held while the fit runs: a second command on DIR stops at once (exit code 2).");
+  CLI::App* command = app.add_subcommand("fit", R"(Fit one axle's damper coefficients (MODEL.md 3.2, 8) to bench data
+with Ceres.
+The bench CSV has a header with velocity_m_per_s (or velocity_mm_per_s), force_N (or
+force_kN) and optionally valve_opening (x_e, 0..1), stroke_m, temperature_K.
+Signs: compression-positive (v > 0 and F > 0 in compression, hydroride's) unless the
+file has a line `# convention = rebound-positive` or --convention says so (v > 0 and
+F > 0 in rebound, as many dynamometers record); such data are negated on reading.
+The fit is repeated on the mirrored data, and when that fits markedly better a warning
+(and fit.json's "mirrored") asks whether the table is in the other convention.
+Several bench files (openings or temperatures measured apart) are fitted together;
+--opening and --temperature-K take one value for all or one per file.
+The geometry comes from the strut file; the model says which
+coefficients are free: orifice = orifice_discharge_coeff, check_discharge_coeff,
+valve_discharge_coeff; full = those and flow_exponent, laminar_damping_Nspm,
+friction_force_N, relief_pressure_Pa. Writes DIR/fit.json (value, std_error and ci95
+of each coefficient, rmse_N, r2, max_residual_N, samples_used, samples_rejected,
+termination, the solver's report, correlations, warnings), DIR/fitted_strut.toml (the
+truck with the fitted strut: `strut --truck` and studies accept it), and
+DIR/fit_samples.csv, DIR/fit_curve.csv for scripts/plot_fit.py. Coefficients the data
+cannot determine or tell apart are named in a warning on stderr. Every file is written
+whole or not at all (a temporary file renamed over the old one), and DIR/hydroride.lock
+is held while the fit runs: a second command on DIR stops at once (exit code 2).)");
   command->add_option("bench", options->benches, "Bench CSV files, fitted together")
       ->required()
       ->check(CLI::ExistingFile);

@@ -19,13 +19,11 @@ namespace {
 
 void run_optimize(const StudyRunOptions& options, cluster::CellExecutor& executor) {
   const OpenedStudyRun opened = open_study_run(options, "results/optimize", "optimize");
-  const studies::StudyDocument& document = opened.document;
-  const studies::Study& study = opened.study;
+  const optimize::OptimizeSpec spec = optimize::read_optimize_spec(opened.document, opened.study);
+  const optimize::OptimizeRun run =
+      optimize::run_optimization(opened.document, opened.study, spec, driver_options(opened, options), executor);
   const std::filesystem::path& out = opened.out;
-  const optimize::OptimizeSpec spec = optimize::read_optimize_spec(document, study);
-  const optimize::RunOptions run_options = driver_options(opened, options);
-  const optimize::OptimizeRun run = optimize::run_optimization(document, study, spec, run_options, executor);
-  optimize::write_optimize_outputs(out, study, spec, run);
+  optimize::write_optimize_outputs(out, opened.study, spec, run);
 
   const auto& best = run.evaluations[run.best];
   std::printf("Best design of %s: objective %.6g (reference %s = %.6g), %s\n", spec.controller.c_str(),
@@ -43,25 +41,19 @@ void run_optimize(const StudyRunOptions& options, cluster::CellExecutor& executo
 
 void register_optimize_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<StudyRunOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "optimize",
-      "Search the design space of a study for its best design.\n"
-      "The study's [design.<name>] tables name the variables (any numeric key of the truck,\n"
-      "its struts or the designed controller, with bounds and scale), [objective] the\n"
-      "weighted metrics normalised by a reference design, [[constraint]] the limits, and\n"
-      "[optimize] the controller, scenarios, NLopt algorithms and budget (see\n"
-      "studies/tune_gains.toml). Writes DIR/evaluations.csv as it goes (one row per\n"
-      "evaluation), then DIR/best.json (apply it with simulate --design), DIR/summary.md\n"
-      "and DIR/convergence.svg. The result depends only on the study, not on --threads.\n"
-      "Over a scenario set ([scenario_set.<name>]) a term or constraint takes an aggregate\n"
-      "(mean, worst, quantile, cvar, mean_plus_k_std; for constraints also probability), and\n"
-      "[validation] seeds = \"101..116\" holds out roads the search never sees: the best\n"
-      "design runs on them at the end, reported beside training with 95% intervals and a\n"
-      "warning where it falls short (overfitting).\n"
-      "Every result file is written whole or not at all (to a temporary file, flushed, then\n"
-      "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
-      "command on DIR stops at once with exit code 2 and the pid that holds it.\n"
-      "evaluations.csv is append-only: a row torn by a kill is cut off by --resume.");
+  CLI::App* cmd = app.add_subcommand("optimize", R"(Search the design space of a study for its best design.
+The study's [design.<name>] tables name the variables (any numeric key of the truck,
+its struts or the designed controller, with bounds and scale), [objective] the
+weighted metrics normalised by a reference design, [[constraint]] the limits, and
+[optimize] the controller, scenarios, NLopt algorithms and budget (see
+studies/tune_gains.toml). Writes DIR/evaluations.csv as it goes (one row per
+evaluation), then DIR/best.json (apply it with simulate --design), DIR/summary.md
+and DIR/convergence.svg. The result depends only on the study, not on --threads.
+Over a scenario set ([scenario_set.<name>]) a term or constraint takes an aggregate
+(mean, worst, quantile, cvar, mean_plus_k_std; for constraints also probability), and
+[validation] seeds = "101..116" holds out roads the search never sees: the best
+design runs on them at the end, reported beside training with 95% intervals and a
+warning where it falls short (overfitting).)");
   add_study_run_options(cmd, *options, "results/optimize", "optimize.max_evaluations=50");
   cmd->callback([options, &executor] { run_optimize(*options, executor); });
 }

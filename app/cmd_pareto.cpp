@@ -20,12 +20,11 @@ namespace {
 
 void run_pareto_command(const StudyRunOptions& options, cluster::CellExecutor& executor) {
   const OpenedStudyRun opened = open_study_run(options, "results/pareto", "pareto");
-  const studies::StudyDocument& document = opened.document;
   const studies::Study& study = opened.study;
+  const optimize::ParetoSpec spec = optimize::read_pareto_spec(opened.document, study);
+  const optimize::ParetoRun run =
+      optimize::run_pareto(opened.document, study, spec, driver_options(opened, options), executor);
   const std::filesystem::path& out = opened.out;
-  const optimize::ParetoSpec spec = optimize::read_pareto_spec(document, study);
-  const optimize::RunOptions run_options = driver_options(opened, options);
-  const optimize::ParetoRun run = optimize::run_pareto(document, study, spec, run_options, executor);
   optimize::write_pareto_outputs(out, study, spec, run);
 
   std::cout << optimize::pareto_summary_markdown(study, spec, run);
@@ -40,25 +39,21 @@ void run_pareto_command(const StudyRunOptions& options, cluster::CellExecutor& e
 
 void register_pareto_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<StudyRunOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "pareto",
-      "Find the Pareto front of a study: the designs no other design beats in every objective.\n"
-      "The study's [design.<name>] tables name the variables, [[constraint]] the limits, and\n"
-      "[pareto] the controller, scenarios, 2 or 3 objectives (default: ride = ISO 2631 Wk\n"
-      "acceleration and attitude = RMS of the pitch and roll accelerations, both over\n"
-      "passive), the hypervolume's reference point and the methods: a Sobol or Latin\n"
-      "hypercube screen, then NLopt searches of weighted sums, epsilon-constraint sweeps,\n"
-      "Chebyshev (Pascoletti-Serafini) sweeps toward the ideal and the front's ends, with\n"
-      "NSGA-II (pagmo2) run on the same budget as the peer to beat (see\n"
-      "studies/pareto_ride_attitude.toml). Writes DIR/evaluations.csv as it goes, then\n"
-      "DIR/front.csv, DIR/front.json and DIR/summary.md. The result depends only on the\n"
-      "study, not on --threads.\n"
-      "With [validation] (seeds = \"101..116\"), every front point runs at the end on roads the\n"
-      "search never saw; front.json and summary.md give its objectives, constraints and paired\n"
-      "improvements there, with a warning for points that break a constraint on them.\n"
-      "Every result file is written whole or not at all (to a temporary file, flushed, then\n"
-      "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
-      "command on DIR stops at once with exit code 2 and the pid that holds it.");
+  CLI::App* cmd = app.add_subcommand("pareto", R"(Find the Pareto front of a study: the designs no other design beats
+in every objective.
+The study's [design.<name>] tables name the variables, [[constraint]] the limits, and
+[pareto] the controller, scenarios, 2 or 3 objectives (default: ride = ISO 2631 Wk
+acceleration and attitude = RMS of the pitch and roll accelerations, both over
+passive), the hypervolume's reference point and the methods: a Sobol or Latin
+hypercube screen, then NLopt searches of weighted sums, epsilon-constraint sweeps,
+Chebyshev (Pascoletti-Serafini) sweeps toward the ideal and the front's ends, with
+NSGA-II (pagmo2) run on the same budget as the peer to beat (see
+studies/pareto_ride_attitude.toml). Writes DIR/evaluations.csv as it goes, then
+DIR/front.csv, DIR/front.json and DIR/summary.md. The result depends only on the
+study, not on --threads.
+With [validation] (seeds = "101..116"), every front point runs at the end on roads the
+search never saw; front.json and summary.md give its objectives, constraints and paired
+improvements there, with a warning for points that break a constraint on them.)");
   add_study_run_options(cmd, *options, "results/pareto", "pareto.screen.points=64");
   cmd->callback([options, &executor] { run_pareto_command(*options, executor); });
 }

@@ -40,16 +40,6 @@ struct SimulateOptions {
   int threads = 0;
 };
 
-const ControllerParams* passive_of(const studies::Study& study) {
-  for (const auto& c : study.controllers) {
-    if (c.name == "passive") return &c;
-  }
-  for (const auto& c : study.controllers) {
-    if (c.law == ControlLaw::passive) return &c;
-  }
-  return nullptr;
-}
-
 // The candidates of a study: each controller on the study's truck, except the designed
 // one, which gets the design's hardware and gains; and, when the design changes
 // hardware, that hardware with the valve held at the passive opening (a column of its
@@ -81,7 +71,7 @@ std::vector<Candidate> study_candidates(studies::Study& study, const SimulateOpt
       candidates.push_back({study.truck, controller});
     }
   }
-  if (const ControllerParams* passive = passive_of(study); passive && design.hardware) {
+  if (const ControllerParams* passive = studies::passive_controller(study); passive && design.hardware) {
     ControllerParams failsafe = *passive;
     failsafe.name = design.controller + "_failsafe";
     candidates.push_back({designed.truck, failsafe});
@@ -234,24 +224,23 @@ void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executo
 
 void register_simulate_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "simulate",
-      "Run every controller of a study on every scenario and compare them.\n"
-      "The study is layered over the embedded reference truck, so it needs to give only\n"
-      "what differs (see studies/paper.toml). Writes DIR/metrics.json, DIR/comparison.md\n"
-      "and DIR/comparison.csv (improvements over `passive` in percent, the paper's figures\n"
-      "beside them) and, with --timeseries, DIR/<scenario>/<controller>.csv.\n"
-      "A scenario set ([scenario_set.<name>]) is reported as the mean over its members with\n"
-      "its 95% interval, improvements paired road by road; metrics.json has every road.\n"
-      "--design gives the designed controller (best.json's \"controller\") the design's\n"
-      "hardware and gains; the other controllers keep the study's truck, and a column\n"
-      "<controller>_failsafe shows the designed hardware with the valve at the passive opening.\n"
-      "Every result file is written whole or not at all (to a temporary file, flushed, then\n"
-      "renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second\n"
-      "command on DIR stops at once with exit code 2 and the pid that holds it.\n"
-      "A scenario beyond what a run can do (dt_s < 1e-6 s, over 1e9 steps, a road over 1e8\n"
-      "samples) is an input error; a run estimated at over a minute says so before it starts,\n"
-      "and on a terminal shows its progress.");
+  CLI::App* cmd = app.add_subcommand("simulate", R"(Run every controller of a study on every scenario and compare
+them.
+The study is layered over the embedded reference truck, so it needs to give only
+what differs (see studies/paper.toml). Writes DIR/metrics.json, DIR/comparison.md
+and DIR/comparison.csv (improvements over `passive` in percent, the paper's figures
+beside them) and, with --timeseries, DIR/<scenario>/<controller>.csv.
+A scenario set ([scenario_set.<name>]) is reported as the mean over its members with
+its 95% interval, improvements paired road by road; metrics.json has every road.
+--design gives the designed controller (best.json's "controller") the design's
+hardware and gains; the other controllers keep the study's truck, and a column
+<controller>_failsafe shows the designed hardware with the valve at the passive opening.
+Every result file is written whole or not at all (to a temporary file, flushed, then
+renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second
+command on DIR stops at once with exit code 2 and the pid that holds it.
+A scenario beyond what a run can do (dt_s < 1e-6 s, over 1e9 steps, a road over 1e8
+samples) is an input error; a run estimated at over a minute says so before it starts,
+and on a terminal shows its progress.)");
   cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
   cmd->add_option("--set", options->overrides,

@@ -66,21 +66,20 @@ void run_strut(const StrutOptions& options) {
 
 void register_strut_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<StrutOptions>();
-  CLI::App* command = app.add_subcommand(
-      "strut",
-      "Curves of one axle's strut as CSV, and the static state of every load case.\n"
-      "  force-velocity: damper force [N] against compression velocity [m/s] (> 0 when\n"
-      "    the strut shortens), one column per valve opening x_e (relative, 0..1).\n"
-      "  force-stroke: the static gas spring over the free stroke and 10% beyond it into\n"
-      "    each bump stop: stroke [m] (0 = fully extended), gas force [N], absolute gas\n"
-      "    pressure [Pa], spring rate [N/m], bump-stop force at rest [N].\n"
-      "stdout lists, per load case, the strut's static load [kN], static stroke [m] and\n"
-      "its share of the free stroke, the spring rate there [N/m] and the corner frequency\n"
-      "sqrt(k/m)/(2 pi) [Hz] (m = static load / g), on the strut alone and with the tyre\n"
-      "in series, or why the strut cannot sit inside its stroke. The CSV is always\n"
-      "written; the exit status is non-zero only when the strut is infeasible in every\n"
-      "load case. The CSV is written whole or not at all (a temporary file renamed over the\n"
-      "old one); a failed write names the file and the reason, exit code 2.");
+  CLI::App* command = app.add_subcommand("strut", R"(Curves of one axle's strut as CSV, and the static state of every
+load case.
+  force-velocity: damper force [N] against compression velocity [m/s] (> 0 when
+    the strut shortens), one column per valve opening x_e (relative, 0..1).
+  force-stroke: the static gas spring over the free stroke and 10% beyond it into
+    each bump stop: stroke [m] (0 = fully extended), gas force [N], absolute gas
+    pressure [Pa], spring rate [N/m], bump-stop force at rest [N].
+stdout lists, per load case, the strut's static load [kN], static stroke [m] and
+its share of the free stroke, the spring rate there [N/m] and the corner frequency
+sqrt(k/m)/(2 pi) [Hz] (m = static load / g), on the strut alone and with the tyre
+in series, or why the strut cannot sit inside its stroke. The CSV is always
+written; the exit status is non-zero only when the strut is infeasible in every
+load case. The CSV is written whole or not at all (a temporary file renamed over the
+old one); a failed write names the file and the reason, exit code 2.)");
   command->add_option("--truck", options->truck_file,
                       "Truck file (TOML with [truck] and [strut.*]); default: the embedded "
                       "reference truck")

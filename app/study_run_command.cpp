@@ -7,6 +7,11 @@ namespace hydroride::app {
 
 void add_study_run_options(CLI::App* cmd, StudyRunOptions& options, const std::string& results_folder,
                            const std::string& set_example) {
+  cmd->description(cmd->get_description() + R"(
+Every result file is written whole or not at all (to a temporary file, flushed, then
+renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second
+command on DIR stops at once with exit code 2 and the pid that holds it.
+evaluations.csv is append-only: a row torn by a kill is cut off by --resume.)");
   cmd->add_option("study", options.study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options.out, "Output directory (default: " + results_folder + "/<study name>)");
   cmd->add_flag("--resume", options.resume,
@@ -18,14 +23,20 @@ void add_study_run_options(CLI::App* cmd, StudyRunOptions& options, const std::s
       ->capture_default_str();
 }
 
+LoadedStudy load_study_file(const std::string& path, const std::vector<std::string>& overrides) {
+  LoadedStudy loaded{studies::study_document(path, overrides), {}};
+  loaded.study = studies::load_study(loaded.document);
+  if (loaded.study.name.empty()) loaded.study.name = std::filesystem::path(path).stem().string();
+  return loaded;
+}
+
 OpenedStudyRun open_study_run(const StudyRunOptions& options, const std::string& results_folder,
                               const std::string& command) {
-  studies::StudyDocument document = studies::study_document(options.study, options.overrides);
-  studies::Study study = studies::load_study(document);
-  if (study.name.empty()) study.name = std::filesystem::path(options.study).stem().string();
-  const std::filesystem::path out =
-      options.out.empty() ? std::filesystem::path(results_folder) / study.name : std::filesystem::path(options.out);
-  return OpenedStudyRun{std::move(document), std::move(study), out, studies::RunDirectoryLock(out, command)};
+  LoadedStudy loaded = load_study_file(options.study, options.overrides);
+  const std::filesystem::path out = options.out.empty() ? std::filesystem::path(results_folder) / loaded.study.name
+                                                        : std::filesystem::path(options.out);
+  return OpenedStudyRun{std::move(loaded.document), std::move(loaded.study), out,
+                        studies::RunDirectoryLock(out, command)};
 }
 
 optimize::RunOptions driver_options(const OpenedStudyRun& run, const StudyRunOptions& options) {

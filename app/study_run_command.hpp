@@ -1,4 +1,4 @@
-// What the resumable study commands (optimize, pareto, and the drivers to come) share on
+// What the resumable study commands (optimize, pareto, sensitivity, uncertainty) share on
 // the command line: the study file, --out, --resume, --set and --threads, and the
 // opening of a run: the study read and checked, its output directory chosen and locked.
 #pragma once
@@ -24,13 +24,23 @@ struct StudyRunOptions {
   int threads = 0;
 };
 
-// Adds the study positional and --out, --resume, --set, --threads to `cmd`. The help
-// names `results_folder` as the default parent of DIR and `set_example` as an override.
+// Adds the study positional and --out, --resume, --set, --threads to `cmd`, and to its
+// description the paragraph on how a run keeps its files safe. The help names
+// `results_folder` as the default parent of DIR and `set_example` as an override.
 void add_study_run_options(CLI::App* cmd, StudyRunOptions& options, const std::string& results_folder,
                            const std::string& set_example);
 
-// A study opened for a run: its document (with the overrides), the checked study (named
-// after its file when it names itself nothing) and the locked output directory.
+// A study file read with `overrides` (applied in order: a design file's values first, then
+// --set) and checked; the study is named after its file when it names itself nothing.
+// Throws InputError (one line naming the file, key and value) for a bad study.
+struct LoadedStudy {
+  studies::StudyDocument document;
+  studies::Study study;
+};
+LoadedStudy load_study_file(const std::string& path, const std::vector<std::string>& overrides);
+
+// A study opened for a run: its document (with the overrides), the checked study and the
+// locked output directory.
 struct OpenedStudyRun {
   studies::StudyDocument document;
   studies::Study study;

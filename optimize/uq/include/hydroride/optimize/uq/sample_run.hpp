@@ -26,16 +26,15 @@
 
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/optimize/common/progress_line.hpp"
+#include "hydroride/optimize/common/run_directory.hpp"
 #include "hydroride/optimize/uq/uq_model.hpp"
 #include "hydroride/studies/study_document.hpp"
 
 namespace hydroride::optimize::uq {
 
-struct SampleRunOptions {
-  std::filesystem::path out;
-  bool resume = false;
-  int threads = 0;
-  bool progress = false;
+// The resumable drivers' run options (DIR, --resume, --threads, progress), and the UQ
+// drivers' own: the batch size and the executor.
+struct SampleRunOptions : RunOptions {
   int batch = 4096;
   cluster::CellExecutor* executor = nullptr;  // where the runs go (run_main's); required
 };
