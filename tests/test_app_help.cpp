@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 
 namespace {
 
@@ -29,10 +29,8 @@ std::vector<std::string> command_lines(const std::string& help) {
 }  // namespace
 
 TEST_CASE("hydroride --help gives every command one line") {
-  int code = -1;
-  const std::string help = fixtures::run_command("--help", code);
+  const std::string help = fixtures::run_expecting("--help", 0);
   INFO(help);
-  REQUIRE(code == 0);
   const auto lines = command_lines(help);
   const std::vector<std::string> commands = {"strut", "road", "simulate", "optimize", "pareto",
                                              "fit", "bench-data", "modes", "bench", "rainflow", "params",
@@ -58,9 +56,7 @@ TEST_CASE("hydroride --help gives every command one line") {
 }
 
 TEST_CASE("hydroride <command> --help keeps its paragraphs") {
-  int code = -1;
-  const std::string help = fixtures::run_command("optimize --help", code);
-  REQUIRE(code == 0);
+  const std::string help = fixtures::run_expecting("optimize --help", 0);
   CHECK_THAT(help, Catch::Contains("[validation] seeds"));
   CHECK_THAT(help, Catch::Contains("--resume"));
 }

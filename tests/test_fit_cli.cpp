@@ -3,8 +3,6 @@
 // coefficients the data cannot separate, and one-line errors with exit code 2.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_fixtures.hpp"
 #include "scratch_dir.hpp"
 
 using Catch::Contains;
@@ -36,28 +35,17 @@ struct Run {
   std::string output;  // stdout and stderr
 };
 
-Run hydroride(const std::string& arguments) {
-  const std::string command = std::string(HYDRORIDE_BINARY) + " " + arguments + " 2>&1";
+Run run_hydroride(const std::string& arguments) {
   Run run;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) run.output += buffer;
-  const int status = pclose(pipe);
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.output = fixtures::run_command(arguments, run.code);
   return run;
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
-  std::filesystem::create_directories(kDir);
-  const auto path = kDir / name;
-  std::ofstream(path) << text;
-  return path.string();
+  return fixtures::write_text(kDir, name, text);
 }
 
-nlohmann::json read_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
+using fixtures::read_json;
 
 std::vector<std::vector<double>> read_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -84,11 +72,11 @@ const std::filesystem::path& fitted_dir() {
   static const std::filesystem::path dir = [] {
     const std::string bench = (kDir / "bench.csv").string();
     std::filesystem::create_directories(kDir);
-    const Run made = hydroride("bench-data --axle front" + kTruth +
+    const Run made = run_hydroride("bench-data --axle front" + kTruth +
                                " --noise-N 500 --outliers 0.05 --seed 1 --out " + bench);
     INFO(made.output);
     REQUIRE(made.code == 0);
-    const Run fit = hydroride("fit " + bench + " --axle front --model full --loss huber:2000 --out " +
+    const Run fit = run_hydroride("fit " + bench + " --axle front --model full --loss huber:2000 --out " +
                               (kDir / "fit").string());
     INFO(fit.output);
     REQUIRE(fit.code == 0);
@@ -127,9 +115,9 @@ TEST_CASE("fit writes fit.json with every coefficient's value, standard error an
 
 TEST_CASE("the fitted strut file, run through `strut`, reproduces the bench curve") {
   const std::string clean = (kDir / "clean.csv").string();
-  REQUIRE(hydroride("bench-data --axle front" + kTruth + " --out " + clean).code == 0);
+  REQUIRE(run_hydroride("bench-data --axle front" + kTruth + " --out " + clean).code == 0);
   const std::string curve = (kDir / "fitted_curve.csv").string();
-  const Run run = hydroride("strut --truck " + (fitted_dir() / "fitted_strut.toml").string() +
+  const Run run = run_hydroride("strut --truck " + (fitted_dir() / "fitted_strut.toml").string() +
                             " --axle front --curve force-velocity --openings 0.05,0.25,0.5,0.75,1"
                             " --velocity-max 1 --points 41 --out " + curve);
   INFO(run.output);
@@ -154,13 +142,13 @@ TEST_CASE("a study that includes the fitted strut file simulates") {
       "study.toml", "include = [\"" + (fitted_dir() / "fitted_strut.toml").string() +
                         "\"]\n[controller.passive]\n[scenario.short]\nroad_class = \"C\"\nspeed_kmh = 30\n"
                         "duration_s = 2.0\nwarmup_s = 0.5\n");
-  const Run run = hydroride("simulate " + study + " --out " + (kDir / "simulate").string());
+  const Run run = run_hydroride("simulate " + study + " --out " + (kDir / "simulate").string());
   INFO(run.output);
   REQUIRE(run.code == 0);
   const auto metrics = read_json(kDir / "simulate" / "metrics.json");
   CHECK(metrics.at("short").at("passive").at("status") == "ok");
   // And `fit` takes it as its strut file too.
-  const Run again = hydroride("fit " + (kDir / "bench.csv").string() + " --strut " +
+  const Run again = run_hydroride("fit " + (kDir / "bench.csv").string() + " --strut " +
                               (fitted_dir() / "fitted_strut.toml").string() + " --axle front --out " +
                               (kDir / "again").string());
   INFO(again.output);
@@ -169,8 +157,8 @@ TEST_CASE("a study that includes the fitted strut file simulates") {
 
 TEST_CASE("fit names the coefficients a single valve opening cannot separate") {
   const std::string bench = (kDir / "one_opening.csv").string();
-  REQUIRE(hydroride("bench-data --axle front --openings 0.5 --noise-N 500 --out " + bench).code == 0);
-  const Run run = hydroride("fit " + bench + " --axle front --out " + (kDir / "one").string());
+  REQUIRE(run_hydroride("bench-data --axle front --openings 0.5 --noise-N 500 --out " + bench).code == 0);
+  const Run run = run_hydroride("fit " + bench + " --axle front --out " + (kDir / "one").string());
   INFO(run.output);
   CHECK(run.code == 0);
   CHECK_THAT(run.output, Contains("hydroride: warning: the data cannot tell apart orifice_discharge_coeff and "
@@ -192,10 +180,10 @@ TEST_CASE("fit counts the rows --skip-bad-rows leaves out, and converts bench un
     if (i == 9) text += "nan,3,0.5\n";
   }
   const std::string file = write_file("units.csv", text);
-  const Run strict = hydroride("fit " + file + " --axle front --out " + (kDir / "units").string());
+  const Run strict = run_hydroride("fit " + file + " --axle front --out " + (kDir / "units").string());
   CHECK(strict.code == 2);
   CHECK_THAT(strict.output, Contains("row 10, column force_kN: \"abc\" is not a number"));
-  const Run run = hydroride("fit " + file + " --axle front --model full --skip-bad-rows --loss cauchy:2000 --out " +
+  const Run run = run_hydroride("fit " + file + " --axle front --model full --skip-bad-rows --loss cauchy:2000 --out " +
                             (kDir / "units").string());
   INFO(run.output);
   REQUIRE(run.code == 0);
@@ -208,7 +196,7 @@ TEST_CASE("fit counts the rows --skip-bad-rows leaves out, and converts bench un
 TEST_CASE("bad bench input: one line naming the row or column, exit code 2") {
   const auto check_error = [](const std::string& name, const std::string& text, const std::string& expected) {
     const std::string file = write_file(name, text);
-    const Run run = hydroride("fit " + file + " --axle front --out " + (kDir / "bad").string());
+    const Run run = run_hydroride("fit " + file + " --axle front --out " + (kDir / "bad").string());
     INFO(run.output);
     CHECK(run.code == 2);
     CHECK_THAT(run.output, Contains("hydroride: error: " + file) && Contains(expected));
@@ -229,13 +217,13 @@ TEST_CASE("bad bench input: one line naming the row or column, exit code 2") {
               "row 2, column valve_opening: 50 must be within [0, 1]");
 
   const std::string good = (fitted_dir().parent_path() / "bench.csv").string();
-  const Run loss = hydroride("fit " + good + " --axle front --loss huber --out " + (kDir / "bad").string());
+  const Run loss = run_hydroride("fit " + good + " --axle front --loss huber --out " + (kDir / "bad").string());
   CHECK(loss.code == 2);
   CHECK_THAT(loss.output, Contains("--loss huber: needs a scale in N"));
-  const Run fix = hydroride("fit " + good + " --axle front --fix orifice_coeff --out " + (kDir / "bad").string());
+  const Run fix = run_hydroride("fit " + good + " --axle front --fix orifice_coeff --out " + (kDir / "bad").string());
   CHECK(fix.code == 2);
   CHECK_THAT(fix.output, Contains("--fix orifice_coeff: not a fit coefficient"));
-  const Run outliers = hydroride("bench-data --axle front --outliers 1.5 --out " + (kDir / "x.csv").string());
+  const Run outliers = run_hydroride("bench-data --axle front --outliers 1.5 --out " + (kDir / "x.csv").string());
   CHECK(outliers.code == 2);
   CHECK_THAT(outliers.output, Contains("--outliers 1.5: must be within [0, 1)"));
 }

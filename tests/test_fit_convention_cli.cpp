@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scratch_dir.hpp"
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 
 using Catch::Contains;
 
@@ -38,12 +38,8 @@ const std::vector<Row>& curve() {
   static const std::vector<Row> rows = [] {
     fs::create_directories(kDir);
     const std::string file = (kDir / "generated.csv").string();
-    int code = -1;
-    const std::string output = fixtures::run_command(
-        "bench-data --axle front --set strut.front.check_discharge_coeff=0.5 --noise-N 300 --seed 4 --out " + file,
-        code);
-    INFO(output);
-    REQUIRE(code == 0);
+    fixtures::run_expecting(
+        "bench-data --axle front --set strut.front.check_discharge_coeff=0.5 --noise-N 300 --seed 4 --out " + file, 0);
     std::vector<Row> read;
     std::ifstream in(file);
     std::string line;
@@ -91,10 +87,7 @@ Fit fit(const std::string& arguments, const std::string& out) {
   fs::remove_all(kDir / out);
   result.output =
       fixtures::run_command("fit " + arguments + " --axle front --out " + (kDir / out).string(), result.code);
-  if (result.code == 0) {
-    std::ifstream in(kDir / out / "fit.json");
-    result.json = nlohmann::json::parse(in);
-  }
+  if (result.code == 0) result.json = fixtures::read_json(kDir / out / "fit.json");
   return result;
 }
 

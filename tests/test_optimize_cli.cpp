@@ -4,7 +4,6 @@
 // stderr and exit code 2; no progress line into a pipe.
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,13 +14,12 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "hydroride/optimize/common/evaluation_log.hpp"
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
@@ -74,47 +72,21 @@ local_evaluations = 40
 )";
 
 std::string write_study(const std::string& name, const std::string& text) {
-  fs::create_directories(kDir);
-  const auto path = kDir / name;
-  std::ofstream(path) << text;
-  return path.string();
+  return fixtures::write_text(kDir, name, text);
 }
 
-std::string with(const std::string& replace, const std::string& by) {
-  std::string text = kStudy;
-  const auto at = text.find(replace);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, replace.size(), by);
-}
+std::string with(const std::string& replace, const std::string& by) { return fixtures::replaced(kStudy, replace, by); }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using fixtures::read_json;
+using fixtures::read_text;
 
-std::size_t line_count(const fs::path& file) {
-  const std::string text = read_text(file);
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
+std::size_t line_count(const fs::path& file) { return fixtures::line_count(read_text(file)); }
 
 // Starts `hydroride optimize <study> --out <out> [--resume]` with its output discarded.
 pid_t start_optimize(const std::string& study, const fs::path& out, bool resume) {
-  std::vector<std::string> args = {HYDRORIDE_BINARY, "optimize", study, "--out", out.string(), "--threads", "2"};
+  std::vector<std::string> args = {"optimize", study, "--out", out.string(), "--threads", "2"};
   if (resume) args.push_back("--resume");
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
+  return fixtures::start_quiet(args);
 }
 
 // Runs until evaluations.csv holds at least `lines` lines, then SIGKILLs the run.
@@ -160,10 +132,7 @@ TEST_CASE("a run killed twice and resumed ends as the uninterrupted run, without
   const fs::path whole = kDir / "whole", killed = kDir / "killed";
   fs::remove_all(whole);
   fs::remove_all(killed);
-  int code = -1;
-  const std::string output = fixtures::run_command("optimize " + study + " --out " + whole.string(), code);
-  INFO(output);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("optimize " + study + " --out " + whole.string(), 0);
   const std::size_t total = line_count(whole / "evaluations.csv");
   REQUIRE(total > 300);
 
@@ -175,9 +144,7 @@ TEST_CASE("a run killed twice and resumed ends as the uninterrupted run, without
                      std::max(after_first + 60, total * 3 / 5)));
   CHECK(line_count(killed / "evaluations.csv") < total);
   CHECK_FALSE(fs::exists(killed / "best.json"));
-  const std::string resumed = fixtures::run_command("optimize " + study + " --out " + killed.string() + " --resume", code);
-  INFO(resumed);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("optimize " + study + " --out " + killed.string() + " --resume", 0);
 
   CHECK(read_text(killed / "best.json") == read_text(whole / "best.json"));
   const Rows a = read_rows(whole / "evaluations.csv"), b = read_rows(killed / "evaluations.csv");
@@ -192,12 +159,10 @@ TEST_CASE("a run killed twice and resumed ends as the uninterrupted run, without
   CHECK(b.keys.size() == a.keys.size());
 
   // best.json is a design simulate applies: the same metrics, bit for bit.
-  const std::string simulated = fixtures::run_command(
-      "simulate " + study + " --design " + (killed / "best.json").string() + " --out " + (kDir / "sim").string(), code);
-  INFO(simulated);
-  REQUIRE(code == 0);
-  const auto best = nlohmann::json::parse(read_text(killed / "best.json"));
-  const auto metrics = nlohmann::json::parse(read_text(kDir / "sim" / "metrics.json"));
+  fixtures::run_expecting(
+      "simulate " + study + " --design " + (killed / "best.json").string() + " --out " + (kDir / "sim").string(), 0);
+  const auto best = read_json(killed / "best.json");
+  const auto metrics = read_json(kDir / "sim" / "metrics.json");
   for (const auto& [scenario, values] : best.at("metrics").items()) {
     for (const auto& [metric, value] : values.items()) {
       INFO(scenario << " " << metric);
@@ -223,9 +188,7 @@ TEST_CASE("bad optimisation studies are one line on stderr and exit code 2") {
     int code = -1;
     const std::string output =
         fixtures::run_command("optimize " + write_study("bad.toml", c.study) + " --out " + (kDir / "bad").string(), code);
-    CHECK(code == 2);
-    CHECK_THAT(output, Catch::StartsWith("hydroride: error: ") && Catch::Contains(c.expected));
-    CHECK(std::count(output.begin(), output.end(), '\n') == 1);
+    fixtures::check_one_line_error(output, code, c.expected);
     CHECK_FALSE(fs::exists(kDir / "bad" / "evaluations.csv"));
   }
   int code = -1;
@@ -239,9 +202,8 @@ TEST_CASE("bad optimisation studies are one line on stderr and exit code 2") {
 TEST_CASE("into a pipe there is no progress line, only the result") {
   const std::string study = write_study("small.toml", with("searches = 3", "searches = 1"));
   fs::remove_all(kDir / "small");
-  int code = -1;
-  const std::string output = fixtures::run_command("optimize " + study + " --out " + (kDir / "small").string(), code);
-  REQUIRE(code == 0);
+  const std::string output =
+      fixtures::run_expecting("optimize " + study + " --out " + (kDir / "small").string(), 0);
   CHECK(output.find('\r') == std::string::npos);
   CHECK(output.find("ETA") == std::string::npos);
   CHECK_THAT(output, Catch::StartsWith("Best design of compensated_skyhook"));

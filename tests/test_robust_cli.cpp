@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scratch_dir.hpp"
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 
 namespace {
 
@@ -35,25 +35,16 @@ grid = { seed = "1..4" }
 )";
 
 std::string write(const std::string& name, const std::string& text) {
-  fs::create_directories(kDir);
-  std::ofstream(kDir / name) << text;
-  return (kDir / name).string();
+  return fixtures::write_text(kDir, name, text);
 }
 
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
+using fixtures::read_json;
 
 }  // namespace
 
 TEST_CASE("simulate over a set reports each road, and the set's mean with its interval") {
-  int code = -1;
   const std::string study = write("set.toml", kStudy);
-  const std::string output =
-      fixtures::run_command("simulate " + study + " --out " + (kDir / "set").string(), code);
-  INFO(output);
-  REQUIRE(code == 0);
+  const std::string output = fixtures::run_expecting("simulate " + study + " --out " + (kDir / "set").string(), 0);
   const auto metrics = read_json(kDir / "set" / "metrics.json");
   CHECK(metrics.size() == 4);
   CHECK(metrics.contains("short_c/seed=3"));
@@ -88,14 +79,9 @@ TEST_CASE("simulate --design gives the designed controller the design and leaves
                                      "strut.front.precharge_Pa": 3.2e6,
                                      "strut.rear.orifice_diameter_m": 0.004},
                           "controller": "compensated_skyhook"})");
-  int code = -1;
-  std::string output = fixtures::run_command("simulate " + study + " --out " + (kDir / "plain").string(), code);
-  REQUIRE(code == 0);
-  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "designed").string() + " --design " +
-                                     (kDir / "best.json").string(),
-                                 code);
-  INFO(output);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("simulate " + study + " --out " + (kDir / "plain").string(), 0);
+  fixtures::run_expecting(
+      "simulate " + study + " --out " + (kDir / "designed").string() + " --design " + (kDir / "best.json").string(), 0);
   const auto plain = read_json(kDir / "plain" / "metrics.json");
   const auto designed = read_json(kDir / "designed" / "metrics.json");
   for (const auto& [scenario, controllers] : plain.items()) {
@@ -109,15 +95,13 @@ TEST_CASE("simulate --design gives the designed controller the design and leaves
   }
   // Gains alone change no hardware: no failsafe column.
   write("gains.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5}, "controller": "compensated_skyhook"})");
-  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "gains").string() + " --design " +
-                                     (kDir / "gains.json").string(),
-                                 code);
-  REQUIRE(code == 0);
+  fixtures::run_expecting(
+      "simulate " + study + " --out " + (kDir / "gains").string() + " --design " + (kDir / "gains.json").string(), 0);
   CHECK_FALSE(read_json(kDir / "gains" / "metrics.json").at("short_c/seed=1").contains("compensated_skyhook_failsafe"));
   write("nameless.json", R"({"design": {"strut.front.precharge_Pa": 3.2e6}})");
-  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "x").string() + " --design " +
-                                     (kDir / "nameless.json").string(),
-                                 code);
+  int code = -1;
+  const std::string output = fixtures::run_command(
+      "simulate " + study + " --out " + (kDir / "x").string() + " --design " + (kDir / "nameless.json").string(), code);
   CHECK(code == 2);
   CHECK_THAT(output, Catch::Contains("nameless.json") && Catch::Contains("\"controller\""));
 }
@@ -157,9 +141,7 @@ local = "none"
     int code = -1;
     const std::string output =
         fixtures::run_command(c.command + " " + study + " --out " + (kDir / "bad").string(), code);
-    CHECK(code == 2);
-    CHECK_THAT(output, Catch::StartsWith("hydroride: error: ") && Catch::Contains(c.expected));
-    CHECK(std::count(output.begin(), output.end(), '\n') == 1);
+    fixtures::check_one_line_error(output, code, c.expected);
     fs::remove_all(kDir / "bad");
   }
 }
@@ -209,11 +191,7 @@ searches = 2
 max_evaluations = 150
 local = "none"
 )");
-  int code = -1;
-  const std::string output =
-      fixtures::run_command("optimize " + study + " --out " + (kDir / "overfit").string(), code);
-  INFO(output);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("optimize " + study + " --out " + (kDir / "overfit").string(), 0);
   const auto best = read_json(kDir / "overfit" / "best.json");
   REQUIRE(best.contains("validation"));
   const auto& validation = best.at("validation");
@@ -222,8 +200,7 @@ local = "none"
   const auto& held = validation.at("statistics").at("one_road").at("peak_roll_acc_radps2").at("improvement_pct");
   const double trained = train.at("mean").get<double>();
   const double high = held.at("ci95")[1].get<double>();
-  std::ifstream in(kDir / "overfit" / "summary.md");
-  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string summary = fixtures::read_text(kDir / "overfit" / "summary.md");
   CHECK_THAT(summary, Catch::Contains("## Validation (roads the searches never saw)") &&
                           Catch::Contains("### Training against validation"));
   // The warning is there exactly when the training improvement lies above the

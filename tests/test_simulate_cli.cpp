@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
@@ -28,10 +28,7 @@ warmup_s = 1.0
 )";
 
 std::string write_study(const std::string& name, const std::string& text) {
-  std::filesystem::create_directories(kDir);
-  const auto path = kDir / name;
-  std::ofstream(path) << text;
-  return path.string();
+  return fixtures::write_text(kDir, name, text);
 }
 
 // Runs `simulate` on a study and returns its output; the exit code goes to `code`.
@@ -41,10 +38,7 @@ std::string simulate(const std::string& study_text, int& code, const std::string
 }
 
 std::string with(const std::string& replace, const std::string& by) {
-  std::string text = kGoodStudy;
-  const auto at = text.find(replace);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, replace.size(), by);
+  return fixtures::replaced(kGoodStudy, replace, by);
 }
 
 }  // namespace
@@ -54,8 +48,7 @@ TEST_CASE("simulate writes metrics, the comparison and time series") {
   const std::string output = simulate(kGoodStudy, code, "--timeseries --record-every 10");
   INFO(output);
   REQUIRE(code == 0);
-  std::ifstream in(kDir / "out" / "metrics.json");
-  const auto metrics = nlohmann::json::parse(in);
+  const auto metrics = fixtures::read_json(kDir / "out" / "metrics.json");
   const auto& sky = metrics.at("short_c").at("skyhook");
   CHECK(sky.at("status") == "ok");
   CHECK(sky.at("rms_heave_acc_mps2").get<double>() > 0.0);
@@ -92,10 +85,8 @@ TEST_CASE("bad study files give one line naming the key and a non-zero exit") {
     int code = 0;
     const std::string output = simulate(c.study, code);
     INFO(c.study);
-    CHECK(code == 2);
-    CHECK_THAT(output, Catch::Contains(c.expected) && Catch::StartsWith("hydroride: error: ") &&
-                           Catch::Contains("study.toml"));
-    CHECK(std::count(output.begin(), output.end(), '\n') == 1);
+    fixtures::check_one_line_error(output, code, c.expected);
+    CHECK_THAT(output, Catch::Contains("study.toml"));
   }
 }
 

@@ -7,12 +7,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "scratch_dir.hpp"
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 
 namespace {
 
@@ -74,33 +73,13 @@ batch = 16
 )";
 
 std::string write_study(const std::string& name, const std::string& text) {
-  fs::create_directories(kDir);
-  const auto path = kDir / name;
-  std::ofstream(path) << text;
-  return path.string();
+  return fixtures::write_text(kDir, name, text);
 }
 
-std::string with(const std::string& replace, const std::string& by) {
-  std::string text = kStudy;
-  const auto at = text.find(replace);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, replace.size(), by);
-}
+std::string with(const std::string& replace, const std::string& by) { return fixtures::replaced(kStudy, replace, by); }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string run(const std::string& arguments, int expected_code) {
-  int code = -1;
-  const std::string output = fixtures::run_command(arguments, code);
-  INFO(output);
-  REQUIRE(code == expected_code);
-  return output;
-}
+using fixtures::read_json;
+using fixtures::read_text;
 
 // A bad study: exit code 2 and one line on stderr that names `key`.
 void require_one_line_error(const std::string& command, const std::string& study_text, const std::string& key) {
@@ -108,11 +87,7 @@ void require_one_line_error(const std::string& command, const std::string& study
   int code = -1;
   const std::string output =
       fixtures::run_command(command + " " + study + " --out " + (kDir / "bad").string(), code);
-  INFO(output);
-  CHECK(code == 2);
-  CHECK(output.find(key) != std::string::npos);
-  CHECK(std::count(output.begin(), output.end(), '\n') == 1);
-  CHECK(output.rfind("hydroride: error: ", 0) == 0);
+  fixtures::check_one_line_error(output, code, key);
   fs::remove_all(kDir / "bad");
 }
 
@@ -121,8 +96,9 @@ void require_one_line_error(const std::string& command, const std::string& study
 TEST_CASE("sensitivity: the same indices at 1 and 2 threads, any batch, and after a resume", "[uq][cli]") {
   const std::string study = write_study("study.toml", kStudy);
   const fs::path one = kDir / "one", two = kDir / "two", cut = kDir / "cut";
-  run("sensitivity " + study + " --out " + one.string() + " --threads 1", 0);
-  run("sensitivity " + study + " --out " + two.string() + " --threads 2 --set sensitivity.batch=7", 0);
+  fixtures::run_expecting("sensitivity " + study + " --out " + one.string() + " --threads 1", 0);
+  fixtures::run_expecting(
+      "sensitivity " + study + " --out " + two.string() + " --threads 2 --set sensitivity.batch=7", 0);
   const std::string json = read_text(one / "sensitivity.json");
   CHECK(json == read_text(two / "sensitivity.json"));
   CHECK(read_text(one / "sobol_indices.csv") == read_text(two / "sobol_indices.csv"));
@@ -139,7 +115,8 @@ TEST_CASE("sensitivity: the same indices at 1 and 2 threads, any batch, and afte
   for (int line = 0; line < 60; ++line) at = log.find('\n', at) + 1;
   std::ofstream(cut / "evaluations.csv") << log.substr(0, at + 40);
   fs::copy_file(one / "study.fingerprint", cut / "study.fingerprint");
-  const std::string output = run("sensitivity " + study + " --out " + cut.string() + " --resume", 0);
+  const std::string output =
+      fixtures::run_expecting("sensitivity " + study + " --out " + cut.string() + " --resume", 0);
   CHECK(output.find("(59 replayed)") != std::string::npos);
   CHECK(read_text(cut / "sensitivity.json") == json);
   CHECK(read_text(cut / "evaluations.csv").size() > 0);
@@ -158,8 +135,8 @@ TEST_CASE("sensitivity: the same indices at 1 and 2 threads, any batch, and afte
 TEST_CASE("uncertainty: a design against itself on common random numbers differs by exactly 0", "[uq][cli]") {
   const std::string study = write_study("study.toml", kStudy);
   const fs::path out = kDir / "self";
-  run("uncertainty " + study + " --out " + out.string() + " --baseline study --threads 2", 0);
-  const auto parsed = nlohmann::json::parse(read_text(out / "uncertainty.json"));
+  fixtures::run_expecting("uncertainty " + study + " --out " + out.string() + " --baseline study --threads 2", 0);
+  const auto parsed = read_json(out / "uncertainty.json");
   REQUIRE(parsed["designs"].size() == 2);
   for (const char* metric : {"rms_heave_acc_mps2", "max_stroke_use"}) {
     const auto& d = parsed["comparison"]["outputs"][metric];
