@@ -7,23 +7,19 @@
 // (HYDRORIDE_TEST_STOP_BEFORE_RENAME), so no test depends on timing.
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "scratch_dir.hpp"
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 
 namespace {
 
@@ -31,34 +27,13 @@ namespace fs = std::filesystem;
 const fs::path kDir = fixtures::scratch_dir("hydroride_test_run_safety_cli");
 const std::string kStudy = std::string(HYDRORIDE_SOURCE_DIR) + "/tests/mpi/tiny_study.toml";
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::size_t line_count(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
+using fixtures::line_count;
+using fixtures::read_text;
 
 // Starts `hydroride <args>` with HYDRORIDE_TEST_STOP_BEFORE_RENAME=<stop_at>, its output
 // discarded, and waits until it has stopped itself there. Returns its pid.
 pid_t start_stopped_at(const std::vector<std::string>& arguments, const std::string& stop_at) {
-  std::vector<std::string> args = {HYDRORIDE_BINARY};
-  args.insert(args.end(), arguments.begin(), arguments.end());
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    setenv("HYDRORIDE_TEST_STOP_BEFORE_RENAME", stop_at.c_str(), 1);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
+  const pid_t pid = fixtures::start_quiet(arguments, "HYDRORIDE_TEST_STOP_BEFORE_RENAME", stop_at);
   int status = 0;
   REQUIRE(waitpid(pid, &status, WUNTRACED) == pid);
   REQUIRE(WIFSTOPPED(status));
@@ -100,42 +75,42 @@ std::vector<fs::path> temporaries(const fs::path& dir) {
   return found;
 }
 
-}  // namespace
-
-TEST_CASE("optimize: a second run on the directory refuses, with or without --resume, and the first finishes") {
-  const fs::path dir = kDir / "optimize";
+// The one-writer protocol of `command` (optimize, pareto) on kDir / command: the first run,
+// stopped holding the lock with its evaluations all logged, before `result` is renamed; a
+// second run, with or without --resume, refused and adding no row; the first let go to
+// finish; resumed afterwards, the same `result` with no row added or repeated.
+void check_one_writer(const std::string& command, const std::string& result) {
+  const fs::path dir = kDir / command;
   fs::remove_all(dir);
-  const std::string run = "optimize " + kStudy + " --threads 1 --out " + dir.string();
-  // Stopped holding the lock, its evaluations all logged, before best.json is renamed.
-  const pid_t first = start_stopped_at({"optimize", kStudy, "--threads", "1", "--out", dir.string()}, "best.json");
+  const std::string run = command + " " + kStudy + " --threads 1 --out " + dir.string();
+  const pid_t first = start_stopped_at({command, kStudy, "--threads", "1", "--out", dir.string()}, result);
   const std::string log = read_text(dir / "evaluations.csv");
   REQUIRE(line_count(log) > 10);
   check_refused(run, dir, first);
   check_refused(run + " --resume", dir, first);
   CHECK(read_text(dir / "evaluations.csv") == log);  // the refused runs added no row
   REQUIRE(resume_and_wait(first) == 0);
-  const std::string best = read_text(dir / "best.json");
-  REQUIRE_FALSE(best.empty());
+  const std::string finished = read_text(dir / result);
+  REQUIRE_FALSE(finished.empty());
   CHECK(read_text(dir / "evaluations.csv") == log);
 
-  // Resumed afterwards it reaches the same result, with no row added or repeated.
-  int code = -1;
-  const std::string output = fixtures::run_command(run + " --resume", code);
-  INFO(output);
-  REQUIRE(code == 0);
-  CHECK(read_text(dir / "best.json") == best);
+  fixtures::run_expecting(run + " --resume", 0);
+  CHECK(read_text(dir / result) == finished);
   CHECK(read_text(dir / "evaluations.csv") == log);
   CHECK(temporaries(dir).empty());
+}
+
+}  // namespace
+
+TEST_CASE("optimize: a second run on the directory refuses, with or without --resume, and the first finishes") {
+  check_one_writer("optimize", "best.json");
 }
 
 TEST_CASE("optimize: killed before best.json is renamed, the lock does not block and --resume ends as the whole run") {
   const fs::path whole = kDir / "optimize_whole", dir = kDir / "optimize_killed";
   fs::remove_all(whole);
   fs::remove_all(dir);
-  int code = -1;
-  const std::string reference = fixtures::run_command("optimize " + kStudy + " --out " + whole.string(), code);
-  INFO(reference);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("optimize " + kStudy + " --out " + whole.string(), 0);
 
   const pid_t first = start_stopped_at({"optimize", kStudy, "--out", dir.string()}, "best.json");
   REQUIRE(temporaries(dir).size() == 1);  // the complete new best.json, not yet in place
@@ -143,42 +118,21 @@ TEST_CASE("optimize: killed before best.json is renamed, the lock does not block
   CHECK_FALSE(fs::exists(dir / "best.json"));  // never half of one
   REQUIRE(fs::exists(dir / "hydroride.lock"));  // left behind by the killed holder
 
-  const std::string output = fixtures::run_command("optimize " + kStudy + " --out " + dir.string() + " --resume", code);
-  INFO(output);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("optimize " + kStudy + " --out " + dir.string() + " --resume", 0);
   CHECK(read_text(dir / "best.json") == read_text(whole / "best.json"));
   CHECK(read_text(dir / "evaluations.csv").size() > 0);
   CHECK(temporaries(dir).empty());  // the killed writer's temporary file is cleared away
 }
 
 TEST_CASE("pareto: a second run refuses, with or without --resume; the first finishes; --resume gives its front") {
-  const fs::path dir = kDir / "pareto";
-  fs::remove_all(dir);
-  const std::string run = "pareto " + kStudy + " --threads 1 --out " + dir.string();
-  const pid_t first = start_stopped_at({"pareto", kStudy, "--threads", "1", "--out", dir.string()}, "front.json");
-  const std::string log = read_text(dir / "evaluations.csv");
-  check_refused(run, dir, first);
-  check_refused(run + " --resume", dir, first);
-  REQUIRE(resume_and_wait(first) == 0);
-  const std::string front = read_text(dir / "front.json");
-  REQUIRE_FALSE(front.empty());
-  CHECK(read_text(dir / "evaluations.csv") == log);
-
-  int code = -1;
-  const std::string output = fixtures::run_command(run + " --resume", code);
-  INFO(output);
-  REQUIRE(code == 0);
-  CHECK(read_text(dir / "front.json") == front);
-  CHECK(read_text(dir / "front.csv").size() > 0);
-  CHECK(read_text(dir / "evaluations.csv") == log);
+  check_one_writer("pareto", "front.json");
+  CHECK(read_text(kDir / "pareto" / "front.csv").size() > 0);
 }
 
 TEST_CASE("simulate: a second run refuses; a writer killed before the rename leaves the previous file") {
   const fs::path dir = kDir / "simulate";
   fs::remove_all(dir);
-  int code = -1;
-  std::string output = fixtures::run_command("simulate " + kStudy + " --out " + dir.string(), code);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("simulate " + kStudy + " --out " + dir.string(), 0);
   const std::string before = read_text(dir / "metrics.json");
 
   // Another design: its metrics.json differs, so a torn or early rename would show.
@@ -194,10 +148,8 @@ TEST_CASE("simulate: a second run refuses; a writer killed before the rename lea
   CHECK(read_text(dir / "metrics.json") == before);
 
   // The dead holder's lock does not block; the run clears its temporary file away.
-  output = fixtures::run_command("simulate " + kStudy + " --set controller.skyhook.c_sky_front_Nspm=1e5 --out " +
-                                     dir.string(), code);
-  INFO(output);
-  REQUIRE(code == 0);
+  fixtures::run_expecting(
+      "simulate " + kStudy + " --set controller.skyhook.c_sky_front_Nspm=1e5 --out " + dir.string(), 0);
   CHECK(temporaries(dir).empty());
   const std::string after = read_text(dir / "metrics.json");
   CHECK(after != before);
@@ -229,10 +181,7 @@ TEST_CASE("a scenario beyond what a run can do is one line naming the key, exit 
       const std::string output = fixtures::run_command(
           std::string(command) + " " + kStudy + " --set " + c.set + " --out " + dir.string(), code);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      INFO(output);
-      CHECK(code == 2);
-      CHECK(line_count(output) == 1);
-      CHECK_THAT(output, Catch::StartsWith("hydroride: error: ") && Catch::Contains(c.expected));
+      fixtures::check_one_line_error(output, code, c.expected);
       // Not a timing test: the unbounded runs would take hours, so any finish at all
       // shows the bound acted before the run (a correct build answers in under a second).
       CHECK(seconds < 60.0);
