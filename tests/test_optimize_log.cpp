@@ -5,10 +5,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/common/evaluation_log.hpp"
+#include "cli_fixtures.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
@@ -38,12 +38,7 @@ LoggedEvaluation row(int search, int eval, double x) {
   return r;
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using fixtures::read_text;
 
 }  // namespace
 

@@ -9,13 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "hydroride/optimize/common/batch_evaluator.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/study/optimize_report.hpp"
 #include "hydroride/optimize/study/optimize_run.hpp"
 #include "hydroride/optimize/common/score.hpp"
+#include "cli_fixtures.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
@@ -123,12 +123,7 @@ OptimizeRun run(const Loaded& l, const std::string& name, int threads, bool resu
   return result;
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using fixtures::read_text;
 
 // The rows without their time column, sorted: what a run computed, not when.
 std::vector<std::string> rows_without_time(const fs::path& file) {

@@ -7,6 +7,7 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/common/optimize_spec.hpp"
 #include "hydroride/studies/study.hpp"
+#include "cli_fixtures.hpp"
 
 namespace {
 
@@ -60,12 +61,7 @@ searches = 3
 max_evaluations = 40
 )";
 
-std::string with(const std::string& replace, const std::string& by) {
-  std::string text = kStudy;
-  const auto at = text.find(replace);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, replace.size(), by);
-}
+std::string with(const std::string& replace, const std::string& by) { return fixtures::replaced(kStudy, replace, by); }
 
 OptimizeSpec read(const std::string& text) {
   const auto document = studies::StudyDocument::from_string(text, "study.toml");

@@ -7,14 +7,13 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/pareto/pareto_archive.hpp"
 #include "hydroride/optimize/pareto/pareto_report.hpp"
 #include "hydroride/optimize/pareto/pareto_run.hpp"
 #include "hydroride/optimize/pareto/pareto_spec.hpp"
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
@@ -70,18 +69,10 @@ population = 8
 )";
 
 fs::path write_study(const std::string& name, const std::string& text) {
-  fs::create_directories(kDir);
-  const fs::path file = kDir / name;
-  std::ofstream(file) << text;
-  return file;
+  return fixtures::write_text(kDir, name, text);
 }
 
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using fixtures::read_text;
 
 struct Loaded {
   studies::StudyDocument document;
@@ -147,15 +138,15 @@ TEST_CASE("The same front at 1 and 2 threads") {
   const Loaded l = load(write_study("threads.toml", kStudy));
   run_into(l, kDir / "one", 1);
   run_into(l, kDir / "two", 2);
-  CHECK(read_file(kDir / "one" / "front.csv") == read_file(kDir / "two" / "front.csv"));
-  CHECK(read_file(kDir / "one" / "front.json") == read_file(kDir / "two" / "front.json"));
+  CHECK(read_text(kDir / "one" / "front.csv") == read_text(kDir / "two" / "front.csv"));
+  CHECK(read_text(kDir / "one" / "front.json") == read_text(kDir / "two" / "front.json"));
 }
 
 TEST_CASE("A run cut short and resumed ends with the uninterrupted run's front") {
   const Loaded l = load(write_study("resume.toml", kStudy));
   const ParetoRun whole = run_into(l, kDir / "whole", 2);
   // As a kill leaves it: the header, some rows, and half of the next row.
-  const std::string log = read_file(kDir / "whole" / "evaluations.csv");
+  const std::string log = read_text(kDir / "whole" / "evaluations.csv");
   std::size_t cut = 0;
   for (int line = 0; line < 40; ++line) cut = log.find('\n', cut) + 1;
   fs::remove_all(kDir / "cut");
@@ -164,8 +155,8 @@ TEST_CASE("A run cut short and resumed ends with the uninterrupted run's front")
   std::ofstream(kDir / "cut" / "evaluations.csv") << log.substr(0, cut + 25);
   const ParetoRun resumed = run_into(l, kDir / "cut", 1, true);
   CHECK(resumed.session_evaluations == static_cast<int>(whole.evaluations.size()) - 39);
-  CHECK(read_file(kDir / "cut" / "front.csv") == read_file(kDir / "whole" / "front.csv"));
-  CHECK(read_file(kDir / "cut" / "front.json") == read_file(kDir / "whole" / "front.json"));
+  CHECK(read_text(kDir / "cut" / "front.csv") == read_text(kDir / "whole" / "front.csv"));
+  CHECK(read_text(kDir / "cut" / "front.json") == read_text(kDir / "whole" / "front.json"));
 }
 
 TEST_CASE("Bad Pareto studies are refused with one line naming the key") {

@@ -27,6 +27,7 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/road.hpp"
 #include "hydroride/studies/road_csv.hpp"
+#include "cli_fixtures.hpp"
 
 using namespace hydroride;
 using Catch::Contains;
@@ -51,10 +52,7 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using fixtures::read_text;
 
 // Runs a shell command; returns its exit code (-1 if it did not exit normally).
 int run(const std::string& command) {

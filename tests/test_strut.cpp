@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,6 +17,7 @@
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/studies/truck_loader.hpp"
 #include "hydroride/vehicle.hpp"
+#include "cli_fixtures.hpp"
 #include "scratch_dir.hpp"
 
 using namespace hydroride;
@@ -30,12 +29,7 @@ constexpr double kT0_K = 293.15;
 
 StrutParams front_strut() { return StrutParams{}; }  // the defaults are the reference front strut
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using fixtures::read_text;
 
 std::string reference_truck_text() {
   return read_text(std::filesystem::path(HYDRORIDE_SOURCE_DIR) / "studies" / "reference_truck.toml");
@@ -65,9 +59,7 @@ std::filesystem::path temp_dir() {
 }
 
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
-  const auto path = temp_dir() / name;
-  std::ofstream(path) << text;
-  return path;
+  return fixtures::write_text(temp_dir(), name, text);
 }
 
 struct Run {
@@ -89,9 +81,7 @@ Run run_hydroride(const std::string& arguments) {
   return run;
 }
 
-std::size_t count_lines(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
+using fixtures::line_count;
 
 // Damper flow area of MODEL.md 3.2, written out again from the parameters.
 double hand_flow_area_m2(const StrutParams& p, double v, double x, double check_area_m2) {
@@ -504,14 +494,14 @@ TEST_CASE("hydroride strut writes both curves and the static state of each load 
   CHECK_THAT(run.out, Contains("loaded, 1080.8, 0.25") && Contains(", 0.834,") && Contains("empty, 288.5, 0.02"));
   const std::string table = read_text(csv);
   CHECK(table.rfind("stroke_m,gas_force_N,gas_pressure_Pa,spring_rate_Npm,stop_force_N\n", 0) == 0);
-  CHECK(count_lines(table) == 102);
+  CHECK(line_count(table) == 102);
 
   const auto fv = temp_dir() / "fv.csv";
   run = run_hydroride("strut --axle front --curve force-velocity --openings 0.05,0.5,1 --out \"" + fv.string() + "\"");
   REQUIRE(run.status == 0);
   const std::string damper = read_text(fv);
   CHECK(damper.rfind("velocity_m_per_s,force_N_opening_0.05,force_N_opening_0.5,force_N_opening_1\n", 0) == 0);
-  CHECK(count_lines(damper) == 302);
+  CHECK(line_count(damper) == 302);
   CHECK_THAT(run.out, Contains("loaded, 532.4, 0.2098, 0.699,"));
 }
 
@@ -535,7 +525,7 @@ TEST_CASE("hydroride strut: bad truck files give a one-line error naming file an
     const Run run = run_hydroride("strut --truck \"" + path.string() + "\" --axle front --curve force-stroke --out \"" + csv + "\"");
     CHECK(run.status != 0);
     CHECK_THAT(run.err, Contains(path.string()) && Contains(c.expected));
-    CHECK(count_lines(run.err) == 1);
+    CHECK(line_count(run.err) == 1);
   }
 }
 
@@ -554,7 +544,7 @@ TEST_CASE("hydroride strut reports an infeasible load case and fails only when e
   CHECK(run.status != 0);
   CHECK_THAT(run.err, Contains(none.string()) && Contains("strut.front.precharge_Pa = 500000") &&
                           Contains("infeasible in every load case") && Contains("cannot carry"));
-  CHECK(count_lines(run.err) == 1);
+  CHECK(line_count(run.err) == 1);
 
   run = run_hydroride("strut --axle front --curve force-velocity --openings 0.01 --out \"" + csv + "\"");
   CHECK(run.status != 0);

@@ -3,11 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/studies/table_reader.hpp"
+#include "cli_fixtures.hpp"
 #include "scratch_dir.hpp"
 
 using hydroride::InputError;
@@ -18,10 +18,7 @@ namespace {
 
 std::filesystem::path write_file(const std::string& name, const std::string& text) {
   static const auto dir = fixtures::scratch_dir("hydroride_test_study_document");
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
-  std::ofstream(path) << text;
-  return path;
+  return fixtures::write_text(dir, name, text);
 }
 
 }  // namespace
