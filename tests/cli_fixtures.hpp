@@ -80,6 +80,21 @@ inline void check_one_line_error(const std::string& output, int exit_code, const
   CHECK(line_count(output) == 1);
 }
 
+// A study the command must refuse: writes `study_text` to `dir`/bad.toml, runs
+// `hydroride <command> <that file> --out <dir>/bad` on an emptied output directory and
+// checks the one-line refusal naming `expected` (check_one_line_error). Returns the output
+// directory, for the caller to check that nothing was written there.
+inline std::filesystem::path check_bad_study(const std::filesystem::path& dir, const std::string& command,
+                                             const std::string& study_text, const std::string& expected) {
+  const auto out = dir / "bad";
+  std::filesystem::remove_all(out);
+  const std::string study = write_text(dir, "bad.toml", study_text);
+  int code = -1;
+  const std::string output = run_command(command + " " + study + " --out " + out.string(), code);
+  check_one_line_error(output, code, expected);
+  return out;
+}
+
 // Starts `hydroride <arguments>` as a child process with its output discarded and, when
 // `environment_name` is given, that variable set to `environment_value`; returns its pid
 // without waiting. The caller waits for it (waitpid).

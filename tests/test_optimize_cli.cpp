@@ -184,12 +184,8 @@ TEST_CASE("bad optimisation studies are one line on stderr and exit code 2") {
   };
   for (const auto& c : cases) {
     INFO(c.expected);
-    fs::remove_all(kDir / "bad");
-    int code = -1;
-    const std::string output =
-        fixtures::run_command("optimize " + write_study("bad.toml", c.study) + " --out " + (kDir / "bad").string(), code);
-    fixtures::check_one_line_error(output, code, c.expected);
-    CHECK_FALSE(fs::exists(kDir / "bad" / "evaluations.csv"));
+    const fs::path out = fixtures::check_bad_study(kDir, "optimize", c.study, c.expected);
+    CHECK_FALSE(fs::exists(out / "evaluations.csv"));
   }
   int code = -1;
   fs::remove_all(kDir / "nothing");

@@ -137,12 +137,7 @@ local = "none"
   };
   for (const auto& c : cases) {
     INFO(c.text);
-    const std::string study = write("bad.toml", c.text);
-    int code = -1;
-    const std::string output =
-        fixtures::run_command(c.command + " " + study + " --out " + (kDir / "bad").string(), code);
-    fixtures::check_one_line_error(output, code, c.expected);
-    fs::remove_all(kDir / "bad");
+    fixtures::check_bad_study(kDir, c.command, c.text, c.expected);
   }
 }
 

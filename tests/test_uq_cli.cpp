@@ -83,12 +83,7 @@ using fixtures::read_text;
 
 // A bad study: exit code 2 and one line on stderr that names `key`.
 void require_one_line_error(const std::string& command, const std::string& study_text, const std::string& key) {
-  const std::string study = write_study("bad.toml", study_text);
-  int code = -1;
-  const std::string output =
-      fixtures::run_command(command + " " + study + " --out " + (kDir / "bad").string(), code);
-  fixtures::check_one_line_error(output, code, key);
-  fs::remove_all(kDir / "bad");
+  fixtures::check_bad_study(kDir, command, study_text, key);
 }
 
 }  // namespace
