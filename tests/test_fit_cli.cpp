@@ -41,9 +41,6 @@ Run run_hydroride(const std::string& arguments) {
   return run;
 }
 
-std::string write_file(const std::string& name, const std::string& text) {
-  return fixtures::write_text(kDir, name, text);
-}
 
 using fixtures::read_json;
 
@@ -138,10 +135,11 @@ TEST_CASE("the fitted strut file, run through `strut`, reproduces the bench curv
 }
 
 TEST_CASE("a study that includes the fitted strut file simulates") {
-  const std::string study = write_file(
-      "study.toml", "include = [\"" + (fitted_dir() / "fitted_strut.toml").string() +
-                        "\"]\n[controller.passive]\n[scenario.short]\nroad_class = \"C\"\nspeed_kmh = 30\n"
-                        "duration_s = 2.0\nwarmup_s = 0.5\n");
+  const std::string study = fixtures::write_text(
+      kDir, "study.toml",
+      "include = [\"" + (fitted_dir() / "fitted_strut.toml").string() +
+          "\"]\n[controller.passive]\n[scenario.short]\nroad_class = \"C\"\nspeed_kmh = 30\n"
+          "duration_s = 2.0\nwarmup_s = 0.5\n");
   const Run run = run_hydroride("simulate " + study + " --out " + (kDir / "simulate").string());
   INFO(run.output);
   REQUIRE(run.code == 0);
@@ -179,7 +177,7 @@ TEST_CASE("fit counts the rows --skip-bad-rows leaves out, and converts bench un
     if (i == 7) text += "12,abc,0.5\n";
     if (i == 9) text += "nan,3,0.5\n";
   }
-  const std::string file = write_file("units.csv", text);
+  const std::string file = fixtures::write_text(kDir, "units.csv", text);
   const Run strict = run_hydroride("fit " + file + " --axle front --out " + (kDir / "units").string());
   CHECK(strict.code == 2);
   CHECK_THAT(strict.output, Contains("row 10, column force_kN: \"abc\" is not a number"));
@@ -195,7 +193,7 @@ TEST_CASE("fit counts the rows --skip-bad-rows leaves out, and converts bench un
 
 TEST_CASE("bad bench input: one line naming the row or column, exit code 2") {
   const auto check_error = [](const std::string& name, const std::string& text, const std::string& expected) {
-    const std::string file = write_file(name, text);
+    const std::string file = fixtures::write_text(kDir, name, text);
     const Run run = run_hydroride("fit " + file + " --axle front --out " + (kDir / "bad").string());
     INFO(run.output);
     CHECK(run.code == 2);

@@ -71,9 +71,6 @@ max_evaluations = 120
 local_evaluations = 40
 )";
 
-std::string write_study(const std::string& name, const std::string& text) {
-  return fixtures::write_text(kDir, name, text);
-}
 
 std::string with(const std::string& replace, const std::string& by) { return fixtures::replaced(kStudy, replace, by); }
 
@@ -128,7 +125,7 @@ Rows read_rows(const fs::path& csv) {
 }  // namespace
 
 TEST_CASE("a run killed twice and resumed ends as the uninterrupted run, without duplicates or gaps") {
-  const std::string study = write_study("kill.toml", kStudy);
+  const std::string study = fixtures::write_text(kDir, "kill.toml", kStudy);
   const fs::path whole = kDir / "whole", killed = kDir / "killed";
   fs::remove_all(whole);
   fs::remove_all(killed);
@@ -189,14 +186,15 @@ TEST_CASE("bad optimisation studies are one line on stderr and exit code 2") {
   }
   int code = -1;
   fs::remove_all(kDir / "nothing");
-  const std::string output = fixtures::run_command(
-      "optimize " + write_study("good.toml", kStudy) + " --out " + (kDir / "nothing").string() + " --resume", code);
+  const std::string good = fixtures::write_text(kDir, "good.toml", kStudy);
+  const std::string output =
+      fixtures::run_command("optimize " + good + " --out " + (kDir / "nothing").string() + " --resume", code);
   CHECK(code == 2);
   CHECK_THAT(output, Catch::Contains("cannot be resumed"));
 }
 
 TEST_CASE("into a pipe there is no progress line, only the result") {
-  const std::string study = write_study("small.toml", with("searches = 3", "searches = 1"));
+  const std::string study = fixtures::write_text(kDir, "small.toml", with("searches = 3", "searches = 1"));
   fs::remove_all(kDir / "small");
   const std::string output =
       fixtures::run_expecting("optimize " + study + " --out " + (kDir / "small").string(), 0);

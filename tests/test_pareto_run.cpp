@@ -68,9 +68,6 @@ evaluations = 12
 population = 8
 )";
 
-fs::path write_study(const std::string& name, const std::string& text) {
-  return fixtures::write_text(kDir, name, text);
-}
 
 using fixtures::read_text;
 
@@ -103,7 +100,7 @@ ParetoRun run_into(const Loaded& l, const fs::path& out, int threads, bool resum
 }  // namespace
 
 TEST_CASE("Every front point is feasible and no evaluated point dominates it") {
-  const Loaded l = load(write_study("archive.toml", kStudy));
+  const Loaded l = load(fixtures::write_text(kDir, "archive.toml", kStudy));
   const ParetoRun run = run_into(l, kDir / "archive", 2);
   REQUIRE(run.front.points.size() >= 2);
   // Some evaluated designs break the stroke constraint: the check has something to reject.
@@ -135,7 +132,7 @@ TEST_CASE("Every front point is feasible and no evaluated point dominates it") {
 }
 
 TEST_CASE("The same front at 1 and 2 threads") {
-  const Loaded l = load(write_study("threads.toml", kStudy));
+  const Loaded l = load(fixtures::write_text(kDir, "threads.toml", kStudy));
   run_into(l, kDir / "one", 1);
   run_into(l, kDir / "two", 2);
   CHECK(read_text(kDir / "one" / "front.csv") == read_text(kDir / "two" / "front.csv"));
@@ -143,7 +140,7 @@ TEST_CASE("The same front at 1 and 2 threads") {
 }
 
 TEST_CASE("A run cut short and resumed ends with the uninterrupted run's front") {
-  const Loaded l = load(write_study("resume.toml", kStudy));
+  const Loaded l = load(fixtures::write_text(kDir, "resume.toml", kStudy));
   const ParetoRun whole = run_into(l, kDir / "whole", 2);
   // As a kill leaves it: the header, some rows, and half of the next row.
   const std::string log = read_text(kDir / "whole" / "evaluations.csv");
@@ -160,7 +157,7 @@ TEST_CASE("A run cut short and resumed ends with the uninterrupted run's front")
 }
 
 TEST_CASE("Bad Pareto studies are refused with one line naming the key") {
-  const fs::path file = write_study("bad.toml", kStudy);
+  const fs::path file = fixtures::write_text(kDir, "bad.toml", kStudy);
   using Catch::Contains;
   auto refused = [&](const std::vector<std::string>& overrides) {
     try {

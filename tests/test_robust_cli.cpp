@@ -34,16 +34,13 @@ template = "short_c"
 grid = { seed = "1..4" }
 )";
 
-std::string write(const std::string& name, const std::string& text) {
-  return fixtures::write_text(kDir, name, text);
-}
 
 using fixtures::read_json;
 
 }  // namespace
 
 TEST_CASE("simulate over a set reports each road, and the set's mean with its interval") {
-  const std::string study = write("set.toml", kStudy);
+  const std::string study = fixtures::write_text(kDir, "set.toml", kStudy);
   const std::string output = fixtures::run_expecting("simulate " + study + " --out " + (kDir / "set").string(), 0);
   const auto metrics = read_json(kDir / "set" / "metrics.json");
   CHECK(metrics.size() == 4);
@@ -74,8 +71,8 @@ TEST_CASE("simulate over a set reports each road, and the set's mean with its in
 }
 
 TEST_CASE("simulate --design gives the designed controller the design and leaves passive bit for bit") {
-  const std::string study = write("design.toml", kStudy);
-  write("best.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5,
+  const std::string study = fixtures::write_text(kDir, "design.toml", kStudy);
+  fixtures::write_text(kDir, "best.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5,
                                      "strut.front.precharge_Pa": 3.2e6,
                                      "strut.rear.orifice_diameter_m": 0.004},
                           "controller": "compensated_skyhook"})");
@@ -94,11 +91,12 @@ TEST_CASE("simulate --design gives the designed controller the design and leaves
     CHECK(failsafe.dump() != controllers.at("passive").dump());
   }
   // Gains alone change no hardware: no failsafe column.
-  write("gains.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5}, "controller": "compensated_skyhook"})");
+  fixtures::write_text(kDir, "gains.json",
+                       R"({"design": {"controller.compensated_skyhook.k_roll": 0.5}, "controller": "compensated_skyhook"})");
   fixtures::run_expecting(
       "simulate " + study + " --out " + (kDir / "gains").string() + " --design " + (kDir / "gains.json").string(), 0);
   CHECK_FALSE(read_json(kDir / "gains" / "metrics.json").at("short_c/seed=1").contains("compensated_skyhook_failsafe"));
-  write("nameless.json", R"({"design": {"strut.front.precharge_Pa": 3.2e6}})");
+  fixtures::write_text(kDir, "nameless.json", R"({"design": {"strut.front.precharge_Pa": 3.2e6}})");
   int code = -1;
   const std::string output = fixtures::run_command(
       "simulate " + study + " --out " + (kDir / "x").string() + " --design " + (kDir / "nameless.json").string(), code);
@@ -144,7 +142,7 @@ local = "none"
 TEST_CASE("a design tuned on one road is validated on others, with a warning where it falls short") {
   // Tuned on one short road, the search fits that road's realization; on 12 others its
   // improvement is smaller, and the summary says so.
-  const std::string study = write("overfit.toml", R"(
+  const std::string study = fixtures::write_text(kDir, "overfit.toml", R"(
 [study]
 controllers = ["passive", "compensated_skyhook"]
 scenarios = ["one_road"]

@@ -27,13 +27,10 @@ duration_s = 3.0
 warmup_s = 1.0
 )";
 
-std::string write_study(const std::string& name, const std::string& text) {
-  return fixtures::write_text(kDir, name, text);
-}
 
 // Runs `simulate` on a study and returns its output; the exit code goes to `code`.
 std::string simulate(const std::string& study_text, int& code, const std::string& extra = "") {
-  const std::string study = write_study("study.toml", study_text);
+  const std::string study = fixtures::write_text(kDir, "study.toml", study_text);
   return fixtures::run_command("simulate " + study + " --out " + (kDir / "out").string() + " " + extra, code);
 }
 

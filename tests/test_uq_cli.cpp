@@ -72,9 +72,6 @@ events = [{ metric = "max_stroke_use", event = "> 0.5" }]
 batch = 16
 )";
 
-std::string write_study(const std::string& name, const std::string& text) {
-  return fixtures::write_text(kDir, name, text);
-}
 
 std::string with(const std::string& replace, const std::string& by) { return fixtures::replaced(kStudy, replace, by); }
 
@@ -89,7 +86,7 @@ void require_one_line_error(const std::string& command, const std::string& study
 }  // namespace
 
 TEST_CASE("sensitivity: the same indices at 1 and 2 threads, any batch, and after a resume", "[uq][cli]") {
-  const std::string study = write_study("study.toml", kStudy);
+  const std::string study = fixtures::write_text(kDir, "study.toml", kStudy);
   const fs::path one = kDir / "one", two = kDir / "two", cut = kDir / "cut";
   fixtures::run_expecting("sensitivity " + study + " --out " + one.string() + " --threads 1", 0);
   fixtures::run_expecting(
@@ -121,14 +118,14 @@ TEST_CASE("sensitivity: the same indices at 1 and 2 threads, any batch, and afte
   std::string refused = fixtures::run_command("sensitivity " + study + " --out " + one.string(), code);
   CHECK(code == 2);
   CHECK(refused.find("--resume") != std::string::npos);
-  const std::string other = write_study("other.toml", with("sobol_samples = 24", "sobol_samples = 25"));
+  const std::string other = fixtures::write_text(kDir, "other.toml", with("sobol_samples = 24", "sobol_samples = 25"));
   refused = fixtures::run_command("sensitivity " + other + " --out " + one.string() + " --resume", code);
   CHECK(code == 2);
   CHECK(refused.find("not of this study") != std::string::npos);
 }
 
 TEST_CASE("uncertainty: a design against itself on common random numbers differs by exactly 0", "[uq][cli]") {
-  const std::string study = write_study("study.toml", kStudy);
+  const std::string study = fixtures::write_text(kDir, "study.toml", kStudy);
   const fs::path out = kDir / "self";
   fixtures::run_expecting("uncertainty " + study + " --out " + out.string() + " --baseline study --threads 2", 0);
   const auto parsed = read_json(out / "uncertainty.json");
