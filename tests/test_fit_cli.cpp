@@ -41,7 +41,6 @@ Run run_hydroride(const std::string& arguments) {
   return run;
 }
 
-
 using fixtures::read_json;
 
 std::vector<std::vector<double>> read_csv(const std::filesystem::path& path) {

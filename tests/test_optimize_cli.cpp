@@ -71,7 +71,6 @@ max_evaluations = 120
 local_evaluations = 40
 )";
 
-
 std::string with(const std::string& replace, const std::string& by) { return fixtures::replaced(kStudy, replace, by); }
 
 using fixtures::read_json;

@@ -68,7 +68,6 @@ evaluations = 12
 population = 8
 )";
 
-
 using fixtures::read_text;
 
 struct Loaded {

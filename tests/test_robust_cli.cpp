@@ -34,7 +34,6 @@ template = "short_c"
 grid = { seed = "1..4" }
 )";
 
-
 using fixtures::read_json;
 
 }  // namespace

@@ -27,7 +27,6 @@ duration_s = 3.0
 warmup_s = 1.0
 )";
 
-
 // Runs `simulate` on a study and returns its output; the exit code goes to `code`.
 std::string simulate(const std::string& study_text, int& code, const std::string& extra = "") {
   const std::string study = fixtures::write_text(kDir, "study.toml", study_text);

@@ -72,7 +72,6 @@ events = [{ metric = "max_stroke_use", event = "> 0.5" }]
 batch = 16
 )";
 
-
 std::string with(const std::string& replace, const std::string& by) { return fixtures::replaced(kStudy, replace, by); }
 
 using fixtures::read_json;
