@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scratch_dir.hpp"
-#include "sim_fixtures.hpp"
+#include "cli_fixtures.hpp"
 
 namespace {
 
@@ -34,26 +34,13 @@ template = "short_c"
 grid = { seed = "1..4" }
 )";
 
-std::string write(const std::string& name, const std::string& text) {
-  fs::create_directories(kDir);
-  std::ofstream(kDir / name) << text;
-  return (kDir / name).string();
-}
-
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
+using fixtures::read_json;
 
 }  // namespace
 
 TEST_CASE("simulate over a set reports each road, and the set's mean with its interval") {
-  int code = -1;
-  const std::string study = write("set.toml", kStudy);
-  const std::string output =
-      fixtures::run_command("simulate " + study + " --out " + (kDir / "set").string(), code);
-  INFO(output);
-  REQUIRE(code == 0);
+  const std::string study = fixtures::write_text(kDir, "set.toml", kStudy);
+  const std::string output = fixtures::run_expecting("simulate " + study + " --out " + (kDir / "set").string(), 0);
   const auto metrics = read_json(kDir / "set" / "metrics.json");
   CHECK(metrics.size() == 4);
   CHECK(metrics.contains("short_c/seed=3"));
@@ -83,19 +70,14 @@ TEST_CASE("simulate over a set reports each road, and the set's mean with its in
 }
 
 TEST_CASE("simulate --design gives the designed controller the design and leaves passive bit for bit") {
-  const std::string study = write("design.toml", kStudy);
-  write("best.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5,
+  const std::string study = fixtures::write_text(kDir, "design.toml", kStudy);
+  fixtures::write_text(kDir, "best.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5,
                                      "strut.front.precharge_Pa": 3.2e6,
                                      "strut.rear.orifice_diameter_m": 0.004},
                           "controller": "compensated_skyhook"})");
-  int code = -1;
-  std::string output = fixtures::run_command("simulate " + study + " --out " + (kDir / "plain").string(), code);
-  REQUIRE(code == 0);
-  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "designed").string() + " --design " +
-                                     (kDir / "best.json").string(),
-                                 code);
-  INFO(output);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("simulate " + study + " --out " + (kDir / "plain").string(), 0);
+  fixtures::run_expecting(
+      "simulate " + study + " --out " + (kDir / "designed").string() + " --design " + (kDir / "best.json").string(), 0);
   const auto plain = read_json(kDir / "plain" / "metrics.json");
   const auto designed = read_json(kDir / "designed" / "metrics.json");
   for (const auto& [scenario, controllers] : plain.items()) {
@@ -108,16 +90,15 @@ TEST_CASE("simulate --design gives the designed controller the design and leaves
     CHECK(failsafe.dump() != controllers.at("passive").dump());
   }
   // Gains alone change no hardware: no failsafe column.
-  write("gains.json", R"({"design": {"controller.compensated_skyhook.k_roll": 0.5}, "controller": "compensated_skyhook"})");
-  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "gains").string() + " --design " +
-                                     (kDir / "gains.json").string(),
-                                 code);
-  REQUIRE(code == 0);
+  fixtures::write_text(kDir, "gains.json",
+                       R"({"design": {"controller.compensated_skyhook.k_roll": 0.5}, "controller": "compensated_skyhook"})");
+  fixtures::run_expecting(
+      "simulate " + study + " --out " + (kDir / "gains").string() + " --design " + (kDir / "gains.json").string(), 0);
   CHECK_FALSE(read_json(kDir / "gains" / "metrics.json").at("short_c/seed=1").contains("compensated_skyhook_failsafe"));
-  write("nameless.json", R"({"design": {"strut.front.precharge_Pa": 3.2e6}})");
-  output = fixtures::run_command("simulate " + study + " --out " + (kDir / "x").string() + " --design " +
-                                     (kDir / "nameless.json").string(),
-                                 code);
+  fixtures::write_text(kDir, "nameless.json", R"({"design": {"strut.front.precharge_Pa": 3.2e6}})");
+  int code = -1;
+  const std::string output = fixtures::run_command(
+      "simulate " + study + " --out " + (kDir / "x").string() + " --design " + (kDir / "nameless.json").string(), code);
   CHECK(code == 2);
   CHECK_THAT(output, Catch::Contains("nameless.json") && Catch::Contains("\"controller\""));
 }
@@ -153,21 +134,14 @@ local = "none"
   };
   for (const auto& c : cases) {
     INFO(c.text);
-    const std::string study = write("bad.toml", c.text);
-    int code = -1;
-    const std::string output =
-        fixtures::run_command(c.command + " " + study + " --out " + (kDir / "bad").string(), code);
-    CHECK(code == 2);
-    CHECK_THAT(output, Catch::StartsWith("hydroride: error: ") && Catch::Contains(c.expected));
-    CHECK(std::count(output.begin(), output.end(), '\n') == 1);
-    fs::remove_all(kDir / "bad");
+    fixtures::check_bad_study(kDir, c.command, c.text, c.expected);
   }
 }
 
 TEST_CASE("a design tuned on one road is validated on others, with a warning where it falls short") {
   // Tuned on one short road, the search fits that road's realization; on 12 others its
   // improvement is smaller, and the summary says so.
-  const std::string study = write("overfit.toml", R"(
+  const std::string study = fixtures::write_text(kDir, "overfit.toml", R"(
 [study]
 controllers = ["passive", "compensated_skyhook"]
 scenarios = ["one_road"]
@@ -209,11 +183,7 @@ searches = 2
 max_evaluations = 150
 local = "none"
 )");
-  int code = -1;
-  const std::string output =
-      fixtures::run_command("optimize " + study + " --out " + (kDir / "overfit").string(), code);
-  INFO(output);
-  REQUIRE(code == 0);
+  fixtures::run_expecting("optimize " + study + " --out " + (kDir / "overfit").string(), 0);
   const auto best = read_json(kDir / "overfit" / "best.json");
   REQUIRE(best.contains("validation"));
   const auto& validation = best.at("validation");
@@ -222,8 +192,7 @@ local = "none"
   const auto& held = validation.at("statistics").at("one_road").at("peak_roll_acc_radps2").at("improvement_pct");
   const double trained = train.at("mean").get<double>();
   const double high = held.at("ci95")[1].get<double>();
-  std::ifstream in(kDir / "overfit" / "summary.md");
-  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string summary = fixtures::read_text(kDir / "overfit" / "summary.md");
   CHECK_THAT(summary, Catch::Contains("## Validation (roads the searches never saw)") &&
                           Catch::Contains("### Training against validation"));
   // The warning is there exactly when the training improvement lies above the
