@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hydroride/constants.hpp"
+#include "hydroride/enum_names.hpp"
 #include "hydroride/road.hpp"
 
 namespace hydroride {
@@ -70,21 +71,11 @@ RoadProfile zero_road_grid(double x_start_m, double length_m, double dx_m) {
   return profile;
 }
 
-const char* road_level_name(RoadLevel level) {
-  switch (level) {
-    case RoadLevel::lower: return "lower";
-    case RoadLevel::mean: return "mean";
-    case RoadLevel::upper: return "upper";
-  }
-  return "mean";
-}
+constexpr EnumNames<RoadLevel, 3> kRoadLevelNames{{"lower", "mean", "upper"}};
 
-std::optional<RoadLevel> road_level_named(std::string_view name) {
-  for (const RoadLevel level : {RoadLevel::lower, RoadLevel::mean, RoadLevel::upper}) {
-    if (name == road_level_name(level)) return level;
-  }
-  return std::nullopt;
-}
+const char* road_level_name(RoadLevel level) { return kRoadLevelNames.name(level); }
+
+std::optional<RoadLevel> road_level_named(std::string_view name) { return kRoadLevelNames.parse(name); }
 
 RoadProfile long_slope(double height_m, double wavelength_m, double bump_start_m, double x_start_m,
                        double length_m, double dx_m) {

@@ -157,6 +157,11 @@ std::string TableReader::string_or(std::string_view key, std::string_view fallba
 std::string TableReader::choice_or(std::string_view key,
                                    std::initializer_list<std::string_view> choices,
                                    std::string_view fallback) {
+  return choice_or(key, std::span<const std::string_view>(choices.begin(), choices.size()), fallback);
+}
+
+std::string TableReader::choice_or(std::string_view key, std::span<const std::string_view> choices,
+                                   std::string_view fallback) {
   const std::string value = string_or(key, fallback);
   std::string allowed;
   for (const auto choice : choices) {

@@ -11,14 +11,7 @@
 
 namespace hydroride::optimize {
 
-const char* constraint_op_text(ConstraintOp op) {
-  switch (op) {
-    case ConstraintOp::less_equal: return "<=";
-    case ConstraintOp::greater_equal: return ">=";
-    case ConstraintOp::equal: return "==";
-  }
-  return "?";
-}
+const char* constraint_op_text(ConstraintOp op) { return kConstraintOpNames.name(op); }
 
 namespace detail {
 

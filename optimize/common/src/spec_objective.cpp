@@ -122,8 +122,7 @@ std::vector<Constraint> read_constraints(const StudyDocument& document, const Ev
   for_each_table(document, root, "constraint", [&](TableReader table) {
     Constraint c;
     c.metric = read_metric(table, metrics);
-    const std::string op = table.choice_or("op", {"<=", ">=", "=="}, "<=");
-    c.op = op == "<=" ? ConstraintOp::less_equal : op == ">=" ? ConstraintOp::greater_equal : ConstraintOp::equal;
+    c.op = table.enum_or("op", kConstraintOpNames, ConstraintOp::less_equal);
     c.value = table.number("value");
     c.relative = table.boolean_or("relative", false);
     if (c.relative && !(c.value > 0.0)) table.fail("value", "a relative bound must be > 0");

@@ -8,14 +8,7 @@
 
 namespace hydroride::optimize::uq {
 
-const char* sobol_estimator_name(SobolEstimator estimator) {
-  switch (estimator) {
-    case SobolEstimator::saltelli: return "saltelli";
-    case SobolEstimator::jansen: return "jansen";
-    case SobolEstimator::martinez: return "martinez";
-  }
-  return "?";
-}
+const char* sobol_estimator_name(SobolEstimator estimator) { return kSobolEstimatorNames.name(estimator); }
 
 bool index_resolved(const IndexEstimate& estimate) {
   const double width = estimate.high - estimate.low;

@@ -220,10 +220,7 @@ SensitivitySpec read_sensitivity_spec(const StudyDocument& document, const std::
   if (samples < kMinSobolSamples)
     table->fail("sobol_samples", "too small for the Sobol estimators: must be >= " + std::to_string(kMinSobolSamples));
   spec.sobol_settings.base_samples = static_cast<int>(samples);
-  const std::string estimator = table->choice_or("estimator", {"saltelli", "jansen", "martinez"}, "saltelli");
-  spec.sobol_settings.estimator = estimator == "jansen"     ? SobolEstimator::jansen
-                                  : estimator == "martinez" ? SobolEstimator::martinez
-                                                            : SobolEstimator::saltelli;
+  spec.sobol_settings.estimator = table->enum_or("estimator", kSobolEstimatorNames, SobolEstimator::saltelli);
   const auto bootstrap = table->integer_or("bootstrap", 200, 0, 100000);
   if (bootstrap < kMinSobolBootstrap)
     table->fail("bootstrap", "too few resamples for a 95% interval: must be >= " + std::to_string(kMinSobolBootstrap));

@@ -9,10 +9,12 @@
 #include <initializer_list>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "hydroride/enum_names.hpp"
 #include "hydroride/studies/study_document.hpp"
 
 namespace hydroride::studies {
@@ -45,6 +47,12 @@ class TableReader {
   // A string that must be one of `choices`.
   std::string choice_or(std::string_view key, std::initializer_list<std::string_view> choices,
                         std::string_view fallback);
+  std::string choice_or(std::string_view key, std::span<const std::string_view> choices, std::string_view fallback);
+  // An enum by its name among `names`.
+  template <class Enum, std::size_t N>
+  Enum enum_or(std::string_view key, const EnumNames<Enum, N>& names, Enum fallback) {
+    return *names.parse(choice_or(key, std::span<const std::string_view>(names.names), names.name(fallback)));
+  }
   std::vector<double> number_array(std::string_view key);
 
   // A sub-table; `required` throws when it is absent.

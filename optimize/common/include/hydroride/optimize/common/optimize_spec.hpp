@@ -84,6 +84,7 @@
 #include <vector>
 
 #include "hydroride/design_space.hpp"
+#include "hydroride/enum_names.hpp"
 #include "hydroride/studies/set_statistics.hpp"
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/study_document.hpp"
@@ -93,6 +94,7 @@ namespace hydroride::optimize {
 // How a term or constraint reduces its scenarios (a set's members) to one number.
 using Aggregate = studies::AggregateKind;
 enum class ConstraintOp { less_equal, greater_equal, equal };
+inline constexpr EnumNames<ConstraintOp, 3> kConstraintOpNames{{"<=", ">=", "=="}};
 
 const char* constraint_op_text(ConstraintOp op);  // "<=", ">=", "=="
 

@@ -25,9 +25,12 @@
 
 #include <openturns/OT.hxx>
 
+#include "hydroride/enum_names.hpp"
+
 namespace hydroride::optimize::uq {
 
 enum class SobolEstimator { saltelli, jansen, martinez };
+inline constexpr EnumNames<SobolEstimator, 3> kSobolEstimatorNames{{"saltelli", "jansen", "martinez"}};
 const char* sobol_estimator_name(SobolEstimator estimator);  // "saltelli", ...
 
 struct SobolSettings {
