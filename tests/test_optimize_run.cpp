@@ -16,6 +16,7 @@
 #include "hydroride/optimize/study/optimize_run.hpp"
 #include "hydroride/optimize/common/score.hpp"
 #include "cli_fixtures.hpp"
+#include "study_parts.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
@@ -26,14 +27,7 @@ namespace fs = std::filesystem;
 
 const fs::path kDir = fixtures::scratch_dir("hydroride_test_optimize_run");
 
-const char* kScenario = R"(
-[scenario.short_c]
-road_class = "C"
-speed_kmh = 50
-duration_s = 3.0
-warmup_s = 1.0
-seed = 3
-)";
+const std::string kScenario = fixtures::class_c_road("short_c", 50, 3.0, 1.0, "seed = 3\n");
 
 // One variable: the fixed opening of a passive valve, against the default passive truck.
 const char* kOpeningStudy = R"(
@@ -58,12 +52,9 @@ local_xtol_rel = 1e-6
 )";
 
 // Gains, orifices and a precharge low enough for some designs to sit on their bump stops.
-const char* kGainsStudy = R"(
-[study]
-controllers = ["passive", "compensated_skyhook"]
-[controller.passive]
-[controller.compensated_skyhook]
-[design.c_sky]
+const std::string kGainsStudy =
+    fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
+    R"([design.c_sky]
 keys = ["controller.compensated_skyhook.c_sky_front_Nspm", "controller.compensated_skyhook.c_sky_rear_Nspm"]
 lower = 1.0e5
 upper = 3.0e6

@@ -8,6 +8,7 @@
 #include "hydroride/optimize/common/optimize_spec.hpp"
 #include "hydroride/studies/study.hpp"
 #include "cli_fixtures.hpp"
+#include "study_parts.hpp"
 
 namespace {
 
@@ -15,23 +16,11 @@ using hydroride::InputError;
 using namespace hydroride::optimize;
 namespace studies = hydroride::studies;
 
-const char* kStudy = R"(
-[study]
-controllers = ["passive", "compensated_skyhook"]
-[controller.passive]
-[controller.compensated_skyhook]
-[scenario.short_c]
-road_class = "C"
-speed_kmh = 50
-duration_s = 2.0
-warmup_s = 0.5
-[scenario.short_c_empty]
-road_class = "C"
-speed_kmh = 50
-duration_s = 2.0
-warmup_s = 0.5
-load_case = "empty"
-[design.c_sky]
+const std::string kStudy =
+    fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
+    fixtures::class_c_road("short_c", 50, 2.0, 0.5) +
+    fixtures::class_c_road("short_c_empty", 50, 2.0, 0.5, "load_case = \"empty\"\n") +
+    R"([design.c_sky]
 keys = ["controller.compensated_skyhook.c_sky_front_Nspm", "controller.compensated_skyhook.c_sky_rear_Nspm"]
 lower = 1.0e5
 upper = 3.0e6

@@ -14,6 +14,7 @@
 #include "hydroride/optimize/pareto/pareto_run.hpp"
 #include "hydroride/optimize/pareto/pareto_spec.hpp"
 #include "cli_fixtures.hpp"
+#include "study_parts.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
@@ -24,19 +25,10 @@ namespace fs = std::filesystem;
 
 const fs::path kDir = fixtures::scratch_dir("hydroride_test_pareto_run");
 
-const char* kStudy = R"(
-[study]
-name = "small_front"
-controllers = ["passive", "skyhook", "compensated_skyhook"]
-[controller.passive]
-[controller.skyhook]
-[controller.compensated_skyhook]
-[scenario.short_c]
-road_class = "C"
-speed_kmh = 50
-duration_s = 3.0
-warmup_s = 1.0
-[design.c_sky_front_Nspm]
+const std::string kStudy =
+    fixtures::study_of_controllers({"passive", "skyhook", "compensated_skyhook"}, "name = \"small_front\"\n") +
+    fixtures::class_c_road("short_c", 50, 3.0, 1.0) +
+    R"([design.c_sky_front_Nspm]
 key = "controller.compensated_skyhook.c_sky_front_Nspm"
 lower = 3.0e4
 upper = 1.0e7

@@ -12,24 +12,17 @@
 
 #include "scratch_dir.hpp"
 #include "cli_fixtures.hpp"
+#include "study_parts.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kDir = fixtures::scratch_dir("hydroride_test_robust_cli");
 
-const char* kStudy = R"(
-[study]
-controllers = ["passive", "compensated_skyhook"]
-scenarios = ["roads"]
-[controller.passive]
-[controller.compensated_skyhook]
-[scenario.short_c]
-road_class = "C"
-speed_kmh = 50
-duration_s = 3.0
-warmup_s = 1.0
-[scenario_set.roads]
+const std::string kStudy =
+    fixtures::study_of_controllers({"passive", "compensated_skyhook"}, "scenarios = [\"roads\"]\n") +
+    fixtures::class_c_road("short_c", 50, 3.0, 1.0) +
+    R"([scenario_set.roads]
 template = "short_c"
 grid = { seed = "1..4" }
 )";

@@ -12,23 +12,17 @@
 
 #include "scratch_dir.hpp"
 #include "cli_fixtures.hpp"
+#include "study_parts.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kDir = fixtures::scratch_dir("hydroride_test_uq_cli");
 
-const char* kStudy = R"(
-[study]
-controllers = ["passive", "compensated_skyhook"]
-[controller.passive]
-[controller.compensated_skyhook]
-[scenario.short_c]
-road_class = "C"
-speed_kmh = 50
-duration_s = 3.0
-warmup_s = 1.0
-[design.c_sky_front]
+const std::string kStudy =
+    fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
+    fixtures::class_c_road("short_c", 50, 3.0, 1.0) +
+    R"([design.c_sky_front]
 key = "controller.compensated_skyhook.c_sky_front_Nspm"
 lower = 1.0e5
 upper = 3.0e6

@@ -7,22 +7,16 @@
 
 #include "hydroride/optimize/uq/uq_model.hpp"
 #include "hydroride/studies/study.hpp"
+#include "study_parts.hpp"
 
 using namespace hydroride;
 
 namespace {
 
-const char* kStudy = R"(
-[study]
-controllers = ["passive", "compensated_skyhook"]
-[controller.passive]
-[controller.compensated_skyhook]
-[scenario.short_c]
-road_class = "C"
-speed_kmh = 40
-duration_s = 3.0
-warmup_s = 1.0
-[design.c_sky_front]
+const std::string kStudy =
+    fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
+    fixtures::class_c_road("short_c", 40, 3.0, 1.0) +
+    R"([design.c_sky_front]
 key = "controller.compensated_skyhook.c_sky_front_Nspm"
 lower = 1.0e5
 upper = 3.0e6
