@@ -49,7 +49,13 @@ template <int W>
 struct alignas(kLaneAlignment) BlockFrame {
   using Lanes = double[W];
   Lanes sum_twist2{}, peak_twist{}, sum_moment2{}, peak_moment{};
-  double last[kFatigueChannels][W]{}, slope[kFatigueChannels][W]{};
+  // Each channel's last sample, in two buffers the steps take in turn (last[current] the
+  // newest). A turning point is the sample before the newest, so a step's test writes the
+  // new samples into the other buffer and the turned lanes' points are read where they
+  // lie (copying every sample aside for the few that turned cost more than the test).
+  double last[2][kFatigueChannels][W]{};
+  double slope[kFatigueChannels][W]{};
+  int current = 0;
   double sum_road2 = 0, peak_road = 0, window_start_x_m = 0;  // the road's, shared
   bool started = false;
 };
@@ -60,6 +66,7 @@ class BlockMetricSums {
  public:
   BlockMetricSums(Lane* lanes, int count) {
     for (int l = 0; l < W; ++l) {
+      lane_bit_[l] = std::uint64_t{1} << l;
       const bool counted = l < count && lanes[l].config.fatigue.enabled;
       frame_on_ = frame_on_ || counted;
       for (int k = 0; k < kFatigueChannels; ++k)
@@ -86,12 +93,18 @@ class BlockMetricSums {
  private:
   template <bool kFirst>
   void frame_pass(const BlockArrays<W>& a, const BlockForces<W>& f);
+  // Each channel's turning-point test with last[kBefore] the samples before this step's;
+  // turned[k] gets channel k's lanes that turned, as bits.
+  template <int kBefore>
+  [[gnu::always_inline]] inline void turn_tests(const double* strut_samples, const double* twist_N,
+                                                std::uint64_t (&turned)[kFatigueChannels]);
 
   BlockMetrics<W> metrics_;
   BlockFrame<W> frame_;
   rainflow::Counter* counter_[kFatigueChannels][W];  // a lane's counters; null: not counted
   bool frame_on_ = false;  // some lane counts its frame loads
   std::uint64_t counted_lanes_ = 0;  // bit l: lane l counts them
+  alignas(kLaneAlignment) std::uint64_t lane_bit_[W];  // 1 << l, the test's bit of lane l
   struct PendingTurn {
     double point;
     rainflow::Counter* counter;
@@ -181,14 +194,12 @@ void BlockMetricSums<W>::frame_pass(const BlockArrays<W>& __restrict a, const Bl
   // twist, so the turning-point test reads them without a copy.
   static_assert(kTwistChannel == kCorners, "the strut forces, then the twist");
   const double* __restrict strut_samples = &f.strut[0][0];
-  auto sample = [&](int j) { return j < kCorners * W ? strut_samples[j] : twist_N[j - kCorners * W]; };
-  double* __restrict last = &m.last[0][0];
-  double* __restrict slope = &m.slope[0][0];
   if constexpr (kFirst) {  // the window's first sample starts every count (Counter::start)
-    for (int j = 0; j < kAll; ++j) {
-      last[j] = sample(j);
-      slope[j] = 0.0;
-    }
+    double* __restrict last = &m.last[m.current][0][0];
+    double* __restrict slope = &m.slope[0][0];
+    for (int j = 0; j < kCorners * W; ++j) last[j] = strut_samples[j];
+    for (int l = 0; l < W; ++l) last[kCorners * W + l] = twist_N[l];
+    for (int j = 0; j < kAll; ++j) slope[j] = 0.0;
     for (int k = 0; k < kFatigueChannels; ++k) {
       for (int l = 0; l < W; ++l) {
         if (counter_[k][l]) counter_[k][l]->start(last[k * W + l]);
@@ -196,38 +207,50 @@ void BlockMetricSums<W>::frame_pass(const BlockArrays<W>& __restrict a, const Bl
     }
     return;
   }
-  // Every channel of every lane through rainflow::passes_turn, in flat loops.
-  alignas(kLaneAlignment) double point[kAll];
-  alignas(kLaneAlignment) std::int64_t turned[kAll];
-  std::int64_t any[kFatigueChannels] = {};  // integer ORs: a sum of doubles would not vectorise
-  auto test = [&](int j, double x) {
-    double at = last[j], rate = slope[j];
-    point[j] = at;
-    turned[j] = rainflow::passes_turn(x, at, rate) ? 1 : 0;
-    last[j] = at;
-    slope[j] = rate;
-    return turned[j];
-  };
-  for (int k = 0; k < kCorners; ++k) {
-    std::int64_t turns = 0;
-    for (int l = 0; l < W; ++l) turns |= test(k * W + l, strut_samples[k * W + l]);
-    any[k] = turns;
+  // Every channel of every lane through rainflow::passes_turn (turn_tests()); the buffers
+  // change roles every step, each way round compiled with fixed offsets.
+  std::uint64_t turned[kFatigueChannels];
+  if (m.current == 0) {
+    turn_tests<0>(strut_samples, twist_N, turned);
+  } else {
+    turn_tests<1>(strut_samples, twist_N, turned);
   }
-  for (int l = 0; l < W; ++l) any[kTwistChannel] |= test(kCorners * W + l, twist_N[l]);
+  const double* before = &m.last[m.current][0][0];
+  m.current ^= 1;
   // The points wait in one short list (written in order, so it stays in cache) and go to
   // their counters in a batch: each counter is heap memory of its own lane, and reaching
   // one in the middle of the step's work missed the cache at nearly every turn.
   for (int k = 0; k < kFatigueChannels; ++k) {
-    if (any[k] == 0) continue;  // most steps, most channels: no lane turned
-    std::uint64_t bits = 0;
-#pragma omp simd reduction(| : bits)
-    for (int l = 0; l < W; ++l) bits |= static_cast<std::uint64_t>(turned[k * W + l]) << l;
-    for (bits &= counted_lanes_; bits != 0; bits &= bits - 1) {
-      const int l = __builtin_ctzll(bits);
-      pending_[pending_count_++] = {point[k * W + l], counter_[k][l]};
+    for (std::uint64_t b = turned[k] & counted_lanes_; b != 0; b &= b - 1) {
+      const int l = __builtin_ctzll(b);
+      pending_[pending_count_++] = {before[k * W + l], counter_[k][l]};
     }
   }
   if (pending_count_ > kPendingTurns - kAll) flush_turns();
+}
+
+template <int W>
+template <int kBefore>
+void BlockMetricSums<W>::turn_tests(const double* __restrict strut_samples, const double* __restrict twist_N,
+                                    std::uint64_t (&turned)[kFatigueChannels]) {
+  // Flat loops that also OR the turned lanes' bits into one word per channel (bit l: lane
+  // l turned), so a channel no lane turned costs no more than its test.
+  BlockFrame<W>& __restrict m = frame_;
+  auto test = [&](int k, int l, double x) {
+    double at = m.last[kBefore][k][l], rate = m.slope[k][l];
+    const bool turned_here = rainflow::passes_turn(x, at, rate);
+    m.last[1 - kBefore][k][l] = at;
+    m.slope[k][l] = rate;
+    return turned_here ? lane_bit_[l] : std::uint64_t{0};
+  };
+  for (int k = 0; k < kCorners; ++k) {
+    std::uint64_t bits = 0;
+    for (int l = 0; l < W; ++l) bits |= test(k, l, strut_samples[k * W + l]);
+    turned[k] = bits;
+  }
+  std::uint64_t bits = 0;
+  for (int l = 0; l < W; ++l) bits |= test(kTwistChannel, l, twist_N[l]);
+  turned[kTwistChannel] = bits;
 }
 
 template <int W>
@@ -251,7 +274,7 @@ void BlockMetricSums<W>::store(int l, Accumulator& a, double end_x_m) const {
   af.window_start_x_m = frame.window_start_x_m;
   af.window_end_x_m = end_x_m;
   for (int k = 0; k < kFatigueChannels; ++k) {
-    if (counter_[k][l]) counter_[k][l]->set_tail(frame.last[k][l], frame.slope[k][l]);
+    if (counter_[k][l]) counter_[k][l]->set_tail(frame.last[frame.current][k][l], frame.slope[k][l]);
   }
   a.samples = m.samples;
   a.sum_heave2 = m.sum_heave2[l];

@@ -17,39 +17,26 @@ double range_power(double range, double exponent) {
 }
 
 Counter::Counter(std::vector<double> exponents, bool record)
-    : exponents_(std::move(exponents)), sums_(exponents_.size(), 0.0), record_(record) {
-  stack_.reserve(64);
+    : exponents_(std::move(exponents)), sums_(exponents_.size(), 0.0), record_(record), stack_(64, 0.0) {
+  const double m = exponents_.empty() ? 0.0 : exponents_[0];
+  if (m >= 1.0 && m <= 8.0 && m == std::floor(m)) first_power_ = static_cast<int>(m);
+  general_ = record_ || exponents_.size() != 1 || first_power_ == 0;
 }
 
 void Counter::start(double first_sample) {
   started_ = true;
   last_ = first_sample;
   slope_ = 0.0;
-  stack_.push_back(first_sample);
+  stack_[0] = first_sample;
+  size_ = 1;
 }
 
-void Counter::close(double a, double b, double count) {
-  const double range = std::abs(a - b);
+void Counter::grow() { stack_.resize(2 * stack_.size()); }
+
+void Counter::close_general(double a, double b, double range, double count) {
   for (std::size_t k = 0; k < exponents_.size(); ++k) sums_[k] += count * range_power(range, exponents_[k]);
-  if (record_) closed_.push_back({range, 0.5 * (a + b), count});
-}
-
-void Counter::close_ranges() {
-  // Step 2-3: X the newest range, Y the one before it; stop while X < Y.
-  for (std::size_t n = stack_.size(); n >= 3 && range(n - 1) >= range(n - 2); n = stack_.size()) {
-    if (n == 3) {
-      // Step 5: Y holds the starting point: half a cycle, and S moves to Y's second point.
-      close(stack_[0], stack_[1], 0.5);
-      stack_[0] = stack_[1];
-      stack_[1] = stack_[2];
-      stack_.resize(2);
-    } else {
-      // Step 4: Y is a whole cycle; its two points go, the newest point stays.
-      close(stack_[n - 3], stack_[n - 2], 1.0);
-      stack_[n - 3] = stack_[n - 1];
-      stack_.resize(n - 2);
-    }
-  }
+  // The recorded range as std::abs has it (+0 where the push's test may hold -0).
+  if (record_) closed_.push_back({std::abs(a - b), 0.5 * (a + b), count});
 }
 
 Counter Counter::ended() const {
@@ -65,7 +52,7 @@ double Counter::damage_sum(std::size_t k) const {
   const Counter end = ended();
   double sum = end.sums_[k];
   // Step 6: every range left in the residue is half a cycle.
-  for (std::size_t j = 1; j < end.stack_.size(); ++j)
+  for (std::size_t j = 1; j < end.size_; ++j)
     sum += 0.5 * range_power(std::abs(end.stack_[j] - end.stack_[j - 1]), exponents_[k]);
   return sum;
 }
@@ -74,7 +61,7 @@ std::vector<Cycle> Counter::cycles() const {
   assert(record_);
   const Counter end = ended();
   std::vector<Cycle> out = end.closed_;
-  for (std::size_t j = 1; j < end.stack_.size(); ++j) {
+  for (std::size_t j = 1; j < end.size_; ++j) {
     const double a = end.stack_[j - 1], b = end.stack_[j];
     out.push_back({std::abs(b - a), 0.5 * (a + b), 0.5});
   }

@@ -61,13 +61,32 @@ class Counter {
   // The pieces of add() for a caller that detects the turns itself (the batched kernel):
   // the first sample, each turning point, and the detection's state at the end.
   void start(double first_sample);
-  // 5.4.4 steps 2-5: closes what the new point closes. Inline up to the first comparison,
-  // which most new points fail (X < Y: nothing closes).
+  // 5.4.4 steps 2-5: closes what the new point closes. Inline, on a plain array with one
+  // running sum: a push that closes nothing (most) is a store and one comparison, one that
+  // closes a cycle a few products more (the batched kernel pushes every turn of five
+  // channels of each lane; the vector and exponent loops made it cost 3 times as much).
   void push(double turning_point) {
-    stack_.push_back(turning_point);
-    const std::size_t n = stack_.size();
-    if (n < 3 || range(n - 1) < range(n - 2)) return;
-    close_ranges();
+    if (size_ == stack_.size()) grow();
+    double* s = stack_.data();
+    s[size_++] = turning_point;
+    // Step 2-3: X the newest range, Y the one before it; stop while X < Y.
+    while (size_ >= 3) {
+      const std::size_t n = size_;
+      const double x = distance(s[n - 1], s[n - 2]), y = distance(s[n - 2], s[n - 3]);
+      if (x < y) return;
+      if (n == 3) {
+        // Step 5: Y holds the starting point: half a cycle, and S moves to Y's second point.
+        close(s[0], s[1], y, 0.5);
+        s[0] = s[1];
+        s[1] = s[2];
+        size_ = 2;
+      } else {
+        // Step 4: Y is a whole cycle; its two points go, the newest point stays.
+        close(s[n - 3], s[n - 2], y, 1.0);
+        s[n - 3] = s[n - 1];
+        size_ = n - 2;
+      }
+    }
   }
   void set_tail(double last_sample, double slope) {
     last_ = last_sample;
@@ -80,23 +99,39 @@ class Counter {
   // The same cycles one by one (needs `record`): closed ones, then the residue's halves.
   std::vector<Cycle> cycles() const;
   // Turning points not closed yet (the standard's starting point first).
-  std::size_t residue_size() const { return stack_.size(); }
+  std::size_t residue_size() const { return size_; }
 
  private:
-  double range(std::size_t j) const {  // |stack_[j] - stack_[j - 1]|
-    const double d = stack_[j] - stack_[j - 1];
+  static double distance(double a, double b) {  // |a - b|
+    const double d = a - b;
     return d < 0.0 ? -d : d;
   }
-  void close_ranges();  // steps 4 and 5, while X >= Y
+  // A cycle from a to b of the given range (|a - b|) and count into the sums: the first
+  // exponent's inline when it is a small integer (repeated products, as range_power()).
+  void close(double a, double b, double range, double count) {
+    if (first_power_ > 0 && !general_) {
+      double power = range;
+      for (int k = 1; k < first_power_; ++k) power *= range;
+      sums_[0] += count * power;
+      return;
+    }
+    close_general(a, b, range, count);
+  }
+  void close_general(double a, double b, double range, double count);
+  void grow();  // doubles the stack's room
   Counter ended() const;  // a copy with the last sample pushed as the end point
-  void close(double a, double b, double count);
 
   std::vector<double> exponents_;
   std::vector<double> sums_;
   bool record_;
+  int first_power_ = 0;  // exponents_[0] when an integer in [1, 8], else 0 (std::pow)
+  bool general_ = true;  // not the one integer exponent unrecorded: close_general()
   bool started_ = false;
   double last_ = 0.0, slope_ = 0.0;
-  std::vector<double> stack_;  // the residue: stack_[0] is the standard's starting point S
+  // The residue: stack_[0 .. size_) with stack_[0] the standard's starting point S; the
+  // vector is the room, kept at its size so a push is a store.
+  std::vector<double> stack_;
+  std::size_t size_ = 0;
   std::vector<Cycle> closed_;
 };
 
