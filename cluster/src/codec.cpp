@@ -137,10 +137,10 @@ void decode_parameters(ByteReader& in, std::span<const Param<S>> table, S& s) {
 
 HYDRORIDE_CODEC_SIZE(BodyPoint, 56);
 HYDRORIDE_CODEC_SIZE(SnCurve, 24);
-HYDRORIDE_CODEC_SIZE(FatigueParams, 136);
+HYDRORIDE_CODEC_SIZE(FatigueParams, 144);
 [[maybe_unused]] void truck_field_count(const TruckParams& t) {
   [[maybe_unused]] const auto& [p1, p2, p3, p4] = t.points.front();
-  [[maybe_unused]] const auto& [f1, f2, f3] = t.fatigue;
+  [[maybe_unused]] const auto& [f1, f2, f3, f4] = t.fatigue;
   [[maybe_unused]] const auto& [n1, n2, n3] = t.fatigue.channels.front();
 }
 
@@ -164,6 +164,7 @@ void encode_truck(ByteWriter& out, const TruckParams& t) {
   for (const SnCurve& n : t.fatigue.channels) {
     for (const double v : {n.wohler_exponent, n.reference_range_N, n.reference_cycles}) out.f64(v);
   }
+  out.f64(t.fatigue.body_point_wohler_exponent);
 }
 
 // A count of elements read from a message, bounded so a corrupt count cannot allocate
@@ -195,6 +196,7 @@ TruckParams decode_truck(ByteReader& in) {
   for (SnCurve& n : t.fatigue.channels) {
     for (double* v : {&n.wohler_exponent, &n.reference_range_N, &n.reference_cycles}) *v = in.f64();
   }
+  t.fatigue.body_point_wohler_exponent = in.f64();
   return t;
 }
 

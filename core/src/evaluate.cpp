@@ -37,7 +37,10 @@ std::vector<std::string> metric_names_of(const Candidate& candidate) {
   for (const auto& point : candidate.truck.points) {
     for (const char* suffix : kPointMetricSuffixes) names.push_back(point.name + "_" + suffix);
   }
-  if (candidate.truck.fatigue.enabled) names.insert(names.end(), kFrameMetricKeys.begin(), kFrameMetricKeys.end());
+  if (candidate.truck.fatigue.enabled) {
+    names.insert(names.end(), kFrameMetricKeys.begin(), kFrameMetricKeys.end());
+    for (const auto& point : candidate.truck.points) names.push_back(point.name + "_" + kBodyPointDelSuffix);
+  }
   return names;
 }
 

@@ -126,6 +126,8 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
   c.fatigue = truck.fatigue;
   if (c.fatigue.enabled) {
     for (const SnCurve& sn : c.fatigue.channels) lane.acc.frame.counters.emplace_back(std::vector<double>{sn.wohler_exponent});
+    for (Accumulator::Point& point : lane.acc.points)
+      point.vertical_counter = rainflow::Counter({c.fatigue.body_point_wohler_exponent});
   }
 
   lane.state.q = scenario.initial_displacement;

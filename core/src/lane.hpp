@@ -93,6 +93,8 @@ struct Accumulator {
   struct Point {
     WkFilter::State wk_state{};
     double sum_wk2 = 0, sum_vertical2 = 0, sum_lateral2 = 0, sum_longitudinal2 = 0;
+    // The vertical acceleration's rainflow count (its DEL), when the frame loads are on.
+    rainflow::Counter vertical_counter;
   };
   std::vector<Point> points;
   // Frame loads over the window (MODEL.md 12): twist and road twist sums, and one rainflow

@@ -54,6 +54,7 @@ void accumulate_points(Lane& lane, const std::array<double, 3>& body_acc, const 
       const double lateral = -g.h_m * roll, longitudinal = g.h_m * pitch;
       add_square<false>(a.points[p].sum_lateral2, lateral);
       add_square<false>(a.points[p].sum_longitudinal2, longitudinal);
+      if (c.fatigue.enabled) a.points[p].vertical_counter.add(vertical);
     }
   }
 }
@@ -86,6 +87,11 @@ void accumulate_frame(Lane& lane, const CornerForces& f, const double (&road_hei
 
 namespace {
 
+// N_ref of the DELs: the truck's rate over the counted window.
+double del_reference_cycles(const FatigueParams& fatigue, double window_s) {
+  return fatigue.del_reference_cycles_per_hour * window_s / 3600.0;
+}
+
 // The frame keys' values (kFrameMetricKeys' order) from a lane's accumulators.
 std::array<double, kFrameMetricKeys.size()> frame_values(const LaneConfig& c, const Accumulator& acc,
                                                          double dt) {
@@ -97,7 +103,7 @@ std::array<double, kFrameMetricKeys.size()> frame_values(const LaneConfig& c, co
   for (const double value : {std::sqrt(a.sum_twist2 / n), a.peak_twist, std::sqrt(a.sum_moment2 / n),
                              a.peak_moment, std::sqrt(a.sum_road2 / n), a.peak_road})
     v[k++] = value;
-  const double reference_cycles = c.fatigue.del_reference_cycles_per_hour * window_s / 3600.0;
+  const double reference_cycles = del_reference_cycles(c.fatigue, window_s);
   for (int channel = 0; channel < kFatigueChannels; ++channel) {
     const SnCurve& sn = c.fatigue.channels[channel];
     const double sum = a.counters[channel].damage_sum(0);
@@ -156,6 +162,20 @@ void finish_metrics(Lane& lane, double dt) {
       return;
     }
     metrics.emplace_back(kFrameMetricKeys[k], frame[k]);
+  }
+  // The body points' vertical-acceleration DEL, after the frame keys.
+  const double m = lane.config.fatigue.body_point_wohler_exponent;
+  const double reference_cycles = del_reference_cycles(lane.config.fatigue, a.samples * dt);
+  for (std::size_t p = 0; p < a.points.size(); ++p) {
+    const std::string key = lane.config.point_names[p] + "_" + kBodyPointDelSuffix;
+    const double del = rainflow::damage_equivalent_load(a.points[p].vertical_counter.damage_sum(0), m, reference_cycles);
+    if (!std::isfinite(del)) {
+      lane.result.status = RunStatus::diverged;
+      lane.result.reason = "a metric is not finite (" + key + ")";
+      metrics.clear();
+      return;
+    }
+    metrics.emplace_back(key, del);
   }
 }
 

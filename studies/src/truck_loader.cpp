@@ -56,10 +56,20 @@ FatigueParams read_fatigue(TableReader table) {
       table.positive_or("del_reference_cycles_per_hour", fatigue.del_reference_cycles_per_hour);
   const SnCurve all = read_sn_curve(table, SnCurve{});
   fatigue.channels.fill(all);
+  fatigue.body_point_wohler_exponent = all.wohler_exponent;
   for (const std::string& key : table.keys()) {
     if (key == "enabled" || key == "del_reference_cycles_per_hour" || key == "wohler_exponent" ||
         key == "reference_range_N" || key == "reference_cycles")
       continue;
+    if (key == kBodyPointFatigueTable) {  // the points' DEL has an exponent and nothing else
+      TableReader sub = table.table(key);
+      fatigue.body_point_wohler_exponent = read_sn_curve(sub, all).wohler_exponent;
+      if (sub.has("reference_range_N") || sub.has("reference_cycles"))
+        sub.fail(sub.has("reference_range_N") ? "reference_range_N" : "reference_cycles",
+                 "the body points have a DEL only (no S-N curve): set wohler_exponent alone");
+      sub.finish();
+      continue;
+    }
     int channel = -1;
     for (int k = 0; k < kFatigueChannels; ++k) {
       if (key == kFatigueChannelNames[k]) channel = k;
@@ -67,7 +77,7 @@ FatigueParams read_fatigue(TableReader table) {
     if (channel < 0) {
       std::string known;
       for (const char* name : kFatigueChannelNames) known += std::string(known.empty() ? "" : ", ") + name;
-      table.fail(key, "unknown force channel (known: " + known + ")");
+      table.fail(key, "unknown force channel (known: " + known + "; or " + kBodyPointFatigueTable + ")");
     }
     TableReader sub = table.table(key);
     fatigue.channels[channel] = read_sn_curve(sub, all);

@@ -45,6 +45,16 @@ struct FatigueParams {
   // equivalent load; independent of the run's length).
   double del_reference_cycles_per_hour = 3600.0;
   std::array<SnCurve, kFatigueChannels> channels{};
+  // The Wöhler exponent of the body points' vertical-acceleration DEL
+  // (<point>_vertical_acc_del_mps2, [truck.fatigue.body_points]; by default the table's
+  // wohler_exponent). A DEL only: there is no S-N curve of the equipment on the frame, and
+  // the DEL at the reference count is what compares with an equipment's test level.
+  double body_point_wohler_exponent = 3.0;
 };
+
+// The table of [truck.fatigue] that sets the body points' exponent, and the suffix of
+// their DEL keys ("<point>_" + suffix).
+inline constexpr const char* kBodyPointFatigueTable = "body_points";
+inline constexpr const char* kBodyPointDelSuffix = "vertical_acc_del_mps2";
 
 }  // namespace hydroride

@@ -57,7 +57,9 @@ inline constexpr std::array<const char*, 21> kFrameMetricKeys = {
 struct RunResult {
   RunStatus status = RunStatus::ok;
   std::string reason;  // why it is not ok; empty when ok
-  std::vector<std::pair<std::string, double>> metrics;  // kMetricKeys, point keys, frame keys
+  // kMetricKeys, point keys, frame keys, then (with the frame keys) each body point's
+  // "<point>_vertical_acc_del_mps2" (frame_loads.hpp: kBodyPointDelSuffix)
+  std::vector<std::pair<std::string, double>> metrics;
 
   // Throws std::out_of_range naming the key when absent.
   double metric(const std::string& key) const;
