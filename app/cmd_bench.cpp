@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -142,6 +143,12 @@ std::string cpu_model() {
   return "unknown";
 }
 
+// The host's 1-minute load average (what else the shared cores were running), -1 if unknown.
+double load_average() {
+  double load[1];
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
 void progress(const std::string& text) {
   if (isatty(2)) std::cerr << "bench: " << text << "\n";
 }
@@ -207,63 +214,79 @@ void run_bench(const BenchOptions& options) {
 }
 
 // The frame metrics' cost (MODEL.md 12: twist, rainflow, DEL): the same batch with them
-// and without them (truck.fatigue.enabled = false), on one and on all threads, the two
-// taking turns (which goes first alternates) so both see the same spells of the host.
+// and without them (truck.fatigue.enabled = false), the two taking turns (which goes first
+// alternates) so both see the same spells of the host.
+nlohmann::ordered_json time_with_and_without(const Scenario& scenario, const std::vector<Candidate>& with,
+                                             int threads, int repeats, const std::string& what) {
+  auto without = with;
+  for (Candidate& c : without) c.truck.fatigue.enabled = false;
+  std::vector<double> on_wall, off_wall, on_cpu, off_cpu, cost_wall, cost_cpu;
+  for (int r = 0; r < repeats; ++r) {
+    progress("frame metrics on and off, " + what + ", " + std::to_string(threads) + " thread(s), turn " +
+             std::to_string(r + 1));
+    Timing on{}, off{};
+    if (r % 2 == 0) {
+      on = time_once(scenario, with, threads);
+      off = time_once(scenario, without, threads);
+    } else {
+      off = time_once(scenario, without, threads);
+      on = time_once(scenario, with, threads);
+    }
+    on_wall.push_back(on.wall_s);
+    off_wall.push_back(off.wall_s);
+    on_cpu.push_back(on.cpu_s);
+    off_cpu.push_back(off.cpu_s);
+    cost_wall.push_back(100.0 * (on.wall_s / off.wall_s - 1.0));
+    cost_cpu.push_back(100.0 * (on.cpu_s / off.cpu_s - 1.0));
+  }
+  const double n = static_cast<double>(with.size());
+  auto range = [](const std::vector<double>& v) {
+    return nlohmann::ordered_json::array({*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())});
+  };
+  return {
+      {"evals_per_s_with_frame_metrics", n / median(on_wall)},
+      {"evals_per_s_without_frame_metrics", n / median(off_wall)},
+      {"cpu_ms_per_eval_with", median(on_cpu) / n * 1e3},
+      {"cpu_ms_per_eval_without", median(off_cpu) / n * 1e3},
+      {"cost_pct_wall_median", median(cost_wall)},
+      {"cost_pct_wall_range", range(cost_wall)},
+      {"cost_pct_cpu_median", median(cost_cpu)},
+      {"cost_pct_cpu_range", range(cost_cpu)},
+      {"cost_pct_wall_per_turn", cost_wall},
+      {"cost_pct_cpu_per_turn", cost_cpu},
+  };
+}
+
+// The cost on one and on all threads, and on one thread with a body point on the truck
+// (a cab: its DEL counter runs with the frame metrics; its RMS keys run in both).
 void run_frame_cost(const BenchOptions& options) {
+  const double load_before = load_average();
   auto document = studies::StudyDocument::from_string(kReferenceScenario, "<bench scenario>");
   document.merge_under(studies::StudyDocument::embedded_reference_truck());
   const studies::Study study = studies::load_study(document);
   const Scenario& scenario = study.scenarios.front();
   const int all_threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   const auto with = spread_candidates(study, options.candidates);
-  auto without = with;
-  for (Candidate& c : without) c.truck.fatigue.enabled = false;
   nlohmann::ordered_json runs = nlohmann::ordered_json::object();
   for (const int threads : {1, all_threads}) {
-    std::vector<double> on_wall, off_wall, on_cpu, off_cpu, cost_wall, cost_cpu;
-    for (int r = 0; r < options.repeats; ++r) {
-      progress("frame metrics on and off, " + std::to_string(threads) + " thread(s), turn " + std::to_string(r + 1));
-      Timing on{}, off{};
-      if (r % 2 == 0) {
-        on = time_once(scenario, with, threads);
-        off = time_once(scenario, without, threads);
-      } else {
-        off = time_once(scenario, without, threads);
-        on = time_once(scenario, with, threads);
-      }
-      on_wall.push_back(on.wall_s);
-      off_wall.push_back(off.wall_s);
-      on_cpu.push_back(on.cpu_s);
-      off_cpu.push_back(off.cpu_s);
-      cost_wall.push_back(100.0 * (on.wall_s / off.wall_s - 1.0));
-      cost_cpu.push_back(100.0 * (on.cpu_s / off.cpu_s - 1.0));
-    }
-    const double n = options.candidates;
-    auto range = [](const std::vector<double>& v) {
-      return nlohmann::ordered_json::array({*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())});
-    };
-    runs[std::to_string(threads) + "_thread" + (threads > 1 ? "s" : "")] = {
-        {"evals_per_s_with_frame_metrics", n / median(on_wall)},
-        {"evals_per_s_without_frame_metrics", n / median(off_wall)},
-        {"cpu_ms_per_eval_with", median(on_cpu) / n * 1e3},
-        {"cpu_ms_per_eval_without", median(off_cpu) / n * 1e3},
-        {"cost_pct_wall_median", median(cost_wall)},
-        {"cost_pct_wall_range", range(cost_wall)},
-        {"cost_pct_cpu_median", median(cost_cpu)},
-        {"cost_pct_cpu_range", range(cost_cpu)},
-        {"cost_pct_wall_per_turn", cost_wall},
-    };
+    runs[std::to_string(threads) + "_thread" + (threads > 1 ? "s" : "")] =
+        time_with_and_without(scenario, with, threads, options.repeats, "reference truck");
   }
+  auto with_cab = with;
+  for (Candidate& c : with_cab) c.truck.points = {{"cab", -1.0, 1.5, 5.0}};
+  runs["1_thread_with_a_body_point"] = time_with_and_without(scenario, with_cab, 1, options.repeats, "with a cab point");
   nlohmann::ordered_json result = {
-      {"what", "cost of the frame metrics (twist, rainflow of 5 force channels, DEL, damage): the batch "
-               "with them against the same batch with truck.fatigue.enabled = false, in turns"},
+      {"what", "cost of the frame metrics (twist, rainflow of 5 force channels, DEL, damage; with a body "
+               "point also its vertical-acceleration DEL): the batch with them against the same batch with "
+               "truck.fatigue.enabled = false, in turns"},
       {"scenario", "class C (mean), 50 km/h, 40 s, dt 1 ms, loaded reference truck, compensated_skyhook"},
       {"candidates", options.candidates},
       {"repeats", options.repeats},
       {"threads", all_threads},
       {"block_size", kBlockSize},
       {"runs", runs},
-      {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()}}},
+      {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()},
+                   {"load_average_1min_before", load_before}, {"load_average_1min_after", load_average()}}},
   };
   std::filesystem::create_directories(options.out);
   const auto file = std::filesystem::path(options.out) / "bench_frame_metrics.json";
