@@ -132,14 +132,16 @@ SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system, c
 
 std::vector<std::pair<std::string, double>> spectral_metrics(const LinearTruck& truck,
                                                              const SpectralRms& rms) {
-  std::vector<std::pair<std::string, double>> m = {
-      {"rms_heave_acc_mps2", rms.heave_acc_mps2},
-      {"rms_pitch_acc_radps2", rms.pitch_acc_radps2},
-      {"rms_roll_acc_radps2", rms.roll_acc_radps2},
-      {"iso2631_wk_rms_mps2", rms.wk_heave_acc_mps2},
-      {"rms_travel_m", *std::max_element(rms.travel_m.begin(), rms.travel_m.end())},
-      {"rms_dyn_tyre_load_ratio", *std::max_element(rms.tyre_load_ratio.begin(), rms.tyre_load_ratio.end())},
+  const double values[kSpectralMetricKeys.size()] = {
+      rms.heave_acc_mps2,
+      rms.pitch_acc_radps2,
+      rms.roll_acc_radps2,
+      rms.wk_heave_acc_mps2,
+      *std::max_element(rms.travel_m.begin(), rms.travel_m.end()),
+      *std::max_element(rms.tyre_load_ratio.begin(), rms.tyre_load_ratio.end()),
   };
+  std::vector<std::pair<std::string, double>> m;
+  for (std::size_t k = 0; k < kSpectralMetricKeys.size(); ++k) m.emplace_back(kSpectralMetricKeys[k], values[k]);
   for (std::size_t p = 0; p < truck.points.size(); ++p) {
     const auto& v = rms.points[p];
     const double values[4] = {v.wk_vertical_mps2, v.vertical_mps2, v.lateral_mps2, v.longitudinal_mps2};
@@ -147,6 +149,14 @@ std::vector<std::pair<std::string, double>> spectral_metrics(const LinearTruck& 
       m.emplace_back(truck.points[p].name + "_" + kPointMetricSuffixes[k], values[k]);
   }
   return m;
+}
+
+std::vector<std::string> spectral_metric_names(const Candidate& candidate) {
+  std::vector<std::string> names(kSpectralMetricKeys.begin(), kSpectralMetricKeys.end());
+  for (const auto& point : candidate.truck.points) {
+    for (const char* suffix : kPointMetricSuffixes) names.push_back(point.name + "_" + suffix);
+  }
+  return names;
 }
 
 double statistical_damping_Nspm(const StrutModel& strut, double opening, double sigma_v_mps) {

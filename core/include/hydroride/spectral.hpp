@@ -74,6 +74,15 @@ SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system,
 std::vector<std::pair<std::string, double>> spectral_metrics(const LinearTruck& truck,
                                                              const SpectralRms& rms);
 
+// The body's metrics that have a spectral form, in spectral_metrics' order (each point's
+// four follow them); every other metric of metrics.hpp (peaks, stop hits, stroke use,
+// energy, frame loads) has none.
+inline constexpr std::array<const char*, 6> kSpectralMetricKeys = {
+    "rms_heave_acc_mps2", "rms_pitch_acc_radps2", "rms_roll_acc_radps2",
+    "iso2631_wk_rms_mps2", "rms_travel_m", "rms_dyn_tyre_load_ratio"};
+// The keys spectral_metrics gives for the candidate's truck (its body points included).
+std::vector<std::string> spectral_metric_names(const Candidate& candidate);
+
 // Statistical (Gaussian) linearisation of the strut's damper at a fixed valve opening:
 // c_eq = E[F(v) v] / E[v^2] for v ~ N(0, sigma^2), by quadrature of the strut's own force
 // law (orifices, check valves, relief cap, laminar and friction terms). For the pure
