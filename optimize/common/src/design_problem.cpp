@@ -5,6 +5,7 @@
 
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
+#include "hydroride/spectral.hpp"
 #include "hydroride/strut.hpp"
 #include "hydroride/vehicle.hpp"
 
@@ -15,8 +16,22 @@ DesignProblem::DesignProblem(const studies::Study& study, const OptimizeSpec& sp
   for (const int s : spec.scenarios) {
     scenarios_.push_back(study.scenarios[s]);
     scenario_names_.push_back(study.scenarios[s].name);
+    road_spectra_.push_back(study.road_spectra[s]);
   }
-  metric_names_ = metric_names_of(base_);
+  for (std::size_t k = 0; k < spec.scenarios.size(); ++k) {
+    std::size_t twin = 0;
+    while (study.scenario_info[spec.scenarios[twin]].identity != study.scenario_info[spec.scenarios[k]].identity) ++twin;
+    seed_free_twin_.push_back(static_cast<int>(twin));
+  }
+  metric_names_ = problem_metric_names(base_, spec);
+  fidelity_ = spec.fidelity;
+}
+
+std::vector<std::string> problem_metric_names(const Candidate& base, const OptimizeSpec& spec) {
+  if (spec.fidelity == Fidelity::spectral) return spectral_metric_names(base);
+  std::vector<std::string> names = metric_names_of(base);
+  names.insert(names.end(), spec.spectral_columns.begin(), spec.spectral_columns.end());
+  return names;
 }
 
 std::vector<double> DesignProblem::values_of_unit(const std::vector<double>& unit) const {

@@ -70,12 +70,18 @@ EvaluatedScenarios read_evaluated_scenarios(const studies::StudyDocument& docume
   for (std::size_t s = 0; s < study.scenarios.size(); ++s) {
     all.names.push_back(study.scenarios[s].name);
     all.groups.push_back(study.scenario_info[s].group);
+    // The linear model drives at a steady speed on a road spectrum, under a load case.
+    const Scenario& scenario = study.scenarios[s];
+    all.spectral.push_back(study.road_spectra[s].has_value() && scenario.speed_mps > 0.0 &&
+                           scenario.payload_fraction < 0.0 && scenario.longitudinal.value_mps2 == 0.0 &&
+                           scenario.lateral.value_mps2 == 0.0);
   }
   if (all.names.empty()) throw InputError(document.name() + ": the study runs no scenario");
   spec.scenarios = scenario_indices(table, "scenarios", all);
   for (const int s : spec.scenarios) {
     evaluated.names.push_back(all.names[s]);
     evaluated.groups.push_back(all.groups[s]);
+    evaluated.spectral.push_back(all.spectral[s]);
     spec.scenario_weights.push_back(study.scenario_info[s].weight);
   }
   return evaluated;
@@ -198,11 +204,14 @@ OptimizeSpec read_optimize_spec(const studies::StudyDocument& document, const st
 
   spec.variables = detail::read_design(document, base, spec.start);
   spec.settings = read_settings(*table, static_cast<int>(spec.variables.size()));
+  spec.fidelity = detail::read_fidelity(*table, evaluated, {controller});
   table->finish();
 
-  const auto metrics = metric_names_of(base);
+  auto metrics = detail::metric_catalog(base, spec.fidelity);
+  metrics.controllers = {controller};
   spec.objective = detail::read_objective(document, study, evaluated, metrics);
   spec.constraints = detail::read_constraints(document, evaluated, metrics);
+  spec.spectral_columns = metrics.spectral_columns;
 
   detail::link_validation(study, spec);
   for (const auto& t : spec.objective.terms)

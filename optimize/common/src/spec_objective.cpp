@@ -14,16 +14,6 @@ namespace {
 using studies::StudyDocument;
 using studies::TableReader;
 
-std::string read_metric(TableReader& table, const std::vector<std::string>& metrics) {
-  const std::string metric = table.string("metric");
-  for (const auto& known : metrics) {
-    if (known == metric) return metric;
-  }
-  std::string list;
-  for (const auto& known : metrics) list += (list.empty() ? "" : ", ") + known;
-  table.fail("metric", "not a metric (known: " + list + ")");
-}
-
 // Metrics that count events: their probability aggregate needs no event ("> 0").
 bool is_count_metric(const std::string& metric) { return metric == "bumpstop_hits"; }
 
@@ -79,7 +69,7 @@ studies::AggregateSpec read_aggregate(TableReader& table, const studies::Aggrega
 }
 
 Objective read_objective_table(const StudyDocument& document, TableReader& table, const studies::Study& study,
-                               const EvaluatedScenarios& evaluated, const std::vector<std::string>& metrics) {
+                               const EvaluatedScenarios& evaluated, MetricCatalog& metrics) {
   Objective objective;
   const studies::AggregateSpec aggregate = read_aggregate(table, studies::AggregateSpec{}, false, "");
   objective.reference = table.string_or("reference", "passive");
@@ -90,12 +80,18 @@ Objective read_objective_table(const StudyDocument& document, TableReader& table
     names += (names.empty() ? "" : ", ") + c.name;
   }
   if (!known) table.fail("reference", "the study runs no controller of that name (it runs: " + names + ")");
+  const ControllerParams* reference = nullptr;
+  for (const auto& c : study.controllers) {
+    if (c.name == objective.reference) reference = &c;
+  }
+  if (metrics.fidelity == Fidelity::spectral && reference->law == ControlLaw::skyhook_onoff)
+    table.fail("reference", "skyhook_onoff has no linear form, so a spectral study cannot evaluate it");
   if (!table.has("terms")) table.fail("terms", "missing (a list of {metric, weight} is required)");
   for_each_table(document, table, "terms", [&](TableReader term_table) {
     ObjectiveTerm term;
-    term.metric = read_metric(term_table, metrics);
     term.weight = term_table.positive_or("weight", 1.0);
     term.scenarios = scenario_indices(term_table, "scenarios", evaluated);
+    term.metric = read_metric(term_table, metrics, evaluated, term.scenarios, reference);
     term.aggregate = read_aggregate(term_table, aggregate, false, term.metric);
     term_table.finish();
     objective.terms.push_back(std::move(term));
@@ -105,7 +101,7 @@ Objective read_objective_table(const StudyDocument& document, TableReader& table
 }
 
 Objective read_objective(const StudyDocument& document, const studies::Study& study,
-                         const EvaluatedScenarios& evaluated, const std::vector<std::string>& metrics) {
+                         const EvaluatedScenarios& evaluated, MetricCatalog& metrics) {
   TableReader root = TableReader::root(document);
   auto table = root.optional_table("objective");
   if (!table) throw InputError(document.name() + ": the study has no [objective] table");
@@ -115,19 +111,20 @@ Objective read_objective(const StudyDocument& document, const studies::Study& st
 }
 
 std::vector<Constraint> read_constraints(const StudyDocument& document, const EvaluatedScenarios& evaluated,
-                                         const std::vector<std::string>& metrics) {
+                                         MetricCatalog& metrics) {
   TableReader root = TableReader::root(document);
   std::vector<Constraint> constraints;
   std::set<std::string> names;
   for_each_table(document, root, "constraint", [&](TableReader table) {
     Constraint c;
-    c.metric = read_metric(table, metrics);
     const std::string op = table.choice_or("op", {"<=", ">=", "=="}, "<=");
     c.op = op == "<=" ? ConstraintOp::less_equal : op == ">=" ? ConstraintOp::greater_equal : ConstraintOp::equal;
     c.value = table.number("value");
     c.relative = table.boolean_or("relative", false);
     if (c.relative && !(c.value > 0.0)) table.fail("value", "a relative bound must be > 0");
     c.scenarios = scenario_indices(table, "scenarios", evaluated);
+    // A relative bound divides by the reference, whose law read_objective checks.
+    c.metric = read_metric(table, metrics, evaluated, c.scenarios, nullptr);
     c.aggregate = read_aggregate(table, studies::AggregateSpec{Aggregate::worst}, true, c.metric);
     if (c.aggregate.kind == Aggregate::probability && !(c.value >= 0.0 && c.value <= 1.0))
       table.fail("value", "a probability bound must lie in [0, 1]");

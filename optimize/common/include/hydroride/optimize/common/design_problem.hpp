@@ -3,15 +3,20 @@
 // scenarios and metrics every candidate is run on. It runs nothing itself: the batch
 // evaluator (batch_evaluator.hpp) does.
 //
+// Its metric columns follow the study's fidelity (problem_metric_names); the evaluator
+// that fills them is the fidelity's (spectral_evaluator.hpp).
+//
 // Cost: building one copies the study's evaluated scenarios; the mappings are O(dimension).
 // Throws InputError for a study controller it does not run (study_candidate).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hydroride/design_space.hpp"
 #include "hydroride/metrics.hpp"
+#include "hydroride/road.hpp"
 #include "hydroride/optimize/common/optimize_spec.hpp"
 #include "hydroride/scenario.hpp"
 #include "hydroride/simulate.hpp"
@@ -35,6 +40,12 @@ class DesignProblem {
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
   const std::vector<std::string>& scenario_names() const { return scenario_names_; }
   const std::vector<std::string>& metric_names() const { return metric_names_; }
+  Fidelity fidelity() const { return fidelity_; }
+  // Per scenario: the spectrum of its road when it is an ISO 8608 road, else empty.
+  const std::vector<std::optional<RoadSpectrum>>& road_spectra() const { return road_spectra_; }
+  // Per scenario: the first scenario of the problem that differs from it at most in its
+  // road seed (itself, if none does). The linear model's answer has no seed in it.
+  const std::vector<int>& seed_free_twin() const { return seed_free_twin_; }
   const Candidate& base() const { return base_; }
 
   // Unit-cube coordinates to physical values and back (per DesignSpace's scale).
@@ -53,7 +64,15 @@ class DesignProblem {
   std::vector<Scenario> scenarios_;
   std::vector<std::string> scenario_names_;
   std::vector<std::string> metric_names_;
+  Fidelity fidelity_ = Fidelity::time;
+  std::vector<std::optional<RoadSpectrum>> road_spectra_;
+  std::vector<int> seed_free_twin_;
 };
+
+// The metric columns of a point's results: the simulator's metrics (metrics.hpp) and the
+// spectral_<metric> columns of the spectral terms, or, for a spectral study, the metrics
+// with a spectral form alone (spectral.hpp).
+std::vector<std::string> problem_metric_names(const Candidate& base, const OptimizeSpec& spec);
 
 // Why the candidate cannot stand in some load case of its truck (the static stroke of a
 // strut outside its free stroke, or a locked gas), or "" when every load case stands.

@@ -14,6 +14,10 @@
 //   [objective]                     minimised: sum_k weight_k * term_k, where term_k is
 //   terms = [                       metric_k / metric_k(reference), aggregated over its
 //     { metric = "rms_heave_acc_mps2", weight = 1.0 },       scenarios
+//     { metric = "rms_pitch_acc_radps2", fidelity = "spectral" },  a term (or constraint)
+//                                   of a time-domain study may take its metric from the
+//                                   linear model: it reads the column
+//                                   spectral_<metric>, and its scenarios must be ISO 8608
 //     { metric = "rms_roll_acc_radps2", weight = 1.0, scenarios = ["class_c_50kmh"],
 //       aggregate = "worst" },
 //   ]
@@ -40,6 +44,14 @@
 //
 //   [optimize]
 //   controller = "compensated_skyhook"   the controller of the study being designed
+//   fidelity = "time"               "time": every point simulated (the default);
+//                                   "spectral": every point answered by the linear model
+//                                   (linear_model.hpp, spectral.hpp), no simulation: every
+//                                   evaluated scenario an ISO 8608 road, every metric one
+//                                   with a spectral form (kSpectralMetricKeys), every
+//                                   controller evaluated passive, linear or skyhook-type
+//                                   (as its ideal linear counterpart). The designs kept
+//                                   are confirmed in the time domain at the end.
 //   scenarios = ["class_c_50kmh", ...]   evaluated at every point (default: the study's);
 //                                   names of scenarios or of sets
 //
@@ -90,6 +102,12 @@
 
 namespace hydroride::optimize {
 
+// Where a point's metrics come from: the simulator, or the linear model's spectra.
+enum class Fidelity { time, spectral };
+const char* fidelity_name(Fidelity fidelity);  // "time", "spectral"
+// The column a spectral term of a time-domain study reads: "spectral_<metric>".
+inline constexpr const char* kSpectralColumnPrefix = "spectral_";
+
 // How a term or constraint reduces its scenarios (a set's members) to one number.
 using Aggregate = studies::AggregateKind;
 enum class ConstraintOp { less_equal, greater_equal, equal };
@@ -139,6 +157,10 @@ struct SearchSettings {
 
 struct OptimizeSpec {
   std::string controller;                 // name of the controller designed
+  Fidelity fidelity = Fidelity::time;     // of the whole study
+  // The spectral_<metric> columns that spectral terms and constraints of a time-domain
+  // study read (empty for a study of one fidelity), in the order first read.
+  std::vector<std::string> spectral_columns;
   std::vector<DesignVariable> variables;  // sorted by name (the [design] tables' order)
   std::vector<double> start;              // physical start value per variable, in bounds
   std::vector<int> scenarios;             // indices into Study::scenarios, evaluated per point

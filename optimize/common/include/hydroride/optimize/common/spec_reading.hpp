@@ -16,7 +16,30 @@ std::vector<std::string> string_list(studies::TableReader& table, std::string_vi
 // The scenarios every point runs: their names and the set (group) each came from.
 struct EvaluatedScenarios {
   std::vector<std::string> names, groups;
+  std::vector<bool> spectral;  // an ISO 8608 road, with a spectrum for the linear model
 };
+
+// What the term and constraint readers check a metric against: the study's fidelity (every
+// term's default), the metrics of each kind a candidate reports, and the controllers whose
+// laws a spectral term evaluates. A spectral term of a time-domain study adds its column
+// (spectral_<metric>) to `spectral_columns`.
+struct MetricCatalog {
+  Fidelity fidelity = Fidelity::time;
+  std::vector<std::string> time, spectral;
+  std::vector<const ControllerParams*> controllers;  // the designed one first
+  std::vector<std::string> spectral_columns;
+};
+MetricCatalog metric_catalog(const Candidate& base, Fidelity fidelity);
+
+// The `fidelity` key of [optimize] or [pareto]. "spectral" fails naming the key unless
+// every evaluated scenario is an ISO 8608 road and every controller of the catalog has
+// a linear form.
+Fidelity read_fidelity(studies::TableReader& table, const EvaluatedScenarios& evaluated,
+                       const std::vector<const ControllerParams*>& controllers);
+// The `metric` (and `fidelity`) keys of a term or constraint over `scenarios`: the column
+// of the results it reads. `reference`: the controller it is normalised by (or null).
+std::string read_metric(studies::TableReader& table, MetricCatalog& catalog, const EvaluatedScenarios& evaluated,
+                        const std::vector<int>& scenarios, const ControllerParams* reference);
 
 // Names of a `scenarios` list (scenarios, or sets for all their members) resolved to
 // indices into `evaluated`; a name outside it fails naming the key. Absent key: every index.
@@ -63,7 +86,7 @@ void for_each_table(const studies::StudyDocument& document, studies::TableReader
 // Terms, aggregate and reference of one objective table (the caller finishes it).
 Objective read_objective_table(const studies::StudyDocument& document, studies::TableReader& table,
                                const studies::Study& study, const EvaluatedScenarios& evaluated,
-                               const std::vector<std::string>& metrics);
+                               MetricCatalog& metrics);
 // An aggregate's keys (aggregate, q, k, event) of a term or constraint table.
 studies::AggregateSpec read_aggregate(studies::TableReader& table, const studies::AggregateSpec& fallback,
                                       bool constraint, const std::string& metric);
@@ -72,8 +95,8 @@ studies::AggregateSpec read_aggregate(studies::TableReader& table, const studies
 std::vector<DesignVariable> read_design(const studies::StudyDocument& document, const Candidate& base,
                                         std::vector<double>& start);
 Objective read_objective(const studies::StudyDocument& document, const studies::Study& study,
-                         const EvaluatedScenarios& evaluated, const std::vector<std::string>& metrics);
+                         const EvaluatedScenarios& evaluated, MetricCatalog& metrics);
 std::vector<Constraint> read_constraints(const studies::StudyDocument& document, const EvaluatedScenarios& evaluated,
-                                         const std::vector<std::string>& metrics);
+                                         MetricCatalog& metrics);
 
 }  // namespace hydroride::optimize::detail
