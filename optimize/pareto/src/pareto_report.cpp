@@ -257,6 +257,24 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
     json["validation_scenarios"] = run.validation.scenario_names;
     json["validation_warnings"] = validation_warnings(spec, run);
   }
+  json["fidelity"] = fidelity_name(spec.design.fidelity);
+  if (run.confirmation.ran) {
+    const auto& c = run.confirmation;
+    Json confirmation = {{"reference_status", run_status_name(c.reference.status)},
+                         {"feasible", c.feasible},
+                         {"still_front", c.still_front}};
+    Json correlation = Json::object();
+    for (std::size_t i = 0; i < c.rank_correlation.size(); ++i)
+      correlation[spec.objectives[i].name] = number(c.rank_correlation[i]);
+    confirmation["rank_correlation"] = correlation;
+    Json simulated = Json::array();
+    for (std::size_t p = 0; p < c.scores.size(); ++p)
+      simulated.push_back({{"objectives", named(spec, c.scores[p].objectives)},
+                           {"feasible", c.scores[p].feasible},
+                           {"status", run_status_name(c.points[p].status)}});
+    confirmation["points"] = simulated;
+    json["time_domain_confirmation"] = confirmation;
+  }
   if (run.peer.ran) {
     Json peer = {{"algorithm", run.peer.algorithm},
                  {"population", run.peer.population},
@@ -309,6 +327,28 @@ std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpe
   } else {
     md << "\nThe study has no `[validation]` table: the front is about the roads it was searched on.\n";
   }
+  if (run.confirmation.ran) {
+    const auto& c = run.confirmation;
+    md << "\n## Time-domain confirmation\n\nThe front was searched on the linear model (fidelity = \"spectral\": "
+          "statistically linearised orifice dampers, skyhook-type laws as their ideal linear counterparts). ";
+    if (c.reference.status != RunStatus::ok) {
+      md << "The reference did not run in the time domain (" << c.reference.reason << ").\n";
+    } else {
+      md << "Every front point simulated on the same scenarios, against the simulated reference:\n\n"
+            "| point | spectral objectives | simulated objectives | feasible simulated |\n|---:|---|---|---|\n";
+      for (std::size_t p = 0; p < c.scores.size(); ++p)
+        md << "| " << p + 1 << " | " << tuple(run.evaluations[run.front.points[p]].objectives) << " | "
+           << tuple(c.scores[p].objectives) << " | " << (c.scores[p].feasible ? "yes" : "**no**") << " |\n";
+      md << "\n" << c.feasible << " of " << c.scores.size() << " points keep their constraints when simulated, and "
+         << c.still_front << " of them stay mutually non-dominated. Rank correlation (Spearman) of the spectral and "
+         << "simulated objectives over the front:";
+      for (std::size_t i = 0; i < c.rank_correlation.size(); ++i)
+        md << (i ? "," : "") << " " << spec.objectives[i].name << " " << fmt(c.rank_correlation[i], "%.3f");
+      md << ".\n";
+    }
+  }
+  if (spec.design.fidelity == Fidelity::spectral || !spec.design.spectral_columns.empty())
+    md << "\n" << speed_line(run.speed) << "\n";
   for (const auto& w : study.warnings) md << "\n> **Warning:** " << w << ".\n";
   md << "\n| design | objectives | feasible | dominated by the front |\n|---|---|---|---|\n";
   for (const auto& m : run.markers) {

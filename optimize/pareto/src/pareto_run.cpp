@@ -11,6 +11,7 @@
 
 #include "hydroride/optimize/common/batch_evaluator.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
+#include "hydroride/optimize/common/spectral_evaluator.hpp"
 #include "hydroride/optimize/pareto/front_spread.hpp"
 #include "hydroride/optimize/pareto/hypervolume.hpp"
 #include "hydroride/optimize/pareto/nsga2_peer.hpp"
@@ -183,6 +184,42 @@ ParetoValidation validate_front(const studies::Study& study, const ParetoSpec& s
   return out;
 }
 
+// The front simulated: is it still a front, and do its orders hold per objective?
+FrontConfirmation confirm_front(const ParetoSpec& spec, const DesignProblem& problem, const StudyEvaluator& evaluator,
+                                ParetoRun& run) {
+  FrontConfirmation out;
+  std::vector<Candidate> batch{problem.study_candidate(spec.reference)};
+  for (const int k : run.front.points) batch.push_back(problem.candidate(run.evaluations[k].values));
+  auto results = simulate_timed(evaluator.simulator(), batch, run.speed);
+  out.ran = true;
+  out.reference = results.front();
+  if (out.reference.status != RunStatus::ok) return out;
+  const ObjectiveScorer scorer(spec, problem, out.reference);
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    Score first;
+    out.scores.push_back(scorer.score(results[k], first));
+    out.points.push_back(std::move(results[k]));
+  }
+  for (std::size_t a = 0; a < out.scores.size(); ++a) {
+    if (!out.scores[a].feasible) continue;
+    ++out.feasible;
+    bool dominated = false;
+    for (std::size_t b = 0; b < out.scores.size() && !dominated; ++b)
+      dominated = b != a && out.scores[b].feasible && dominates(out.scores[b].objectives, out.scores[a].objectives);
+    out.still_front += dominated ? 0 : 1;
+  }
+  for (std::size_t i = 0; i < spec.objectives.size(); ++i) {
+    std::vector<double> spectral, simulated;
+    for (std::size_t k = 0; k < out.scores.size(); ++k) {
+      if (!out.scores[k].ran) continue;
+      spectral.push_back(run.evaluations[run.front.points[k]].objectives[i]);
+      simulated.push_back(out.scores[k].objectives[i]);
+    }
+    out.rank_correlation.push_back(spearman_rank_correlation(spectral, simulated));
+  }
+  return out;
+}
+
 std::vector<std::string> marker_designs(const ParetoSpec& spec) {
   std::vector<std::string> names{spec.reference};
   for (const auto& m : spec.markers) {
@@ -202,8 +239,8 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
   for (const auto& c : spec.design.constraints) constraint_names.push_back(c.name);
   EvaluationLog log(options.out / "evaluations.csv", variable_names, objective_columns, problem.scenario_names(),
                     problem.metric_names(), constraint_names);
-  SimulatorEvaluator simulator(problem, executor, options.threads);
-  LoggedEvaluator logged(simulator, log,
+  StudyEvaluator evaluator(problem, executor, options.threads);
+  LoggedEvaluator logged(evaluator, log,
                          detail::open_run_directory(options.out, log, detail::document_fingerprint("pareto", document),
                                                     study.name, options.resume));
   // Every objective is normalised by the reference design's, the first row evaluated.
@@ -309,7 +346,12 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
   run.total_time_s = logged.now_s();
   run.session_evaluations = logged.session_evaluations();
   run.metric_names = problem.metric_names();
+  run.speed.spectral_candidates = evaluator.spectral_tally().candidates;
+  run.speed.spectral_seconds = evaluator.spectral_tally().seconds;
+  run.speed.time_candidates = evaluator.time_tally().candidates;
+  run.speed.time_seconds = evaluator.time_tally().seconds;
   run.validation = validate_front(study, spec, problem, run, executor, options.threads);
+  if (spec.design.fidelity == Fidelity::spectral) run.confirmation = confirm_front(spec, problem, evaluator, run);
   return run;
 }
 

@@ -78,7 +78,9 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   const Candidate base = base_candidate(study, design);
   const auto evaluated = detail::read_evaluated_scenarios(document, *table, study, design);
   design.variables = detail::read_design(document, base, design.start);
-  const auto metrics = metric_names_of(base);
+  design.fidelity = detail::read_fidelity(*table, evaluated, {&base.controller});
+  auto metrics = detail::metric_catalog(base, design.fidelity);
+  metrics.controllers = {&base.controller};
   design.constraints = detail::read_constraints(document, evaluated, metrics);
   detail::link_validation(study, design);
 
@@ -94,6 +96,18 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
     }
   } else {
     for (const auto& c : study.controllers) spec.markers.push_back(c.name);
+  }
+  if (design.fidelity == Fidelity::spectral) {
+    std::vector<std::string> evaluated_designs = spec.markers;
+    evaluated_designs.push_back(spec.reference);
+    for (const auto& name : evaluated_designs) {
+      for (const auto& c : study.controllers) {
+        if (c.name == name && c.law == ControlLaw::skyhook_onoff)
+          table->fail(table->has("markers") ? "markers" : "fidelity",
+                      "controller " + name + " (skyhook_onoff) has no linear form, so a spectral study cannot "
+                      "evaluate it; leave it out of pareto.markers (and reference)");
+      }
+    }
   }
 
   if (table->has("objective")) {
@@ -113,6 +127,7 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   } else {
     spec.objectives = default_objectives(static_cast<int>(evaluated.names.size()), spec.reference);
   }
+  design.spectral_columns = metrics.spectral_columns;
   const int m = static_cast<int>(spec.objectives.size());
   if (m < 2 || m > 3)
     table->fail("objective", std::to_string(m) + " objective" + (m == 1 ? "" : "s") +

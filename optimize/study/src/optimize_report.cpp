@@ -39,7 +39,7 @@ Names names_of(const studies::Study& study, const OptimizeSpec& spec) {
     names.groups.push_back(study.scenario_info[s].group);
     names.weights.push_back(study.scenario_info[s].weight);
   }
-  names.metrics = metric_names_of(base_candidate(study, spec));
+  names.metrics = problem_metric_names(base_candidate(study, spec), spec);
   return names;
 }
 
@@ -238,6 +238,64 @@ void scenario_sections(std::ostringstream& md, const studies::Study& study, cons
   }
 }
 
+std::string objective_cell(const Score& score) {
+  if (!score.ran) return "did not run";
+  return fmt(score.objective, "%.5g") + (score.feasible ? "" : " (infeasible)");
+}
+
+// The spectral study's confirmation: each kept design's spectral and simulated objective
+// and rank, and how far the ranking held.
+void confirmation_section(std::ostringstream& md, const OptimizeRun& run) {
+  const Confirmation& c = run.confirmation;
+  md << "\n## Time-domain confirmation\n\nThe search ran on the linear model (fidelity = \"spectral\": statistically "
+        "linearised orifice dampers, skyhook-type laws as their ideal linear counterparts, the RMS metrics from the "
+        "roads' spectra). ";
+  if (c.reference.status != RunStatus::ok) {
+    md << "The reference did not run in the time domain (" << c.reference.reason
+       << "), so the kept designs cannot be scored there.\n";
+    return;
+  }
+  md << "The best design and " << c.rows.size() - 1 << " others spread over the spectral ranking of the "
+     << "search's distinct designs are simulated on the same scenarios and scored against the simulated reference "
+     << "(objective " << fmt(c.reference_objective, "%.5g") << ").\n\n";
+  md << "| spectral rank | spectral objective | simulated objective | simulated rank |\n|---:|---:|---:|---:|\n";
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    const LoggedEvaluation& row = run.evaluations[c.rows[k]];
+    md << "| " << c.spectral_ranks[k] << " | " << objective_cell(row.score) << " | " << objective_cell(c.scores[k])
+       << " | " << c.time_ranks[k] << " |\n";
+  }
+  md << "\nRank correlation (Spearman) of the two orders: " << fmt(c.rank_correlation, "%.3f")
+     << ". The spectral best is " << (c.time_ranks.front() == 1 ? "also the best" : "number " +
+                                      std::to_string(c.time_ranks.front()))
+     << " of the " << c.rows.size() << " when simulated.\n";
+}
+
+Json confirmation_json(const Names& names, const OptimizeRun& run) {
+  const Confirmation& c = run.confirmation;
+  Json out = Json::object();
+  out["reference_status"] = run_status_name(c.reference.status);
+  out["reference_objective"] = c.reference_objective;
+  out["rank_correlation"] = std::isfinite(c.rank_correlation) ? Json(c.rank_correlation) : Json(nullptr);
+  Json designs = Json::array();
+  for (std::size_t k = 0; k < c.scores.size(); ++k) {
+    const LoggedEvaluation& row = run.evaluations[c.rows[k]];
+    Json d = Json::object();
+    d["search"] = row.search;
+    d["eval"] = row.eval;
+    d["spectral_rank"] = c.spectral_ranks[k];
+    d["spectral_objective"] = row.score.objective;
+    d["spectral_feasible"] = row.score.feasible;
+    d["time_rank"] = c.time_ranks[k];
+    d["time_objective"] = c.scores[k].objective;
+    d["time_feasible"] = c.scores[k].feasible;
+    d["time_status"] = run_status_name(c.results[k].status);
+    d["time_metrics"] = metrics_json(names, c.results[k]);
+    designs.push_back(std::move(d));
+  }
+  out["designs"] = std::move(designs);
+  return out;
+}
+
 }  // namespace
 
 std::string infeasibility(const OptimizeSpec& spec, const LoggedEvaluation& row) {
@@ -303,6 +361,8 @@ void write_best_json(const std::filesystem::path& file, const studies::Study& st
     failsafe["metrics"] = metrics_json(names, run.end.failsafe);
     root["failsafe_valve_at_passive_opening"] = std::move(failsafe);
   }
+  root["fidelity"] = fidelity_name(spec.fidelity);
+  if (run.confirmation.ran) root["time_domain_confirmation"] = confirmation_json(names, run);
   if (run.end.validated) {
     const ValidationView view = validation_view(study, spec);
     const Names vnames = names_of(view.study, view.spec);
@@ -332,6 +392,9 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
   const Names names = names_of(study, spec);
   std::ostringstream md;
   md << "# " << study.name << ": design of `" << spec.controller << "`\n\n";
+  if (spec.fidelity == Fidelity::spectral)
+    md << "Fidelity: **spectral** (every point answered by the linear model, no simulation; the training figures "
+          "below are spectral RMS values, the validation and the confirmation simulated).\n\n";
   if (run.best < 0) {
     md << "No design was evaluated.\n";
     return md.str();
@@ -394,6 +457,8 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
     }
   }
 
+  if (run.confirmation.ran) confirmation_section(md, run);
+
   const PointResult& base = run.evaluations[base_row].result;
   const PointResult* failsafe = run.end.has_failsafe ? &run.end.failsafe : nullptr;
   md << "\n## Scenarios (training)\n\nImprovements are 100 (1 - value / " << base_name
@@ -449,6 +514,7 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
      << " training scenarios; " << fmt(run.total_time_s, "%.1f") << " s in all (last session "
      << fmt(run.session_time_s, "%.1f") << " s); CPU time of the last session " << fmt(run.cpu_time_s, "%.1f")
      << " s (this process, every thread).\n";
+  if (spec.fidelity == Fidelity::spectral || !spec.spectral_columns.empty()) md << "\n" << speed_line(run.speed) << "\n";
 
   md << "\n## Searches\n\n| search | algorithm | seed | evaluations | best objective | feasible | NLopt result |\n"
         "|---:|---|---:|---:|---:|---|---|\n";

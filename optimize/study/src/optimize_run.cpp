@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <thread>
 
@@ -13,6 +14,7 @@
 
 #include "hydroride/optimize/common/batch_evaluator.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
+#include "hydroride/optimize/common/spectral_evaluator.hpp"
 #include "hydroride/optimize/common/validation.hpp"
 #include "hydroride/optimize/common/run_context.hpp"
 #include "hydroride/optimize/common/run_directory.hpp"
@@ -67,15 +69,16 @@ double process_cpu_time_s() {
 
 // The failsafe design on the training scenarios, and the best and reference designs on
 // the validation scenarios.
-EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spec, const SimulatorEvaluator& simulator,
-                            cluster::CellExecutor& executor, const OptimizeRun& run, int threads) {
-  const DesignProblem& problem = simulator.problem();
+// The failsafe runs at the study's fidelity, beside the training figures it is read with.
+EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spec, const DesignProblem& problem,
+                            StudyEvaluator& evaluator, cluster::CellExecutor& executor, const OptimizeRun& run,
+                            int threads) {
   EndEvaluations end;
   const LoggedEvaluation& best = run.evaluations[run.best];
   const Candidate design = problem.candidate(best.values);
   Candidate failsafe;
   end.has_failsafe = failsafe_candidate(study, spec, design, failsafe);
-  if (end.has_failsafe) end.failsafe = simulator.run({failsafe}).front();
+  if (end.has_failsafe) end.failsafe = evaluator.run({failsafe}).front();
   const ValidationView view = validation_view(study, spec);
   if (view.empty()) return end;
   const DesignProblem validation(view.study, view.spec);
@@ -95,6 +98,71 @@ EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spe
     end.reference_score = scorer.score(end.reference);
   }
   return end;
+}
+
+// The rows to confirm: the best, then `count - 1` more at evenly spaced places of the
+// spectral ranking of the search rows (the worst last), each design once.
+std::vector<std::pair<int, int>> confirmation_rows(const OptimizeRun& run, int count) {
+  std::vector<int> order;
+  for (std::size_t i = 0; i < run.evaluations.size(); ++i) {
+    if (run.evaluations[i].search >= 0) order.push_back(static_cast<int>(i));
+  }
+  std::stable_sort(order.begin(), order.end(), [&run](int a, int b) {
+    return better(run.evaluations[a].score, run.evaluations[b].score);
+  });
+  // Distinct designs only: the polish phases revisit points.
+  std::vector<int> distinct;
+  std::vector<int> rank_of;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    bool seen = false;
+    for (const int d : distinct) seen = seen || run.evaluations[d].values == run.evaluations[order[k]].values;
+    if (seen) continue;
+    distinct.push_back(order[k]);
+    rank_of.push_back(static_cast<int>(k) + 1);
+  }
+  std::vector<std::pair<int, int>> rows;
+  const int n = static_cast<int>(distinct.size());
+  const int take = std::min(count, n);
+  for (int j = 0; j < take; ++j) {
+    const int at = take == 1 ? 0 : static_cast<int>((static_cast<long>(j) * (n - 1)) / (take - 1));
+    if (!rows.empty() && rows.back().first == distinct[at]) continue;
+    rows.emplace_back(distinct[at], rank_of[at]);
+  }
+  return rows;
+}
+
+Confirmation confirm(const OptimizeSpec& spec, const DesignProblem& problem, const StudyEvaluator& evaluator,
+                     OptimizeRun& run) {
+  Confirmation out;
+  std::vector<Candidate> batch{problem.study_candidate(spec.objective.reference)};
+  for (const auto& [row, rank] : confirmation_rows(run, kDefaultConfirmations)) {
+    out.rows.push_back(row);
+    out.spectral_ranks.push_back(rank);
+    batch.push_back(problem.candidate(run.evaluations[row].values));
+  }
+  auto results = simulate_timed(evaluator.simulator(), batch, run.speed);
+  out.reference = results.front();
+  out.ran = true;
+  if (out.reference.status != RunStatus::ok) return out;  // the report says so
+  const Scorer scorer(spec, problem.metric_names(), problem.scenario_names(), out.reference);
+  out.reference_objective = scorer.reference_objective();
+  std::vector<double> spectral_order, time_order;
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    out.scores.push_back(scorer.score(results[k]));
+    out.results.push_back(std::move(results[k]));
+  }
+  std::vector<int> by_time(out.scores.size());
+  std::iota(by_time.begin(), by_time.end(), 0);
+  std::stable_sort(by_time.begin(), by_time.end(),
+                   [&out](int a, int b) { return better(out.scores[a], out.scores[b]); });
+  out.time_ranks.assign(out.scores.size(), 0);
+  for (std::size_t k = 0; k < by_time.size(); ++k) out.time_ranks[by_time[k]] = static_cast<int>(k) + 1;
+  for (std::size_t k = 0; k < out.scores.size(); ++k) {
+    spectral_order.push_back(out.spectral_ranks[k]);
+    time_order.push_back(out.time_ranks[k]);
+  }
+  out.rank_correlation = spearman_rank_correlation(spectral_order, time_order);
+  return out;
 }
 
 }  // namespace
@@ -124,8 +192,8 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   for (const auto& c : spec.constraints) constraint_names.push_back(c.name);
   EvaluationLog log(options.out / "evaluations.csv", variable_names, problem.scenario_names(),
                     problem.metric_names(), constraint_names);
-  SimulatorEvaluator simulator(problem, executor, options.threads);
-  LoggedEvaluator logged(simulator, log,
+  StudyEvaluator evaluator(problem, executor, options.threads);
+  LoggedEvaluator logged(evaluator, log,
                          detail::open_run_directory(options.out, log, study_fingerprint(document), study.name,
                                                     options.resume));
   // Every score is normalised by the reference design's, the first row evaluated.
@@ -218,7 +286,13 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   result.searches = std::move(reports);
   result.reference_objective = scorer->reference_objective();
   result.failure_objective = scorer->failure_objective();
-  if (result.best >= 0) result.end = evaluate_end(study, spec, simulator, executor, result, options.threads);
+  result.speed.spectral_candidates = evaluator.spectral_tally().candidates;
+  result.speed.spectral_seconds = evaluator.spectral_tally().seconds;
+  result.speed.time_candidates = evaluator.time_tally().candidates;
+  result.speed.time_seconds = evaluator.time_tally().seconds;
+  if (result.best >= 0)
+    result.end = evaluate_end(study, spec, problem, evaluator, executor, result, options.threads);
+  if (result.best >= 0 && spec.fidelity == Fidelity::spectral) result.confirmation = confirm(spec, problem, evaluator, result);
   result.cpu_time_s = process_cpu_time_s() - cpu_start_s;
   return result;
 }

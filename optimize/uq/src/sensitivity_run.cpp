@@ -59,7 +59,7 @@ SensitivityRun run_sensitivity(const studies::StudyDocument& document, const stu
   std::vector<UncertainParameter> uncertain = read_uncertain(document, base, spec);
   SensitivityRun run;
   run.study = study.name;
-  run.spec = read_sensitivity_spec(document, metric_names_of(base), !uncertain.empty(), !spec.variables.empty());
+  run.spec = read_sensitivity_spec(document, problem_metric_names(base, spec), !uncertain.empty(), !spec.variables.empty());
   const UqModel model(study, spec, std::move(uncertain), run.spec.design);
   run.inputs = describe_inputs(model, spec);
   run.scenarios = model.problem().scenario_names();

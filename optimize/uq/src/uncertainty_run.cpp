@@ -76,7 +76,7 @@ UncertaintyRun run_uncertainty(const std::vector<DesignUnderStudy>& designs, Sam
     auto uncertain = read_uncertain(*d.document, base, *d.spec);
     if (uncertain.empty())
       throw InputError(d.document->name() + ": the study has no [uncertain.<name>] table: nothing to propagate");
-    if (models.empty()) run.spec = read_uncertainty_spec(*d.document, metric_names_of(base));
+    if (models.empty()) run.spec = read_uncertainty_spec(*d.document, problem_metric_names(base, *d.spec));
     models.push_back(std::make_unique<UqModel>(*d.study, *d.spec, std::move(uncertain), false));
   }
   if (models.size() == 2 && models[0]->input_names() != models[1]->input_names())

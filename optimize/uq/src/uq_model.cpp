@@ -6,6 +6,7 @@
 
 #include "hydroride/design_space.hpp"
 #include "hydroride/optimize/common/batch_evaluator.hpp"
+#include "hydroride/optimize/common/spectral_evaluator.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/strut.hpp"
 #include "hydroride/vehicle.hpp"
@@ -132,7 +133,8 @@ std::vector<PointResult> UqModel::evaluate(const OT::Sample& rows, cluster::Cell
     runnable.push_back(i);
     candidates.push_back(std::move(c));
   }
-  std::vector<PointResult> ran = SimulatorEvaluator(*problem_, executor, threads).run(candidates);
+  // The study's fidelity: simulated, or (fidelity = "spectral") the linear model's RMS.
+  std::vector<PointResult> ran = StudyEvaluator(*problem_, executor, threads).run(candidates);
   for (std::size_t m = 0; m < runnable.size(); ++m) results[runnable[m]] = std::move(ran[m]);
   return results;
 }

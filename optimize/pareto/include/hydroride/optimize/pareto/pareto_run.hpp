@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hydroride/cluster/cell_executor.hpp"
+#include "hydroride/optimize/common/confirmation.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/optimize/common/run_directory.hpp"
@@ -59,6 +60,18 @@ struct ParetoValidation {
   std::vector<double> weights;
 };
 
+// A spectral study's front simulated at the end (not logged): each front point and the
+// reference on the training scenarios, scored against the simulated reference.
+struct FrontConfirmation {
+  bool ran = false;
+  PointResult reference;
+  std::vector<PointResult> points;        // parallel to front.points
+  std::vector<MultiScore> scores;
+  int still_front = 0;                    // simulated points no other simulated point dominates
+  int feasible = 0;                       // simulated points that keep every constraint
+  std::vector<double> rank_correlation;   // per objective: Spearman, spectral against simulated
+};
+
 struct ParetoRun {
   std::vector<LoggedEvaluation> evaluations;  // every row, by (search, eval)
   FrontQuality front;                         // the method's archive
@@ -70,6 +83,8 @@ struct ParetoRun {
   int session_evaluations = 0;
   std::vector<std::string> metric_names;      // of the results' metrics
   ParetoValidation validation;
+  FrontConfirmation confirmation;             // a spectral study's
+  FidelitySpeed speed;                        // this session's evaluations per fidelity
 };
 
 // Runs the study into options.out, every candidate on `executor` (this process's threads

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hydroride/cluster/cell_executor.hpp"
+#include "hydroride/optimize/common/confirmation.hpp"
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/optimize/common/score.hpp"
@@ -44,6 +45,22 @@ struct EndEvaluations {
   Score best_score, reference_score;
 };
 
+// A spectral study's designs simulated at the end (not logged: a resumed run simulates
+// them again, with the same numbers): the best design and others spread over the
+// spectral ranking of the search rows, scored against the simulated reference.
+struct Confirmation {
+  bool ran = false;
+  std::vector<int> rows;            // indices into OptimizeRun::evaluations, best first
+  std::vector<int> spectral_ranks;  // 1-based, among the search rows by `better`
+  std::vector<PointResult> results; // simulated, parallel to rows
+  std::vector<Score> scores;        // against the simulated reference
+  PointResult reference;
+  double reference_objective = 0.0;
+  std::vector<int> time_ranks;      // 1-based, among the confirmed designs by `better`
+  double rank_correlation = 0.0;    // Spearman, spectral against simulated objective order
+};
+inline constexpr int kDefaultConfirmations = 9;
+
 struct OptimizeRun {
   std::vector<LoggedEvaluation> evaluations;  // every row, sorted by (search, eval)
   int best = -1;                              // index of the best design (searches only)
@@ -55,6 +72,8 @@ struct OptimizeRun {
   int session_evaluations = 0;  // rows this session evaluated
   int replayed_evaluations = 0; // rows taken from an earlier session
   EndEvaluations end;
+  Confirmation confirmation;    // a spectral study's
+  FidelitySpeed speed;          // this session's evaluations per fidelity
   double cpu_time_s = 0.0;      // this process's CPU time (all threads), this session
 };
 
