@@ -79,19 +79,20 @@ void run_modes(const ModesOptions& options) {
   if (!(grid.max_Hz > grid.min_Hz))
     throw InputError("--f-max-Hz = " + std::to_string(grid.max_Hz) + ": must exceed --f-min-Hz = " +
                      std::to_string(grid.min_Hz) + " (the frequency range is empty)");
-  std::vector<std::string> overrides;
-  if (!options.design.empty()) overrides = design_overrides(options.design);
-  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
-  const studies::Study study = studies::load_study(options.study, overrides);
+  studies::Study study = studies::load_study(options.study, options.overrides);
   if (study.controllers.empty())
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
+  // The design applies to its own controller only (and a failsafe column), as in simulate.
+  const std::vector<Candidate> candidates =
+      design_candidates(study, options.study, options.design, options.overrides);
 
   std::vector<OperatingPoint> points;
   std::vector<std::string> notes;
   for (const auto& [scenario, road] : chosen_scenarios(study, options, notes)) {
     if (!(scenario->speed_mps > 0.0))
       throw InputError("scenario." + scenario->name + ": speed 0: the road spectrum needs a moving truck");
-    for (const auto& controller : study.controllers) {
+    for (const Candidate& candidate : candidates) {
+      const ControllerParams& controller = candidate.controller;
       if (controller.law == ControlLaw::skyhook_onoff) {
         notes.push_back("Controller " + controller.name +
                         " skipped: skyhook_onoff switches the valve between its ends and has no linear form.");
@@ -100,10 +101,11 @@ void run_modes(const ModesOptions& options) {
       OperatingPoint p;
       p.scenario = scenario->name;
       p.controller = controller.name;
+      p.candidate = candidate;
       p.speed_mps = scenario->speed_mps;
       p.road = road_text(road);
       p.spectrum = road;
-      p.truck = linear_truck({study.truck, controller}, scenario->load_case, scenario->gas_temperature_K);
+      p.truck = linear_truck(candidate, scenario->load_case, scenario->gas_temperature_K);
       if (!p.truck.feasible)
         throw InputError("scenario " + scenario->name + ", controller " + controller.name +
                          ": infeasible design (no static state to linearise about): " + p.truck.reason);
@@ -131,7 +133,7 @@ void run_modes(const ModesOptions& options) {
                "scripts/plot_modes.py "
             << out.string() << ").\n";
   if (options.compare_seeds > 0)
-    std::cout << "\n" << compare_with_simulation(options.study, overrides, points, options.compare_seeds, out);
+    std::cout << "\n" << compare_with_simulation(options.study, options.overrides, points, options.compare_seeds, out);
 }
 
 }  // namespace
@@ -155,7 +157,8 @@ void register_modes_command(CLI::App& app, cluster::CellExecutor& /*executor: ev
   cmd->add_option("--set", options->overrides,
                   "Override a study value, e.g. --set strut.front.precharge_Pa=3.1e6 (repeatable)");
   cmd->add_option("--design", options->design,
-                  "Apply a design file (optimize's best.json) before the --set overrides")
+                  "A design file (optimize's best.json) for its controller, applied before the --set overrides, "
+                  "as simulate applies it (and <controller>_failsafe when it changes hardware)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--scenario", options->scenarios,
                   "Analyse only this scenario (repeatable; it must be an ISO 8608 road). Default: "

@@ -40,56 +40,6 @@ struct SimulateOptions {
   int threads = 0;
 };
 
-const ControllerParams* passive_of(const studies::Study& study) {
-  for (const auto& c : study.controllers) {
-    if (c.name == "passive") return &c;
-  }
-  for (const auto& c : study.controllers) {
-    if (c.law == ControlLaw::passive) return &c;
-  }
-  return nullptr;
-}
-
-// The candidates of a study: each controller on the study's truck, except the designed
-// one, which gets the design's hardware and gains; and, when the design changes
-// hardware, that hardware with the valve held at the passive opening (a column of its
-// own, "<controller>_failsafe"), appended to the study's controllers.
-std::vector<Candidate> study_candidates(studies::Study& study, const SimulateOptions& options) {
-  std::vector<Candidate> candidates;
-  if (options.design.empty()) {
-    for (const auto& controller : study.controllers) candidates.push_back({study.truck, controller});
-    return candidates;
-  }
-  const DesignFile design = read_design_file(options.design);
-  if (design.controller.empty())
-    throw InputError(options.design + ": expected a \"controller\" naming the designed controller (as optimize's "
-                     "best.json has)");
-  std::vector<std::string> overrides = design.overrides;
-  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
-  const studies::Study designed = studies::load_study(options.study, overrides);
-  const ControllerParams* designed_controller = nullptr;
-  for (const auto& c : designed.controllers) {
-    if (c.name == design.controller) designed_controller = &c;
-  }
-  if (!designed_controller)
-    throw InputError(options.design + ": controller = \"" + design.controller + "\": the study " + options.study +
-                     " runs no controller of that name");
-  for (const auto& controller : study.controllers) {
-    if (controller.name == design.controller) {
-      candidates.push_back({designed.truck, *designed_controller});
-    } else {
-      candidates.push_back({study.truck, controller});
-    }
-  }
-  if (const ControllerParams* passive = passive_of(study); passive && design.hardware) {
-    ControllerParams failsafe = *passive;
-    failsafe.name = design.controller + "_failsafe";
-    candidates.push_back({designed.truck, failsafe});
-    study.controllers.push_back(failsafe);
-  }
-  return candidates;
-}
-
 // A recorded run holds every step in memory until it is written (48 columns of doubles
 // and a row's own allocation), and each thread holds one run.
 constexpr double kSeriesBytesPerStep = 48 * sizeof(double) + 40;
@@ -183,7 +133,7 @@ void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executo
   const std::filesystem::path out(options.out);
   const studies::RunDirectoryLock lock(out, "simulate");
   studies::ResultGrid results(study.scenarios.size());
-  const std::vector<Candidate> candidates = study_candidates(study, options);
+  const std::vector<Candidate> candidates = design_candidates(study, options.study, options.design, options.overrides);
   const int runs = static_cast<int>(study.scenarios.size() * candidates.size());
   const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
   if (options.timeseries) check_timeseries_memory(study, std::min(team, runs));

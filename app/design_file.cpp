@@ -38,4 +38,55 @@ DesignFile read_design_file(const std::string& file) {
 
 std::vector<std::string> design_overrides(const std::string& file) { return read_design_file(file).overrides; }
 
+namespace {
+
+const ControllerParams* passive_of(const studies::Study& study) {
+  for (const auto& c : study.controllers) {
+    if (c.name == "passive") return &c;
+  }
+  for (const auto& c : study.controllers) {
+    if (c.law == ControlLaw::passive) return &c;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<Candidate> design_candidates(studies::Study& study, const std::string& study_file,
+                                         const std::string& design_file, const std::vector<std::string>& overrides) {
+  std::vector<Candidate> candidates;
+  if (design_file.empty()) {
+    for (const auto& controller : study.controllers) candidates.push_back({study.truck, controller});
+    return candidates;
+  }
+  const DesignFile design = read_design_file(design_file);
+  if (design.controller.empty())
+    throw InputError(design_file + ": expected a \"controller\" naming the designed controller (as optimize's "
+                     "best.json has)");
+  std::vector<std::string> designed_overrides = design.overrides;
+  designed_overrides.insert(designed_overrides.end(), overrides.begin(), overrides.end());
+  const studies::Study designed = studies::load_study(study_file, designed_overrides);
+  const ControllerParams* designed_controller = nullptr;
+  for (const auto& c : designed.controllers) {
+    if (c.name == design.controller) designed_controller = &c;
+  }
+  if (!designed_controller)
+    throw InputError(design_file + ": controller = \"" + design.controller + "\": the study " + study_file +
+                     " runs no controller of that name");
+  for (const auto& controller : study.controllers) {
+    if (controller.name == design.controller) {
+      candidates.push_back({designed.truck, *designed_controller});
+    } else {
+      candidates.push_back({study.truck, controller});
+    }
+  }
+  if (const ControllerParams* passive = passive_of(study); passive && design.hardware) {
+    ControllerParams failsafe = *passive;
+    failsafe.name = design.controller + "_failsafe";
+    candidates.push_back({designed.truck, failsafe});
+    study.controllers.push_back(failsafe);
+  }
+  return candidates;
+}
+
 }  // namespace hydroride::app

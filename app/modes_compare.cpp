@@ -58,12 +58,6 @@ struct Case {
 std::string compare_with_simulation(const std::string& study_file, const std::vector<std::string>& overrides,
                                     const std::vector<OperatingPoint>& points, int seeds,
                                     const std::filesystem::path& out) {
-  const studies::Study base = studies::load_study(study_file, overrides);
-  auto controller_of = [&](const std::string& name) {
-    for (const auto& c : base.controllers)
-      if (c.name == name) return c;
-    throw InputError("controller " + name + " vanished from the study");
-  };
   std::vector<Case> cases;
   std::vector<Candidate> orifice_candidates, linear_candidates;
   std::vector<std::string> scenario_names;
@@ -74,16 +68,15 @@ std::string compare_with_simulation(const std::string& study_file, const std::ve
                 << " law is its ideal active counterpart, not the semi-active damper the simulator runs.\n";
       continue;
     }
-    const ControllerParams controller = controller_of(p.controller);
     Case orifice{&p, "orifice", spectral_metrics(p.truck, p.linear.rms), {}, 0, 0, 0, ""};
     // The linear-strut truck's spectral RMS, from its own linear model (exact: no iteration).
-    const Candidate linear{equivalent_linear_truck(base.truck, p), controller};
+    const Candidate linear{equivalent_linear_truck(p.candidate.truck, p), p.candidate.controller};
     const LinearTruck lin = linear_truck(linear, p.truck.load_case);
     const EquivalentLinearSystem e = equivalent_linear_system(lin, p.spectrum, p.speed_mps);
     Case linear_case{&p, "equivalent_linear", spectral_metrics(lin, e.rms), {}, 0, 0, 0, ""};
     cases.push_back(std::move(orifice));
     cases.push_back(std::move(linear_case));
-    orifice_candidates.push_back({base.truck, controller});
+    orifice_candidates.push_back(p.candidate);
     linear_candidates.push_back(linear);
     if (std::find(scenario_names.begin(), scenario_names.end(), p.scenario) == scenario_names.end())
       scenario_names.push_back(p.scenario);

@@ -13,8 +13,8 @@
 
 namespace hydroride::app {
 
-// `study` and `overrides` are what the operating points were built from; each seed
-// re-reads the study with scenario.<name>.seed = k (k = 1..seeds) for every analysed
+// `study` and `overrides` are the study file and the command line's --set, and each
+// point carries its candidate; each seed re-reads the study with scenario.<name>.seed = k (k = 1..seeds) for every analysed
 // scenario. Writes DIR/time_domain_comparison.json and .md and returns the Markdown.
 std::string compare_with_simulation(const std::string& study, const std::vector<std::string>& overrides,
                                     const std::vector<OperatingPoint>& points, int seeds,

@@ -15,6 +15,7 @@ namespace hydroride::app {
 
 struct OperatingPoint {
   std::string scenario, controller;
+  Candidate candidate;  // what was linearised (the design applied, as simulate applies it)
   double speed_mps = 0;
   std::string road;  // "ISO 8608 class C (mean, harmonic)"
   RoadSpectrum spectrum;

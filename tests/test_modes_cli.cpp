@@ -1,6 +1,7 @@
 // `hydroride modes` end to end: the files it writes, and one-line errors with exit code 2
 // for a design with no static state, an empty or non-positive frequency range and a
-// scenario whose road has no spectrum.
+// scenario whose road has no spectrum; --design applied to its own controller, as in
+// simulate.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -90,4 +91,38 @@ TEST_CASE("modes rejects bad input in one line with exit code 2") {
   require_one_line_error(output, code, "frequency range is empty");
   output = modes(code, "--scenario slope");
   require_one_line_error(output, code, "not road = \"iso8608\"");
+}
+
+TEST_CASE("modes --design applies the design to its own controller only, as simulate does") {
+  int code = -1;
+  const std::string plain = modes(code);
+  INFO(plain);
+  REQUIRE(code == 0);
+  std::ifstream plain_in(kDir / "out" / "modes.json");
+  const auto before = nlohmann::json::parse(plain_in);
+  // A softer front gas charge for the skyhook design: hardware, so a failsafe column too.
+  std::ofstream(kDir / "best.json") << R"({"design": {"strut.front.precharge_Pa": 3.0e6}, "controller": "skyhook"})";
+  const std::string designed = modes(code, "--design " + (kDir / "best.json").string());
+  INFO(designed);
+  REQUIRE(code == 0);
+  std::ifstream designed_in(kDir / "out" / "modes.json");
+  const auto after = nlohmann::json::parse(designed_in);
+  REQUIRE(after.at("operating_points").size() == 3);
+  const auto rate = [](const nlohmann::json& op) {
+    return op.at("struts").at("front_left").at("spring_rate_Npm").get<double>();
+  };
+  const auto& passive = after["operating_points"][0];
+  const auto& skyhook = after["operating_points"][1];
+  const auto& failsafe = after["operating_points"][2];
+  CHECK(passive.at("controller") == "passive");
+  CHECK(skyhook.at("controller") == "skyhook");
+  CHECK(failsafe.at("controller") == "skyhook_failsafe");
+  CHECK(failsafe.at("law") == "passive");
+  // The passive truck keeps the study's struts; the design and its failsafe carry the new one.
+  CHECK(rate(passive) == rate(before["operating_points"][0]));
+  CHECK(rate(skyhook) != rate(before["operating_points"][1]));
+  CHECK(rate(failsafe) == rate(skyhook));
+  std::ofstream(kDir / "nameless.json") << R"({"design": {"strut.front.precharge_Pa": 3.0e6}})";
+  const std::string nameless = modes(code, "--design " + (kDir / "nameless.json").string());
+  require_one_line_error(nameless, code, "expected a \"controller\"");
 }
