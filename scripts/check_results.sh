@@ -6,7 +6,7 @@
 # Usage: scripts/check_results.sh [--all] [--binary B] [--against OLD]
 #   --binary B     the hydroride to check (default build/app/hydroride)
 #   --against OLD  compare with OLD's outputs of the same commands, not with results/
-#   default set:   paper, fit, modes, tune_gains, size_orifices, precharge (minutes)
+#   default set:   paper, fit, modes, tune_gains, size_orifices, precharge, screen_spectral (minutes)
 #   --all:         also full_design (about 8 min on 2 cores) and the two Pareto fronts
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,6 +35,7 @@ produce() {
   run fit studies/bench/front_bench.csv --axle front --model full --loss huber:2000 --out "$dir/fit"
   run modes studies/modes.toml --out "$dir/modes" --compare-seeds 32
   for study in tune_gains size_orifices precharge; do run optimize "studies/$study.toml" --out "$dir/optimize/$study"; done
+  run optimize studies/screen_spectral.toml --out "$dir/screen_spectral"
   if $all; then
     run optimize studies/full_design.toml --out "$dir/optimize/full_design"
     for study in pareto_ride_attitude pareto_ride_frame; do run pareto "studies/$study.toml" --out "$dir/pareto/$study"; done
@@ -62,7 +63,7 @@ if [ -n "$against" ]; then
   produce "$against" "$WORK/old"
   compare "$WORK/old" "$WORK/new"
 else
-  for dir in paper fit modes optimize/tune_gains optimize/size_orifices optimize/precharge; do
+  for dir in paper fit modes optimize/tune_gains optimize/size_orifices optimize/precharge screen_spectral; do
     compare "results/$dir" "$WORK/new/$dir"
   done
   if $all; then

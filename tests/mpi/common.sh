@@ -25,7 +25,8 @@ without_times() {
     *summary.md)
       sed -E -e 's/[0-9.]+ s in all \(last session [0-9.]+ s\)/<time>/' \
         -e 's/CPU time of the last session [0-9.]+ s/<cpu time>/' \
-        -e 's/(replayed from evaluations\.csv\), )[0-9.]+ s\./\1<time>./' "$file" ;;
+        -e 's/(replayed from evaluations\.csv\), )[0-9.]+ s\./\1<time>./' \
+        -e 's/^(Speed of this session:).*/\1 <speed>/' "$file" ;;
     *)
       cat "$file" ;;
   esac

@@ -1,0 +1,207 @@
+// Studies with fidelity = "spectral" end to end: an optimize run on the linear model
+// writes its confirmation and speed, gives the same best.json at 1 and 2 threads, and
+// continues a log cut mid-row to the uninterrupted run's files; a spectral sensitivity
+// study runs; what has no spectral form (a bump scenario, a peak metric, an on-off law,
+// a simulated term in a spectral study) is one line naming the file, key and value, and
+// exit code 2, for optimize and pareto alike.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "scratch_dir.hpp"
+#include "sim_fixtures.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kDir = fixtures::scratch_dir("hydroride_test_spectral_study_cli");
+
+// The passive truck's orifices, screened on class C loaded and empty; the scenarios are
+// short because only the confirmation simulates them.
+const char* kStudy = R"(
+[study]
+controllers = ["passive", "tuned"]
+[controller.passive]
+[controller.tuned]
+law = "passive"
+[scenario.c_loaded]
+road_class = "C"
+speed_kmh = 50
+duration_s = 3.0
+warmup_s = 1.0
+[scenario.c_empty]
+road_class = "C"
+speed_kmh = 50
+duration_s = 3.0
+warmup_s = 1.0
+load_case = "empty"
+[scenario.slope]
+road = "long_slope"
+speed_kmh = 30
+duration_s = 3.0
+[design.orifice_front]
+key = "strut.front.orifice_diameter_m"
+lower = 0.0005
+upper = 0.006
+scale = "log"
+[design.orifice_rear]
+key = "strut.rear.orifice_diameter_m"
+lower = 0.0005
+upper = 0.006
+scale = "log"
+[objective]
+terms = [{ metric = "rms_heave_acc_mps2" }, { metric = "rms_pitch_acc_radps2" }]
+[[constraint]]
+metric = "rms_dyn_tyre_load_ratio"
+op = "<="
+value = 1.1
+relative = true
+[optimize]
+controller = "tuned"
+fidelity = "spectral"
+scenarios = ["c_loaded", "c_empty"]
+algorithms = ["GN_DIRECT_L"]
+max_evaluations = 40
+local = "none"
+)";
+
+std::string write_study(const std::string& name, const std::string& text) {
+  fs::create_directories(kDir);
+  const auto path = kDir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string with(std::string text, const std::string& replace, const std::string& by) {
+  const auto at = text.find(replace);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, replace.size(), by);
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The log without its time column: what was computed, not when.
+std::string without_times(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string out, line;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+std::string optimize(const std::string& study, const fs::path& out, int& code, const std::string& extra = "") {
+  return fixtures::run_command("optimize " + study + " --out " + out.string() + " " + extra, code);
+}
+
+void require_one_line_error(const std::string& output, int code, const std::string& words) {
+  INFO(output);
+  CHECK(code == 2);
+  CHECK_THAT(output, Catch::StartsWith("hydroride: error: "));
+  CHECK(std::count(output.begin(), output.end(), '\n') == 1);
+  CHECK_THAT(output, Catch::Contains(words));
+}
+
+}  // namespace
+
+TEST_CASE("a spectral design study reports its confirmation and speed, and resumes to the same files") {
+  const std::string study = write_study("screen.toml", kStudy);
+  const fs::path one = kDir / "one", two = kDir / "two", cut = kDir / "cut";
+  for (const auto& dir : {one, two, cut}) fs::remove_all(dir);
+  int code = -1;
+  std::string output = optimize(study, two, code, "--threads 2");
+  INFO(output);
+  REQUIRE(code == 0);
+  output = optimize(study, one, code, "--threads 1");
+  REQUIRE(code == 0);
+  CHECK(read_text(one / "best.json") == read_text(two / "best.json"));
+  CHECK(without_times(one / "evaluations.csv") == without_times(two / "evaluations.csv"));
+
+  const auto best = nlohmann::json::parse(read_text(two / "best.json"));
+  CHECK(best.at("fidelity") == "spectral");
+  const auto& confirmation = best.at("time_domain_confirmation");
+  REQUIRE(confirmation.at("designs").size() >= 3);
+  const auto& first = confirmation["designs"][0];
+  CHECK(first.at("spectral_rank") == 1);
+  CHECK(first.at("spectral_objective").get<double>() == best.at("objective").get<double>());
+  // The simulated objective is the simulator's figure, near the spectral one but not it.
+  CHECK(first.at("time_objective").get<double>() != first.at("spectral_objective").get<double>());
+  CHECK(first.at("time_objective").get<double>() == Approx(first.at("spectral_objective").get<double>()).epsilon(0.3));
+  CHECK(first.at("time_metrics").at("c_loaded").contains("rms_heave_acc_mps2"));
+  // Only metrics with a spectral form are columns of a spectral study.
+  CHECK_FALSE(best.at("metrics").at("c_loaded").contains("max_stroke_use"));
+  const std::string summary = read_text(two / "summary.md");
+  CHECK_THAT(summary, Catch::Contains("Fidelity: **spectral**") && Catch::Contains("## Time-domain confirmation") &&
+                          Catch::Contains("Rank correlation (Spearman)"));
+  CHECK_THAT(summary, Catch::Contains("Speed of this session: ") && Catch::Contains("spectral evaluations at"));
+
+  // A log cut in the middle of a row (a kill) continues to the same files.
+  fs::create_directories(cut);
+  for (const auto* name : {"evaluations.csv", "run.json"}) fs::copy_file(two / name, cut / name);
+  const std::string log = read_text(two / "evaluations.csv");
+  std::size_t at = 0;
+  for (int line = 0; line < 20; ++line) at = log.find('\n', at) + 1;
+  std::ofstream(cut / "evaluations.csv", std::ios::trunc) << log.substr(0, at + 17);
+  output = optimize(study, cut, code, "--resume");
+  INFO(output);
+  REQUIRE(code == 0);
+  CHECK(read_text(cut / "best.json") == read_text(two / "best.json"));
+  CHECK(without_times(cut / "evaluations.csv") == without_times(two / "evaluations.csv"));
+}
+
+TEST_CASE("what has no spectral form is one line naming the file, key and value, and exit code 2") {
+  struct Case {
+    std::string command, study, expected;
+  };
+  const std::string pareto_table = R"([pareto]
+controller = "tuned"
+fidelity = "spectral"
+reference_point = [1.5, 1.5]
+methods = ["screen"]
+[pareto.screen]
+points = 8
+[pareto.peer]
+enabled = false
+)";
+  // Every scenario of the study, the slope among them.
+  const std::string study = kStudy;
+  const std::string pareto = study.substr(0, study.find("[optimize]")) + pareto_table;
+  const Case cases[] = {
+      {"optimize", with(kStudy, "scenarios = [\"c_loaded\", \"c_empty\"]", "scenarios = [\"c_loaded\", \"slope\"]"),
+       "bad.toml: optimize.fidelity = \"spectral\": scenario slope is not a steady drive on an ISO 8608 road"},
+      {"optimize", with(kStudy, "metric = \"rms_dyn_tyre_load_ratio\"", "metric = \"max_stroke_use\""),
+       "bad.toml: constraint[0].metric = \"max_stroke_use\": has no spectral form"},
+      {"optimize", with(kStudy, "[{ metric = \"rms_heave_acc_mps2\" }", "[{ metric = \"peak_heave_acc_mps2\" }"),
+       "bad.toml: objective.terms[0].metric = \"peak_heave_acc_mps2\": has no spectral form"},
+      {"optimize", with(kStudy, "law = \"passive\"", "law = \"skyhook_onoff\""),
+       "bad.toml: optimize.fidelity = \"spectral\": controller tuned (skyhook_onoff)"},
+      {"optimize",
+       with(kStudy, "[{ metric = \"rms_heave_acc_mps2\" }", "[{ metric = \"rms_heave_acc_mps2\", fidelity = \"time\" }"),
+       "bad.toml: objective.terms[0].fidelity = \"time\": the study evaluates every point spectrally"},
+      // A spectral term of a simulated study on a scenario with no road spectrum.
+      {"optimize",
+       with(with(kStudy, "fidelity = \"spectral\"\nscenarios = [\"c_loaded\", \"c_empty\"]", ""),
+            "[{ metric = \"rms_heave_acc_mps2\" }", "[{ metric = \"rms_heave_acc_mps2\", fidelity = \"spectral\" }"),
+       "bad.toml: objective.terms[0].fidelity = \"spectral\": scenario slope is not a steady drive on an ISO 8608 road"},
+      {"optimize", with(kStudy, "fidelity = \"spectral\"", "fidelity = \"linear\""),
+       "bad.toml: optimize.fidelity = \"linear\""},
+      {"pareto", pareto, "bad.toml: pareto.fidelity = \"spectral\": scenario slope is not a steady drive"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.expected);
+    fs::remove_all(kDir / "bad");
+    int code = -1;
+    const std::string output = fixtures::run_command(
+        c.command + " " + write_study("bad.toml", c.study) + " --out " + (kDir / "bad").string(), code);
+    require_one_line_error(output, code, c.expected);
+    CHECK_FALSE(fs::exists(kDir / "bad" / "evaluations.csv"));
+  }
+}
