@@ -245,7 +245,17 @@ std::string objective_cell(const Score& score) {
 
 // The spectral study's confirmation: each kept design's spectral and simulated objective
 // and rank, and how far the ranking held.
-void confirmation_section(std::ostringstream& md, const OptimizeRun& run) {
+// The constraints a score breaks, by name ("-" for none).
+std::string broken(const OptimizeSpec& spec, const Score& score) {
+  if (!score.ran) return "-";
+  std::string names;
+  for (std::size_t c = 0; c < spec.constraints.size() && c < score.constraints.size(); ++c) {
+    if (score.constraints[c] > 0.0) names += (names.empty() ? "" : ", ") + spec.constraints[c].name;
+  }
+  return names.empty() ? "-" : names;
+}
+
+void confirmation_section(std::ostringstream& md, const OptimizeSpec& spec, const OptimizeRun& run) {
   const Confirmation& c = run.confirmation;
   md << "\n## Time-domain confirmation\n\nThe search ran on the linear model (fidelity = \"spectral\": statistically "
         "linearised orifice dampers, skyhook-type laws as their ideal linear counterparts, the RMS metrics from the "
@@ -258,15 +268,19 @@ void confirmation_section(std::ostringstream& md, const OptimizeRun& run) {
   md << "The best design and " << c.rows.size() - 1 << " others spread over the spectral ranking of the "
      << "search's distinct designs are simulated on the same scenarios and scored against the simulated reference "
      << "(objective " << fmt(c.reference_objective, "%.5g") << ").\n\n";
-  md << "| spectral rank | spectral objective | simulated objective | simulated rank |\n|---:|---:|---:|---:|\n";
+  md << "| spectral rank | spectral objective | simulated objective | simulated rank | breaks (spectral) | breaks "
+        "(simulated) |\n|---:|---:|---:|---:|---|---|\n";
   for (std::size_t k = 0; k < c.rows.size(); ++k) {
     const LoggedEvaluation& row = run.evaluations[c.rows[k]];
     md << "| " << c.spectral_ranks[k] << " | " << objective_cell(row.score) << " | " << objective_cell(c.scores[k])
-       << " | " << c.time_ranks[k] << " |\n";
+       << " | " << c.time_ranks[k] << " | " << broken(spec, row.score) << " | " << broken(spec, c.scores[k])
+       << " |\n";
   }
-  md << "\nRank correlation (Spearman) of the two orders: " << fmt(c.rank_correlation, "%.3f")
-     << ". The spectral best is " << (c.time_ranks.front() == 1 ? "also the best" : "number " +
-                                      std::to_string(c.time_ranks.front()))
+  md << "\nRank correlation (Spearman) of the two rankings (feasible designs first, as the search ranks them): "
+     << fmt(c.rank_correlation, "%.3f") << "; of the objectives alone: " << fmt(c.objective_correlation, "%.3f")
+     << ". " << c.same_verdict << " of " << c.rows.size()
+     << " designs get the same feasibility verdict both ways. The spectral best is "
+     << (c.time_ranks.front() == 1 ? "also the best" : "number " + std::to_string(c.time_ranks.front()))
      << " of the " << c.rows.size() << " when simulated.\n";
 }
 
@@ -276,6 +290,9 @@ Json confirmation_json(const Names& names, const OptimizeRun& run) {
   out["reference_status"] = run_status_name(c.reference.status);
   out["reference_objective"] = c.reference_objective;
   out["rank_correlation"] = std::isfinite(c.rank_correlation) ? Json(c.rank_correlation) : Json(nullptr);
+  out["objective_rank_correlation"] =
+      std::isfinite(c.objective_correlation) ? Json(c.objective_correlation) : Json(nullptr);
+  out["same_feasibility_verdict"] = c.same_verdict;
   Json designs = Json::array();
   for (std::size_t k = 0; k < c.scores.size(); ++k) {
     const LoggedEvaluation& row = run.evaluations[c.rows[k]];
@@ -457,7 +474,7 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
     }
   }
 
-  if (run.confirmation.ran) confirmation_section(md, run);
+  if (run.confirmation.ran) confirmation_section(md, spec, run);
 
   const PointResult& base = run.evaluations[base_row].result;
   const PointResult* failsafe = run.end.has_failsafe ? &run.end.failsafe : nullptr;

@@ -103,9 +103,10 @@ EndEvaluations evaluate_end(const studies::Study& study, const OptimizeSpec& spe
 // The rows to confirm: the best, then `count - 1` more at evenly spaced places of the
 // spectral ranking of the search rows (the worst last), each design once.
 std::vector<std::pair<int, int>> confirmation_rows(const OptimizeRun& run, int count) {
+  // Designs the linear model answered: one that cannot stand has nothing to confirm.
   std::vector<int> order;
   for (std::size_t i = 0; i < run.evaluations.size(); ++i) {
-    if (run.evaluations[i].search >= 0) order.push_back(static_cast<int>(i));
+    if (run.evaluations[i].search >= 0 && run.evaluations[i].score.ran) order.push_back(static_cast<int>(i));
   }
   std::stable_sort(order.begin(), order.end(), [&run](int a, int b) {
     return better(run.evaluations[a].score, run.evaluations[b].score);
@@ -162,6 +163,16 @@ Confirmation confirm(const OptimizeSpec& spec, const DesignProblem& problem, con
     time_order.push_back(out.time_ranks[k]);
   }
   out.rank_correlation = spearman_rank_correlation(spectral_order, time_order);
+  // The objectives alone, feasibility aside, over the designs that ran both ways.
+  std::vector<double> spectral_objective, time_objective;
+  for (std::size_t k = 0; k < out.scores.size(); ++k) {
+    const Score& spectral = run.evaluations[out.rows[k]].score;
+    if (!out.scores[k].ran) continue;
+    spectral_objective.push_back(spectral.objective);
+    time_objective.push_back(out.scores[k].objective);
+    out.same_verdict += spectral.feasible == out.scores[k].feasible;
+  }
+  out.objective_correlation = spearman_rank_correlation(spectral_objective, time_objective);
   return out;
 }
 

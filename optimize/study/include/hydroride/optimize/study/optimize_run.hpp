@@ -51,13 +51,15 @@ struct EndEvaluations {
 struct Confirmation {
   bool ran = false;
   std::vector<int> rows;            // indices into OptimizeRun::evaluations, best first
-  std::vector<int> spectral_ranks;  // 1-based, among the search rows by `better`
+  std::vector<int> spectral_ranks;  // 1-based, among the search rows that ran, by `better`
   std::vector<PointResult> results; // simulated, parallel to rows
   std::vector<Score> scores;        // against the simulated reference
   PointResult reference;
   double reference_objective = 0.0;
   std::vector<int> time_ranks;      // 1-based, among the confirmed designs by `better`
-  double rank_correlation = 0.0;    // Spearman, spectral against simulated objective order
+  double rank_correlation = 0.0;    // Spearman of the two rankings (feasibility first)
+  double objective_correlation = 0.0;  // Spearman of the two objectives, feasibility aside
+  int same_verdict = 0;             // designs feasible both ways or infeasible both ways
 };
 inline constexpr int kDefaultConfirmations = 9;
 
