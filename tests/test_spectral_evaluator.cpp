@@ -310,7 +310,7 @@ TEST_CASE("a spectral study of a linear quarter car finds the damping that minim
   // MODEL.md 10 under white road velocity: E[zs''^2] ~ k_t c + k_s^2 (m_s + m_u) / c,
   // least at c* = k_s sqrt((m_s + m_u) / k_t); the ISO road's band limits move it a little.
   const double closed_form = 16.0e3 * std::sqrt((250.0 + 35.0) / 160.0e3);
-  CHECK(found == Approx(closed_form).epsilon(0.05));
+  CHECK(found == Approx(closed_form).epsilon(0.02));  // 667.6 against 675.3
 
   // A dense scan of the spectral function itself, refined by golden sections.
   double best_c = 0.0, best_value = std::numeric_limits<double>::infinity();
@@ -327,7 +327,7 @@ TEST_CASE("a spectral study of a linear quarter car finds the damping that minim
     else lo = a;
   }
   const double scanned = 0.5 * (lo + hi);
-  CHECK(found == Approx(scanned).epsilon(0.01));
+  CHECK(found == Approx(scanned).epsilon(1e-4));
   // The objective is the ratio to the passive truck (c = 1000 N s/m) at the optimum.
   CHECK(run.evaluations[run.best].score.objective ==
         Approx(corner_acceleration(l, scanned) / corner_acceleration(l, 1000.0)).epsilon(1e-6));
