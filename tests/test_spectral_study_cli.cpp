@@ -1,6 +1,6 @@
 // Studies with fidelity = "spectral" end to end: an optimize run on the linear model
 // writes its confirmation and speed, gives the same best.json at 1 and 2 threads, and
-// continues a log cut mid-row to the uninterrupted run's files; a spectral sensitivity
+// continues a log cut mid-row to the uninterrupted run's files; a spectral uncertainty
 // study runs; what has no spectral form (a bump scenario, a peak metric, an on-off law,
 // a simulated term in a spectral study) is one line naming the file, key and value, and
 // exit code 2, for optimize and pareto alike.
@@ -204,4 +204,59 @@ enabled = false
     require_one_line_error(output, code, c.expected);
     CHECK_FALSE(fs::exists(kDir / "bad" / "evaluations.csv"));
   }
+}
+
+TEST_CASE("sensitivity and uncertainty studies take the study's spectral fidelity too") {
+  // The compensated skyhook's ideal linear counterpart under uncertain payload, gas
+  // temperature and precharge: each sample one linear model, no simulation.
+  const std::string study = R"(
+[study]
+controllers = ["passive", "compensated_skyhook"]
+[controller.passive]
+[controller.compensated_skyhook]
+[scenario.c_loaded]
+road_class = "C"
+speed_kmh = 50
+duration_s = 3.0
+warmup_s = 1.0
+[design.c_sky_front]
+key = "controller.compensated_skyhook.c_sky_front_Nspm"
+lower = 1.0e5
+upper = 3.0e6
+scale = "log"
+[objective]
+terms = [{ metric = "rms_heave_acc_mps2" }]
+[optimize]
+controller = "compensated_skyhook"
+fidelity = "spectral"
+algorithms = ["GN_DIRECT_L"]
+[uncertain.payload]
+key = "scenario.payload_fraction"
+distribution = "uniform"
+lower = 0.8
+upper = 1.05
+[uncertain.gas_temperature]
+key = "scenario.gas_temperature_K"
+distribution = "triangular"
+lower = 283.0
+mode = 293.0
+upper = 308.0
+[uncertainty]
+samples = 24
+metrics = ["rms_heave_acc_mps2", "rms_travel_m"]
+)";
+  int code = -1;
+  fs::remove_all(kDir / "uq");
+  std::string output = fixtures::run_command(
+      "uncertainty " + write_study("uq.toml", study) + " --out " + (kDir / "uq").string(), code);
+  INFO(output);
+  REQUIRE(code == 0);
+  const auto json = nlohmann::json::parse(read_text(kDir / "uq" / "uncertainty.json"));
+  CHECK(json.dump().find("rms_travel_m") != std::string::npos);
+  fs::remove_all(kDir / "uq_bad");
+  output = fixtures::run_command("uncertainty " +
+                                     write_study("uq_bad.toml", with(study, "\"rms_travel_m\"]", "\"max_stroke_use\"]")) +
+                                     " --out " + (kDir / "uq_bad").string(),
+                                 code);
+  require_one_line_error(output, code, "uncertainty.metrics = (an array): 'max_stroke_use' has no spectral form");
 }

@@ -2,6 +2,7 @@
 // enters, every error one line naming the file, the key and the value.
 #include "hydroride/optimize/uq/uq_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -144,6 +145,14 @@ int metric_index(TableReader& table, std::string_view key, const std::string& me
                  const std::vector<std::string>& metrics) {
   for (std::size_t i = 0; i < metrics.size(); ++i) {
     if (metrics[i] == metric) return static_cast<int>(i);
+  }
+  // A spectral study's candidates report only the metrics with a spectral form.
+  const bool spectral = std::find(metrics.begin(), metrics.end(), "max_stroke_use") == metrics.end();
+  if (spectral) {
+    std::string list;
+    for (const auto& m : metrics) list += (list.empty() ? "" : ", ") + m;
+    table.fail(key, "'" + metric + "' has no spectral form or is not a metric (the study's fidelity is \"spectral\"; "
+                    "metrics with one: " + list + ")");
   }
   table.fail(key, "'" + metric + "' is not a metric of the candidate (metrics look like rms_heave_acc_mps2, "
                   "max_stroke_use, bumpstop_hits; `hydroride simulate` lists them)");
