@@ -6,6 +6,10 @@
 //   [pareto]
 //   controller = "compensated_skyhook"   the controller of the study being designed
 //   scenarios = ["class_c_50kmh"]        evaluated at every point (default: the study's)
+//   fidelity = "time"                    or "spectral": every point from the linear model,
+//                                        as [optimize]'s (optimize_spec.hpp); the markers
+//                                        need a linear form too; the front is simulated
+//                                        at the end (ParetoRun::confirmation)
 //   reference = "passive"                normalises every objective (default "passive")
 //   markers = ["passive", "skyhook", "compensated_skyhook"]
 //                                        study controllers shown on the front (default:
