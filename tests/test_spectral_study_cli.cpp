@@ -1,7 +1,7 @@
 // Studies with fidelity = "spectral" end to end: an optimize run on the linear model
 // writes its confirmation and speed, gives the same best.json at 1 and 2 threads, and
-// continues a log cut mid-row to the uninterrupted run's files; a spectral uncertainty
-// study runs; what has no spectral form (a bump scenario, a peak metric, an on-off law,
+// continues a log cut mid-row to the uninterrupted run's files; a spectral Pareto front
+// is simulated at the end; a spectral uncertainty study runs; what has no spectral form (a bump scenario, a peak metric, an on-off law,
 // a simulated term in a spectral study) is one line naming the file, key and value, and
 // exit code 2, for optimize and pareto alike.
 #include <catch2/catch.hpp>
@@ -259,4 +259,41 @@ metrics = ["rms_heave_acc_mps2", "rms_travel_m"]
                                      " --out " + (kDir / "uq_bad").string(),
                                  code);
   require_one_line_error(output, code, "uncertainty.metrics = (an array): 'max_stroke_use' has no spectral form");
+}
+
+TEST_CASE("a spectral Pareto study simulates its front at the end") {
+  const std::string study = kStudy;
+  const std::string text = study.substr(0, study.find("[optimize]")) + R"([pareto]
+controller = "tuned"
+fidelity = "spectral"
+scenarios = ["c_loaded", "c_empty"]
+reference_point = [1.5, 1.5]
+methods = ["screen", "weighted"]
+[pareto.screen]
+points = 16
+[pareto.weighted]
+divisions = 2
+evaluations = 10
+[pareto.peer]
+enabled = false
+)";
+  const fs::path out = kDir / "front";
+  fs::remove_all(out);
+  int code = -1;
+  const std::string output =
+      fixtures::run_command("pareto " + write_study("front.toml", text) + " --out " + out.string(), code);
+  INFO(output);
+  REQUIRE(code == 0);
+  const auto front = nlohmann::json::parse(read_text(out / "front.json"));
+  CHECK(front.at("fidelity") == "spectral");
+  const auto& confirmation = front.at("time_domain_confirmation");
+  REQUIRE(confirmation.at("points").size() == front.at("front_points").get<std::size_t>());
+  REQUIRE(confirmation["points"].size() >= 1);
+  // Simulated objectives near the spectral ones (within 30%), not equal to them.
+  const double spectral = front["points"][0]["objectives"]["ride"].get<double>();
+  const double simulated = confirmation["points"][0]["objectives"]["ride"].get<double>();
+  CHECK(simulated != spectral);
+  CHECK(simulated == Approx(spectral).epsilon(0.3));
+  const std::string summary = read_text(out / "summary.md");
+  CHECK_THAT(summary, Catch::Contains("## Time-domain confirmation") && Catch::Contains("Speed of this session: "));
 }
