@@ -1,7 +1,8 @@
 // The seam's spectral evaluator against the linear model it wraps: the same numbers as
 // spectral.hpp's direct computation, bit for bit, at 1 and 2 threads and in any batch;
 // a candidate that cannot stand is infeasible in the simulator's words; spectral terms
-// beside simulated ones fill their own columns; and a spectral design study of a
+// beside simulated ones fill their own columns, and a study of spectral terms alone
+// simulates nothing; and a spectral design study of a
 // linear-damper quarter car finds the damping the closed form of MODEL.md 10 and a dense
 // scan of the spectral function put at its optimum.
 #include <catch2/catch.hpp>
@@ -204,6 +205,24 @@ TEST_CASE("a spectral term of a simulated study reads its own spectral_ column")
   }
   CHECK(evaluator.time_tally().candidates == 1);
   CHECK(evaluator.spectral_tally().candidates == 1);
+}
+
+TEST_CASE("a simulated study whose every term is spectral is a spectral study: nothing is simulated") {
+  std::string text = kTruckStudy;
+  text.replace(text.find("fidelity = \"spectral\""), 21, "fidelity = \"time\"");
+  const std::string terms = "[{ metric = \"rms_heave_acc_mps2\" }, { metric = \"cab_iso2631_wk_rms_mps2\" }]";
+  text.replace(text.find(terms), terms.size(),
+               "[{ metric = \"rms_heave_acc_mps2\", fidelity = \"spectral\" }, "
+               "{ metric = \"cab_iso2631_wk_rms_mps2\", fidelity = \"spectral\" }]");
+  const Loaded l = load(text);
+  CHECK(l.spec.fidelity == Fidelity::spectral);
+  CHECK(l.spec.spectral_columns.empty());
+  CHECK(l.spec.objective.terms[0].metric == "rms_heave_acc_mps2");
+  const DesignProblem problem(l.study, l.spec);
+  StudyEvaluator evaluator(problem, local_executor, 2);
+  const auto candidates = some_candidates(problem);
+  CHECK(same_bits(evaluator.run(candidates), SpectralEvaluator(problem, 1).run(candidates)));
+  CHECK(evaluator.time_tally().candidates == 0);
 }
 
 namespace {

@@ -212,6 +212,7 @@ OptimizeSpec read_optimize_spec(const studies::StudyDocument& document, const st
   spec.objective = detail::read_objective(document, study, evaluated, metrics);
   spec.constraints = detail::read_constraints(document, evaluated, metrics);
   spec.spectral_columns = metrics.spectral_columns;
+  detail::promote_all_spectral(spec, {&spec.objective});
 
   detail::link_validation(study, spec);
   for (const auto& t : spec.objective.terms)

@@ -96,6 +96,26 @@ std::string read_metric(TableReader& table, MetricCatalog& catalog, const Evalua
   return column;
 }
 
+void promote_all_spectral(OptimizeSpec& spec, const std::vector<Objective*>& objectives) {
+  if (spec.fidelity == Fidelity::spectral || spec.spectral_columns.empty()) return;
+  const std::string prefix = kSpectralColumnPrefix;
+  auto spectral = [&prefix](const std::string& metric) { return metric.rfind(prefix, 0) == 0; };
+  for (const Objective* o : objectives) {
+    for (const auto& t : o->terms) {
+      if (!spectral(t.metric)) return;
+    }
+  }
+  for (const auto& c : spec.constraints) {
+    if (!spectral(c.metric)) return;
+  }
+  for (Objective* o : objectives) {
+    for (auto& t : o->terms) t.metric = t.metric.substr(prefix.size());
+  }
+  for (auto& c : spec.constraints) c.metric = c.metric.substr(prefix.size());
+  spec.fidelity = Fidelity::spectral;
+  spec.spectral_columns.clear();
+}
+
 }  // namespace detail
 
 }  // namespace hydroride::optimize

@@ -25,6 +25,13 @@ struct Cell {
 
 Cell spectral_cell(const Candidate& candidate, const Scenario& scenario, const RoadSpectrum& road) {
   Cell cell;
+  // The readers refuse such a law where it is designed or scores; a marker beside a
+  // spectral term may still bring one, and gets no spectral figure rather than an abort.
+  if (candidate.controller.law == ControlLaw::skyhook_onoff) {
+    cell.status = RunStatus::infeasible;
+    cell.reason = "controller " + candidate.controller.name + ": skyhook_onoff has no linear form";
+    return cell;
+  }
   const LinearTruck truck = linear_truck(candidate, scenario.load_case, scenario.gas_temperature_K);
   if (!truck.feasible) {
     cell.status = RunStatus::infeasible;

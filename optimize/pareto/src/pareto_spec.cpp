@@ -128,6 +128,16 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
     spec.objectives = default_objectives(static_cast<int>(evaluated.names.size()), spec.reference);
   }
   design.spectral_columns = metrics.spectral_columns;
+  {
+    std::vector<Objective*> objectives;
+    for (auto& o : spec.objectives) objectives.push_back(&o.objective);
+    // The markers are evaluated too: an on-off law among them keeps the study simulated.
+    bool linear_markers = true;
+    for (const auto& name : spec.markers) {
+      for (const auto& c : study.controllers) linear_markers = linear_markers && !(c.name == name && c.law == ControlLaw::skyhook_onoff);
+    }
+    if (linear_markers) detail::promote_all_spectral(design, objectives);
+  }
   const int m = static_cast<int>(spec.objectives.size());
   if (m < 2 || m > 3)
     table->fail("objective", std::to_string(m) + " objective" + (m == 1 ? "" : "s") +

@@ -17,7 +17,9 @@
 //     { metric = "rms_pitch_acc_radps2", fidelity = "spectral" },  a term (or constraint)
 //                                   of a time-domain study may take its metric from the
 //                                   linear model: it reads the column
-//                                   spectral_<metric>, and its scenarios must be ISO 8608
+//                                   spectral_<metric>, and its scenarios must be ISO 8608;
+//                                   when every term and constraint is spectral the
+//                                   study is a spectral one (nothing is simulated)
 //     { metric = "rms_roll_acc_radps2", weight = 1.0, scenarios = ["class_c_50kmh"],
 //       aggregate = "worst" },
 //   ]

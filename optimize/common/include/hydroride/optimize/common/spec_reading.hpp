@@ -31,6 +31,12 @@ struct MetricCatalog {
 };
 MetricCatalog metric_catalog(const Candidate& base, Fidelity fidelity);
 
+// When every term and constraint of a time-domain study reads a spectral_<metric>
+// column, the study is spectral: nothing needs simulating. Turns spec (and the terms of
+// `objectives`) into the spectral study they are, the columns back to the metrics'
+// names; a study that mixes the two stays as it is.
+void promote_all_spectral(OptimizeSpec& spec, const std::vector<Objective*>& objectives);
+
 // The `fidelity` key of [optimize] or [pareto]. "spectral" fails naming the key unless
 // every evaluated scenario is an ISO 8608 road and every controller of the catalog has
 // a linear form.
