@@ -140,18 +140,17 @@ void run_modes(const ModesOptions& options) {
 
 void register_modes_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<ModesOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "modes",
-      "Linear and spectral analysis of a study's designs, with no time simulation.\n"
-      "Each ISO 8608 scenario and controller is linearised about the static state of the\n"
-      "scenario's load case (gas spring rates, tyres, the tilted weight's moments); the\n"
-      "orifice dampers at the passive opening get an equivalent damping by statistical\n"
-      "linearisation on the scenario's road, skyhook-type laws enter as their ideal linear\n"
-      "(active) force, linear struts as they are. Writes DIR/modes.json and modes.md (each\n"
-      "mode's frequency, damping ratio and energy shares), DIR/frequency_response.csv\n"
-      "(per metre of road: in phase, left/right anti-phase and the front left wheel alone;\n"
-      "the rear wheels L/u behind on a road) and DIR/spectral.json (the RMS metrics from\n"
-      "the road's two-track spectrum). Plot with scripts/plot_modes.py DIR.");
+  CLI::App* cmd = app.add_subcommand("modes", R"(Linear and spectral analysis of a study's designs, with no time
+simulation.
+Each ISO 8608 scenario and controller is linearised about the static state of the
+scenario's load case (gas spring rates, tyres, the tilted weight's moments); the
+orifice dampers at the passive opening get an equivalent damping by statistical
+linearisation on the scenario's road, skyhook-type laws enter as their ideal linear
+(active) force, linear struts as they are. Writes DIR/modes.json and modes.md (each
+mode's frequency, damping ratio and energy shares), DIR/frequency_response.csv
+(per metre of road: in phase, left/right anti-phase and the front left wheel alone;
+the rear wheels L/u behind on a road) and DIR/spectral.json (the RMS metrics from
+the road's two-track spectrum). Plot with scripts/plot_modes.py DIR.)");
   cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
   cmd->add_option("--set", options->overrides,
