@@ -20,6 +20,7 @@
 #include "hydroride/optimize/study/optimize_run.hpp"
 #include "hydroride/spectral.hpp"
 #include "scratch_dir.hpp"
+#include "study_parts.hpp"
 
 namespace {
 
@@ -49,7 +50,8 @@ Loaded load(const std::string& text, bool own_truck = false) {
 
 // The reference truck, passive and skyhook (its ideal linear counterpart), loaded and
 // empty on class C: every kind of damper linearisation and both load cases.
-const char* kTruckStudy = R"(
+const std::string kTruckStudy =
+    std::string(R"(
 [study]
 controllers = ["passive", "skyhook"]
 [truck.point.cab]
@@ -57,18 +59,10 @@ x_behind_front_axle_m = 0.5
 height_m = 5.0
 [controller.passive]
 [controller.skyhook]
-[scenario.c_loaded]
-road_class = "C"
-speed_kmh = 50
-duration_s = 2.0
-warmup_s = 0.5
-[scenario.c_empty]
-road_class = "C"
-speed_kmh = 40
-duration_s = 2.0
-warmup_s = 0.5
-load_case = "empty"
-[design.precharge_front]
+)") +
+    fixtures::class_c_road("c_loaded", 50, 2.0, 0.5) +
+    fixtures::class_c_road("c_empty", 40, 2.0, 0.5, "load_case = \"empty\"\n") +
+    R"([design.precharge_front]
 key = "strut.front.precharge_Pa"
 lower = 1.0e6
 upper = 6.0e6
@@ -231,7 +225,8 @@ namespace {
 // study): a = b, I_yy = m a b and pitch and roll centres at the CG, so the corners move
 // independently, and the body point above the front left strut rides that corner's
 // quarter car. One variable: the damping of all four struts.
-const char* kQuarterCarStudy = R"(
+const std::string kQuarterCarStudy =
+    std::string(R"(
 [study]
 controllers = ["passive", "tuned"]
 [truck]
@@ -278,12 +273,9 @@ stroke_m = 1.0
 [controller.passive]
 [controller.tuned]
 law = "passive"
-[scenario.road]
-road_class = "C"
-speed_kmh = 72
-duration_s = 2.0
-warmup_s = 0.5
-[design.damping]
+)") +
+    fixtures::class_c_road("road", 72, 2.0, 0.5) +
+    R"([design.damping]
 keys = ["strut.front.damping_Nspm", "strut.rear.damping_Nspm"]
 lower = 150.0
 upper = 4000.0

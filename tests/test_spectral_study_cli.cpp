@@ -15,6 +15,7 @@
 
 #include "scratch_dir.hpp"
 #include "sim_fixtures.hpp"
+#include "study_parts.hpp"
 
 namespace {
 
@@ -23,24 +24,17 @@ const fs::path kDir = fixtures::scratch_dir("hydroride_test_spectral_study_cli")
 
 // The passive truck's orifices, screened on class C loaded and empty; the scenarios are
 // short because only the confirmation simulates them.
-const char* kStudy = R"(
+const std::string kStudy =
+    std::string(R"(
 [study]
 controllers = ["passive", "tuned"]
 [controller.passive]
 [controller.tuned]
 law = "passive"
-[scenario.c_loaded]
-road_class = "C"
-speed_kmh = 50
-duration_s = 3.0
-warmup_s = 1.0
-[scenario.c_empty]
-road_class = "C"
-speed_kmh = 50
-duration_s = 3.0
-warmup_s = 1.0
-load_case = "empty"
-[scenario.slope]
+)") +
+    fixtures::class_c_road("c_loaded", 50, 3.0, 1.0) +
+    fixtures::class_c_road("c_empty", 50, 3.0, 1.0, "load_case = \"empty\"\n") +
+    R"([scenario.slope]
 road = "long_slope"
 speed_kmh = 30
 duration_s = 3.0
