@@ -15,6 +15,7 @@ ValidationView validation_view(const studies::Study& study, const OptimizeSpec& 
   view.study.scenarios.clear();
   view.study.scenario_descriptions.clear();
   view.study.scenario_info.clear();
+  view.study.road_spectra.clear();
   view.spec.scenarios.clear();
   view.spec.scenario_weights = spec.validation_weights;
   for (std::size_t k = 0; k < spec.validation.size(); ++k) {
@@ -22,6 +23,7 @@ ValidationView validation_view(const studies::Study& study, const OptimizeSpec& 
     view.study.scenarios.push_back(study.validation.scenarios[v]);
     view.study.scenario_descriptions.push_back(study.validation.descriptions[v]);
     view.study.scenario_info.push_back(study.validation.info[v]);
+    view.study.road_spectra.push_back(study.validation.road_spectra[v]);
     view.spec.scenarios.push_back(static_cast<int>(k));
   }
   for (std::size_t t = 0; t < view.spec.objective.terms.size(); ++t)
