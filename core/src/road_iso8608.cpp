@@ -95,6 +95,7 @@ TrackPhasors track_phasors(const Iso8608Harmonics& h) {
 // and the sum over k is an inverse DFT of size M times a per-sample modulation.
 void synthesise_fft(const Iso8608Harmonics& h, const TrackPhasors& c, RoadProfile& profile) {
   const std::size_t m = h.fft_size;
+  const std::size_t samples = profile.z_left_m.size();
   assert(m >= samples && m >= c.left.size());
   Eigen::FFT<double> fft;
   fft.SetFlag(Eigen::FFT<double>::Unscaled);
@@ -123,6 +124,7 @@ void synthesise_fft(const Iso8608Harmonics& h, const TrackPhasors& c, RoadProfil
 // sample is taken in a fixed order (the result does not depend on vectorisation).
 void synthesise_rotating(const Iso8608Harmonics& h, const TrackPhasors& c, RoadProfile& profile) {
   constexpr std::size_t kLanes = 8;
+  const std::size_t samples = profile.z_left_m.size();
   const std::size_t count = c.left.size();
   for (std::size_t k0 = 0; k0 < count; k0 += kLanes) {
     // Unused lanes of the last group have zero amplitude.
