@@ -263,7 +263,9 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
     c.damper = strut.damper_force_N(v, xe);
   }
   c.strut_dev = c.spring_dev + c.damper;
-  c.tyre_dev = tyre_force<true>(a_.tyre_k[i][l], a_.tyre_c[i][l], a_.tyre_static[i][l], a_.neg_tyre_static[i][l],
+  // The floor of the tyre's deviation, -static, negated here (exact) rather than kept as
+  // an array of its own: the block's arrays fill the L1 cache, and one more costs misses.
+  c.tyre_dev = tyre_force<true>(a_.tyre_k[i][l], a_.tyre_c[i][l], a_.tyre_static[i][l], -a_.tyre_static[i][l],
                                 road_height - zu, road_rate - zud)
                    .deviation_N;
   c.wheel_acc = wheel_acceleration(c.tyre_dev, c.strut_dev, a_.inv_unsprung[i][l]);

@@ -35,7 +35,7 @@ struct alignas(kLaneAlignment) BlockArrays {
   using Lanes = double[W];
   using CornerLanes = double[kCorners][W];
   // Body and corners.
-  CornerLanes x, y, inv_unsprung, tyre_k, tyre_c, tyre_static, neg_tyre_static, strut_static, inv_tau;
+  CornerLanes x, y, inv_unsprung, tyre_k, tyre_c, tyre_static, strut_static, inv_tau;
   Lanes inv_sprung, inv_pitch, inv_roll, sprung_h_pitch, sprung_h_roll, weight_h_pitch, weight_h_roll;
   // Strut coefficients (fast kind), premultiplied as strut_law::gas_and_orifice() takes them.
   CornerLanes s_static, s_max, piston_area, volume0, co_volume, lock_volume, gas_A1, attraction_A1,
@@ -57,7 +57,6 @@ struct alignas(kLaneAlignment) BlockArrays {
       tyre_k[i][l] = c.tyre_k[i];
       tyre_c[i][l] = c.tyre_c[i];
       tyre_static[i][l] = c.tyre_static_N[i];
-      neg_tyre_static[i][l] = -c.tyre_static_N[i];  // the floor of the tyre's deviation
       strut_static[i][l] = c.strut_static_N[i];
       inv_tau[i][l] = c.inv_valve_tau[i];
       const StrutCoefficients k = c.strut[i].coefficients();

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -49,13 +50,14 @@ template <int W>
 struct alignas(kLaneAlignment) BlockFrame {
   using Lanes = double[W];
   Lanes sum_twist2{}, peak_twist{}, sum_moment2{}, peak_moment{};
-  // Each channel's last sample, in two buffers the steps take in turn (last[current] the
-  // newest). A turning point is the sample before the newest, so a step's test writes the
-  // new samples into the other buffer and the turned lanes' points are read where they
-  // lie (copying every sample aside for the few that turned cost more than the test).
-  double last[2][kFatigueChannels][W]{};
-  double slope[kFatigueChannels][W]{};
-  int current = 0;
+  // Each channel's last sample and slope (rainflow::passes_turn's state). A turning point
+  // is the sample before the newest: a step tests every point first, takes the turned
+  // ones' points from `last`, then moves `last` and `slope` on (one buffer, not two taken
+  // in turn: the kernel's step already fills the L1 cache, and every line more costs it
+  // misses of its own).
+  // Point k W + l is channel k of lane l.
+  double last[kFatigueChannels * W]{};
+  double slope[kFatigueChannels * W]{};
   double sum_road2 = 0, peak_road = 0, window_start_x_m = 0;  // the road's, shared
   bool started = false;
 };
@@ -65,13 +67,15 @@ template <int W>
 class BlockMetricSums {
  public:
   BlockMetricSums(Lane* lanes, int count) {
+    for (int j = 0; j < kStrutPoints; ++j) strut_bit_[j] = std::uint64_t{1} << j;
     for (int l = 0; l < W; ++l) {
-      lane_bit_[l] = std::uint64_t{1} << l;
       const bool counted = l < count && lanes[l].config.fatigue.enabled;
       frame_on_ = frame_on_ || counted;
-      for (int k = 0; k < kFatigueChannels; ++k)
-        counter_[k][l] = counted ? &lanes[l].acc.frame.counters[k] : nullptr;
-      if (counted) counted_lanes_ |= std::uint64_t{1} << l;
+      for (int k = 0; k < kFatigueChannels; ++k) {
+        const int j = k * W + l;
+        counter_[j] = counted ? &lanes[l].acc.frame.counters[k] : nullptr;
+        if (counted) (k < kCorners ? counted_.struts : counted_.twist) |= std::uint64_t{1} << (j % kStrutPoints);
+      }
     }
   }
   // Some lane counts its frame loads.
@@ -93,27 +97,38 @@ class BlockMetricSums {
  private:
   template <bool kFirst>
   void frame_pass(const BlockArrays<W>& a, const BlockForces<W>& f);
-  // Each channel's turning-point test with last[kBefore] the samples before this step's;
-  // turned[k] gets channel k's lanes that turned, as bits.
-  template <int kBefore>
-  [[gnu::always_inline]] inline void turn_tests(const double* strut_samples, const double* twist_N,
-                                                std::uint64_t (&turned)[kFatigueChannels]);
+  // The fatigue channels of all lanes, channel-major: point j = k W + l is channel k of
+  // lane l, as in BlockFrame's arrays. A step's turns are bits: bit j of `struts` for the
+  // strut channels' points (j < kStrutPoints: one flat loop, one reduction), bit l of
+  // `twist` for point kStrutPoints + l.
+  static constexpr int kPoints = kFatigueChannels * W;
+  static constexpr int kStrutPoints = kCorners * W;
+  static_assert(kStrutPoints <= 64, "a block's strut points are bits of one word");
+  static_assert(kTwistChannel == kCorners, "the strut forces, then the twist");
+  struct Turns {
+    std::uint64_t struts = 0, twist = 0;
+  };
+  // Every channel's turning-point test against BlockFrame's last and slope, which it
+  // leaves as they are; advance_turns() moves them on to this step's samples.
+  [[gnu::always_inline]] inline Turns turn_tests(const double* strut_samples, const double* twist_N) const;
+  [[gnu::always_inline]] inline void advance_turns(const double* strut_samples, const double* twist_N);
 
   BlockMetrics<W> metrics_;
   BlockFrame<W> frame_;
-  rainflow::Counter* counter_[kFatigueChannels][W];  // a lane's counters; null: not counted
+  rainflow::Counter* counter_[kPoints];  // point j's counter; null: its lane is not counted
   bool frame_on_ = false;  // some lane counts its frame loads
-  std::uint64_t counted_lanes_ = 0;  // bit l: lane l counts them
-  alignas(kLaneAlignment) std::uint64_t lane_bit_[W];  // 1 << l, the test's bit of lane l
+  Turns counted_;  // the bits of the counted points
+  alignas(kLaneAlignment) std::uint64_t strut_bit_[kStrutPoints];  // 1 << j, point j's bit
   struct PendingTurn {
     double point;
     rainflow::Counter* counter;
   };
-  static constexpr int kPendingTurns = 1024;  // flushed when a full step of turns might not fit
-  static_assert(kPendingTurns > 2 * kFatigueChannels * W);
+  // Flushed when a full step of turns might not fit: every few hundred steps (a block's
+  // points turn about twice a step); shorter batches cost the kernel more cache misses.
+  static constexpr int kPendingTurns = 1024;
+  static_assert(kPendingTurns > kPoints);
   PendingTurn pending_[kPendingTurns];
   int pending_count_ = 0;
-  static_assert(W <= 64, "a block's lanes are bits of one word");
 };
 
 template <int W>
@@ -174,7 +189,6 @@ template <bool kFirst>
 void BlockMetricSums<W>::frame_pass(const BlockArrays<W>& __restrict a, const BlockForces<W>& __restrict f) {
   BlockFrame<W>& __restrict m = frame_;
   // The twist and its sums over the lanes (it vectorises).
-  constexpr int kAll = kFatigueChannels * W;
   alignas(kLaneAlignment) double twist_N[W];
   for (int l = 0; l < W; ++l) {
     double dev[kCorners], y[kCorners];
@@ -192,65 +206,62 @@ void BlockMetricSums<W>::frame_pass(const BlockArrays<W>& __restrict a, const Bl
   }
   // The channels' samples (frame_channels()): the strut forces as they lie in f, then the
   // twist, so the turning-point test reads them without a copy.
-  static_assert(kTwistChannel == kCorners, "the strut forces, then the twist");
   const double* __restrict strut_samples = &f.strut[0][0];
   if constexpr (kFirst) {  // the window's first sample starts every count (Counter::start)
-    double* __restrict last = &m.last[m.current][0][0];
-    double* __restrict slope = &m.slope[0][0];
+    double* __restrict last = m.last;
+    double* __restrict slope = m.slope;
     for (int j = 0; j < kCorners * W; ++j) last[j] = strut_samples[j];
     for (int l = 0; l < W; ++l) last[kCorners * W + l] = twist_N[l];
-    for (int j = 0; j < kAll; ++j) slope[j] = 0.0;
-    for (int k = 0; k < kFatigueChannels; ++k) {
-      for (int l = 0; l < W; ++l) {
-        if (counter_[k][l]) counter_[k][l]->start(last[k * W + l]);
-      }
+    for (int j = 0; j < kPoints; ++j) slope[j] = 0.0;
+    for (int j = 0; j < kPoints; ++j) {
+      if (counter_[j]) counter_[j]->start(last[j]);
     }
     return;
   }
-  // Every channel of every lane through rainflow::passes_turn (turn_tests()); the buffers
-  // change roles every step, each way round compiled with fixed offsets.
-  std::uint64_t turned[kFatigueChannels];
-  if (m.current == 0) {
-    turn_tests<0>(strut_samples, twist_N, turned);
-  } else {
-    turn_tests<1>(strut_samples, twist_N, turned);
+  // Every channel of every lane through rainflow::passes_turn's test (turn_tests()).
+  const Turns turned = turn_tests(strut_samples, twist_N);
+  const double* before = m.last;
+  // The points wait in a list (written in order) and go to their counters in long
+  // batches: each counter is heap memory of its own lane, and reaching one in the middle
+  // of the step's work missed the cache at nearly every turn; a batch of many steps'
+  // turns reaches each counter several times while its lines are in cache. One loop
+  // over both words: its exit is a branch no predictor can learn (about two points of a
+  // block turn in a step, at random), so one loop costs one miss a step, not one a word.
+  std::uint64_t struts = turned.struts & counted_.struts, twist = turned.twist & counted_.twist;
+  while ((struts | twist) != 0) {
+    const bool strut = struts != 0;
+    const int j = strut ? std::countr_zero(struts) : kStrutPoints + std::countr_zero(twist);
+    pending_[pending_count_++] = {before[j], counter_[j]};
+    struts &= struts - 1;  // 0 stays 0
+    twist = strut ? twist : twist & (twist - 1);
   }
-  const double* before = &m.last[m.current][0][0];
-  m.current ^= 1;
-  // The points wait in one short list (written in order, so it stays in cache) and go to
-  // their counters in a batch: each counter is heap memory of its own lane, and reaching
-  // one in the middle of the step's work missed the cache at nearly every turn.
-  for (int k = 0; k < kFatigueChannels; ++k) {
-    for (std::uint64_t b = turned[k] & counted_lanes_; b != 0; b &= b - 1) {
-      const int l = __builtin_ctzll(b);
-      pending_[pending_count_++] = {before[k * W + l], counter_[k][l]};
-    }
-  }
-  if (pending_count_ > kPendingTurns - kAll) flush_turns();
+  advance_turns(strut_samples, twist_N);
+  if (pending_count_ > kPendingTurns - kPoints) flush_turns();
 }
 
 template <int W>
-template <int kBefore>
-void BlockMetricSums<W>::turn_tests(const double* __restrict strut_samples, const double* __restrict twist_N,
-                                    std::uint64_t (&turned)[kFatigueChannels]) {
-  // Flat loops that also OR the turned lanes' bits into one word per channel (bit l: lane
-  // l turned), so a channel no lane turned costs no more than its test.
-  BlockFrame<W>& __restrict m = frame_;
-  auto test = [&](int k, int l, double x) {
-    double at = m.last[kBefore][k][l], rate = m.slope[k][l];
-    const bool turned_here = rainflow::passes_turn(x, at, rate);
-    m.last[1 - kBefore][k][l] = at;
-    m.slope[k][l] = rate;
-    return turned_here ? lane_bit_[l] : std::uint64_t{0};
-  };
-  for (int k = 0; k < kCorners; ++k) {
-    std::uint64_t bits = 0;
-    for (int l = 0; l < W; ++l) bits |= test(k, l, strut_samples[k * W + l]);
-    turned[k] = bits;
-  }
-  std::uint64_t bits = 0;
-  for (int l = 0; l < W; ++l) bits |= test(kTwistChannel, l, twist_N[l]);
-  turned[kTwistChannel] = bits;
+typename BlockMetricSums<W>::Turns BlockMetricSums<W>::turn_tests(const double* __restrict strut_samples,
+                                                                  const double* __restrict twist_N) const {
+  // Flat loops that also OR the turned points' bits into one word (the shape GCC
+  // vectorises: one horizontal OR a loop): the strut channels lie in f and in BlockFrame's
+  // arrays as one run of points, so they are one loop; the twist is the other.
+  const double* __restrict last = frame_.last;
+  const double* __restrict slope = frame_.slope;
+  std::uint64_t struts = 0, twist = 0;
+  for (int j = 0; j < kStrutPoints; ++j)
+    struts |= rainflow::turns(strut_samples[j], last[j], slope[j]) ? strut_bit_[j] : std::uint64_t{0};
+  for (int l = 0; l < W; ++l)
+    twist |= rainflow::turns(twist_N[l], last[kStrutPoints + l], slope[kStrutPoints + l]) ? strut_bit_[l]
+                                                                                           : std::uint64_t{0};
+  return {struts, twist};
+}
+
+template <int W>
+void BlockMetricSums<W>::advance_turns(const double* __restrict strut_samples, const double* __restrict twist_N) {
+  double* __restrict last = frame_.last;
+  double* __restrict slope = frame_.slope;
+  for (int j = 0; j < kStrutPoints; ++j) rainflow::advance_turn(strut_samples[j], last[j], slope[j]);
+  for (int l = 0; l < W; ++l) rainflow::advance_turn(twist_N[l], last[kStrutPoints + l], slope[kStrutPoints + l]);
 }
 
 template <int W>
@@ -274,7 +285,7 @@ void BlockMetricSums<W>::store(int l, Accumulator& a, double end_x_m) const {
   af.window_start_x_m = frame.window_start_x_m;
   af.window_end_x_m = end_x_m;
   for (int k = 0; k < kFatigueChannels; ++k) {
-    if (counter_[k][l]) counter_[k][l]->set_tail(frame.last[frame.current][k][l], frame.slope[k][l]);
+    if (counter_[k * W + l]) counter_[k * W + l]->set_tail(frame.last[k * W + l], frame.slope[k * W + l]);
   }
   a.samples = m.samples;
   a.sum_heave2 = m.sum_heave2[l];

@@ -17,7 +17,7 @@ double range_power(double range, double exponent) {
 }
 
 Counter::Counter(std::vector<double> exponents, bool record)
-    : exponents_(std::move(exponents)), sums_(exponents_.size(), 0.0), record_(record), stack_(64, 0.0) {
+    : stack_(64, 0.0), exponents_(std::move(exponents)), sums_(exponents_.size(), 0.0), record_(record) {
   const double m = exponents_.empty() ? 0.0 : exponents_[0];
   if (m >= 1.0 && m <= 8.0 && m == std::floor(m)) first_power_ = static_cast<int>(m);
   general_ = record_ || exponents_.size() != 1 || first_power_ == 0;
@@ -50,7 +50,7 @@ Counter Counter::ended() const {
 double Counter::damage_sum(std::size_t k) const {
   assert(k < exponents_.size());
   const Counter end = ended();
-  double sum = end.sums_[k];
+  double sum = general_ ? end.sums_[k] : end.fast_sum_;
   // Step 6: every range left in the residue is half a cycle.
   for (std::size_t j = 1; j < end.size_; ++j)
     sum += 0.5 * range_power(std::abs(end.stack_[j] - end.stack_[j - 1]), exponents_[k]);

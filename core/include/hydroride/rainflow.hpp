@@ -31,18 +31,27 @@ struct Cycle {
 // bits on every path that counts).
 double range_power(double range, double exponent);
 
-// One sample through turning-point detection: true when the previous sample (`last` on
-// entry) was an extremum, i.e. the signal turned; `last` and `slope` move on. Inline and
-// branch-free, so the batched kernel runs it over a block's lanes in vectors.
-inline bool passes_turn(double sample, double& last, double& slope) {
+// Turning-point detection, one sample at a time, on the state (last sample, slope: the
+// last nonzero step). turns(): the previous sample (`last`) was an extremum, i.e. the
+// signal turned at it. advance_turn(): the state moves on to `sample`. passes_turn():
+// both. Inline and branch-free, so the batched kernel runs them over a block's lanes in
+// vectors.
+inline bool turns(double sample, double last, double slope) { return (sample - last) * slope < 0.0; }
+inline void advance_turn(double sample, double& last, double& slope) {
   const double step = sample - last;
-  const bool turned = step * slope < 0.0;
   slope = step != 0.0 ? step : slope;  // a plateau keeps the slope it had
   last = sample;
+}
+inline bool passes_turn(double sample, double& last, double& slope) {
+  const bool turned = turns(sample, last, slope);
+  advance_turn(sample, last, slope);
   return turned;
 }
 
-class Counter {
+// Cache-line aligned, with what push() touches first: the batched kernel keeps a block's
+// counters (5 a lane) in flight together, and a push that reads one line of its counter
+// and one of its residue leaves more of the cache to the integration.
+class alignas(64) Counter {
  public:
   // `exponents`: the Wöhler exponents whose sums n S^m are kept (each > 0). With
   // `record`, every cycle is also kept (for the offline count and the matrix).
@@ -109,10 +118,10 @@ class Counter {
   // A cycle from a to b of the given range (|a - b|) and count into the sums: the first
   // exponent's inline when it is a small integer (repeated products, as range_power()).
   void close(double a, double b, double range, double count) {
-    if (first_power_ > 0 && !general_) {
+    if (!general_) {
       double power = range;
       for (int k = 1; k < first_power_; ++k) power *= range;
-      sums_[0] += count * power;
+      fast_sum_ += count * power;
       return;
     }
     close_general(a, b, range, count);
@@ -121,17 +130,18 @@ class Counter {
   void grow();  // doubles the stack's room
   Counter ended() const;  // a copy with the last sample pushed as the end point
 
-  std::vector<double> exponents_;
-  std::vector<double> sums_;
-  bool record_;
-  int first_power_ = 0;  // exponents_[0] when an integer in [1, 8], else 0 (std::pow)
-  bool general_ = true;  // not the one integer exponent unrecorded: close_general()
-  bool started_ = false;
-  double last_ = 0.0, slope_ = 0.0;
   // The residue: stack_[0 .. size_) with stack_[0] the standard's starting point S; the
   // vector is the room, kept at its size so a push is a store.
   std::vector<double> stack_;
   std::size_t size_ = 0;
+  double fast_sum_ = 0.0;  // the one exponent's sum n S^m when !general_ (else in sums_)
+  int first_power_ = 0;    // exponents_[0] when an integer in [1, 8], else 0 (std::pow)
+  bool general_ = true;    // not the one integer exponent unrecorded: close_general()
+  bool started_ = false;
+  double last_ = 0.0, slope_ = 0.0;
+  std::vector<double> exponents_;
+  std::vector<double> sums_;
+  bool record_;
   std::vector<Cycle> closed_;
 };
 
