@@ -298,13 +298,12 @@ void run_frame_cost(const BenchOptions& options) {
 
 void register_bench_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", R"(Time the batched evaluator on the reference scenario (class C, 50
-km/h, 40 s at
-dt 1 ms, loaded reference truck, compensated skyhook, every metric): evaluations per
-second on one and on all threads, a lone candidate's time, the parallel efficiency,
-and the cost at three run lengths and three batch sizes. Writes DIR/bench.json (whole
-or not at all) and holds DIR/hydroride.lock while it runs, so a second command on
-DIR stops at once (exit code 2).)");
+  CLI::App* cmd = app.add_subcommand("bench", R"(Time the batched evaluator on the reference scenario.
+The scenario: class C, 50 km/h, 40 s at dt 1 ms, loaded reference truck, compensated
+skyhook, every metric. It reports evaluations per second on one and on all threads, a
+lone candidate's time, the parallel efficiency, and the cost at three run lengths and
+three batch sizes. Writes DIR/bench.json (whole or not at all) and holds
+DIR/hydroride.lock while it runs, so a second command on DIR stops at once (exit code 2).)");
   cmd->add_option("--threads", options->threads, "Threads for the parallel runs (0: all cores)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--candidates", options->candidates, "Candidates in the batch")

@@ -83,12 +83,11 @@ void run_bench_data(const BenchDataOptions& options) {
 
 void register_bench_data_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<BenchDataOptions>();
-  CLI::App* command = app.add_subcommand("bench-data", R"(Synthetic damper bench data from one axle's strut model, as
-`fit` reads it:
-velocity_m_per_s (> 0 in compression), valve_opening (x_e), force_N. At each opening
-the velocity sweeps -v..v evenly; the force is the strut's damper force plus Gaussian
-noise; then a share of the samples, drawn at random, gets a gross error of either
-sign, 10-30% of the largest force. The strut's coefficients head the file as comments.
+  CLI::App* command = app.add_subcommand("bench-data", R"(Synthetic damper bench data from one axle's strut model, as `fit` reads it.
+Columns: velocity_m_per_s (> 0 in compression), valve_opening (x_e), force_N. At each
+opening the velocity sweeps -v..v evenly; the force is the strut's damper force plus
+Gaussian noise; then a share of the samples, drawn at random, gets a gross error of
+either sign, 10-30% of the largest force. The strut's coefficients head the file as comments.
 --convention rebound-positive writes v > 0 and F > 0 in rebound (both columns negated)
 with a `# convention = rebound-positive` line that `fit` reads. The file is written
 whole or not at all (a temporary file renamed over the old one).)");

@@ -140,8 +140,7 @@ void run_modes(const ModesOptions& options) {
 
 void register_modes_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<ModesOptions>();
-  CLI::App* cmd = app.add_subcommand("modes", R"(Linear and spectral analysis of a study's designs, with no time
-simulation.
+  CLI::App* cmd = app.add_subcommand("modes", R"(Linear and spectral analysis of a study's designs, with no time simulation.
 Each ISO 8608 scenario and controller is linearised about the static state of the
 scenario's load case (gas spring rates, tyres, the tilted weight's moments); the
 orifice dampers at the passive opening get an equivalent damping by statistical

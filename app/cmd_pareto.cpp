@@ -39,8 +39,7 @@ void run_pareto_command(const StudyRunOptions& options, cluster::CellExecutor& e
 
 void register_pareto_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<StudyRunOptions>();
-  CLI::App* cmd = app.add_subcommand("pareto", R"(Find the Pareto front of a study: the designs no other design beats
-in every objective.
+  CLI::App* cmd = app.add_subcommand("pareto", R"(Find the Pareto front of a study: the designs no other design beats in every objective.
 The study's [design.<name>] tables name the variables, [[constraint]] the limits, and
 [pareto] the controller, scenarios, 2 or 3 objectives (default: ride = ISO 2631 Wk
 acceleration and attitude = RMS of the pitch and roll accelerations, both over

@@ -75,11 +75,11 @@ void run_rainflow(const RainflowOptions& o) {
 
 void register_rainflow_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto o = std::make_shared<RainflowOptions>();
-  CLI::App* cmd = app.add_subcommand("rainflow", R"(Rainflow-count one column of a CSV (ASTM E1049-85 5.4.4, residue
-as half cycles), e.g.
-a `simulate --timeseries` run's twist_load_N. Writes every cycle (range, mean, count:
-1 or 0.5) exactly, or with --range-bins/--mean-bins the range-mean matrix (one row per
-range bin, one column per mean bin, in the column's unit), and prints the DEL.)");
+  CLI::App* cmd = app.add_subcommand("rainflow", R"(Rainflow-count one column of a CSV (ASTM E1049-85 5.4.4, residue as half cycles).
+The column is e.g. a `simulate --timeseries` run's twist_load_N. Writes every cycle
+(range, mean, count: 1 or 0.5) exactly, or with --range-bins/--mean-bins the range-mean
+matrix (one row per range bin, one column per mean bin, in the column's unit), and
+prints the DEL.)");
   cmd->add_option("csv", o->csv, "The CSV file")->required();
   cmd->add_option("--column", o->column, "The column to count")->capture_default_str();
   cmd->add_option("--from-s", o->from_s, "Count only rows whose time is at or after this (s), e.g. the warm-up");

@@ -35,11 +35,10 @@ void run_road(const CLI::App& command, const RoadOptions& o) {
 
 void register_road_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<RoadOptions>();
-  CLI::App* road = app.add_subcommand("road", R"(Generate a road profile: an ISO 8608 random road (MODEL.md 4.1) or
-the long-slope
-bump (4.2), as CSV columns x_m,z_left_m,z_right_m (heights in m, up +), and print
-the class, G_d(n0) and the expected against the sampled RMS of each track. The CSV is
-written whole or not at all (a temporary file renamed over the old one).)");
+  CLI::App* road = app.add_subcommand("road", R"(Generate a road profile: an ISO 8608 random road or the long-slope bump.
+The profile (MODEL.md 4.1, 4.2) is written as CSV columns x_m, z_left_m, z_right_m
+(heights in m, up +), whole or not at all (a temporary file renamed over the old one).
+stdout gives the class, G_d(n0) and each track's expected against its sampled RMS.)");
   road->add_option("--profile", options->profile, "iso8608 | long-slope")->capture_default_str();
   road->add_option("--class", options->road_class,
                    "ISO 8608 class A..H (A: G_d(n0) = 16e-6 m^3, each class 4x the last)")

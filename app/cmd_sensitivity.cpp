@@ -48,8 +48,7 @@ void run_sensitivity_command(const StudyRunOptions& options, cluster::CellExecut
 
 void register_sensitivity_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<StudyRunOptions>();
-  CLI::App* cmd = app.add_subcommand("sensitivity", R"(Which parameters matter: Morris screening and Sobol indices of
-a study's metrics.
+  CLI::App* cmd = app.add_subcommand("sensitivity", R"(Which parameters matter: Morris screening and Sobol indices of a study's metrics.
 Inputs: the study's [design.<name>] variables (uniform over their bounds, in their
 scale) and [uncertain.<name>] parameters (key = a numeric key of the candidate, or
 scenario.payload_fraction, scenario.gas_temperature_K; distribution = uniform, normal,

@@ -184,8 +184,7 @@ void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executo
 
 void register_simulate_command(CLI::App& app, cluster::CellExecutor& executor) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand("simulate", R"(Run every controller of a study on every scenario and compare
-them.
+  CLI::App* cmd = app.add_subcommand("simulate", R"(Run every controller of a study on every scenario and compare them.
 The study is layered over the embedded reference truck, so it needs to give only
 what differs (see studies/paper.toml). Writes DIR/metrics.json, DIR/comparison.md
 and DIR/comparison.csv (improvements over `passive` in percent, the paper's figures

@@ -66,8 +66,7 @@ void run_strut(const StrutOptions& options) {
 
 void register_strut_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<StrutOptions>();
-  CLI::App* command = app.add_subcommand("strut", R"(Curves of one axle's strut as CSV, and the static state of every
-load case.
+  CLI::App* command = app.add_subcommand("strut", R"(Curves of one axle's strut as CSV, and the static state of every load case.
   force-velocity: damper force [N] against compression velocity [m/s] (> 0 when
     the strut shortens), one column per valve opening x_e (relative, 0..1).
   force-stroke: the static gas spring over the free stroke and 10% beyond it into
