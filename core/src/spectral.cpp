@@ -1,5 +1,7 @@
-// Frequency responses, road spectra to RMS, and the damper's statistical linearisation
-// (spectral.hpp).
+// Frequency responses and road spectra to RMS (spectral.hpp): the per-frequency
+// reference (frequency_response, road_output_psd) and the tabulated integrals over a
+// SpectralGrid with the track responses of track_response.hpp, which the analysis runs.
+// The damper's statistical linearisation is in equivalent_linear.cpp.
 #include "hydroride/spectral.hpp"
 
 #include <algorithm>
@@ -8,6 +10,8 @@
 
 #include "hydroride/constants.hpp"
 #include "hydroride/iso2631.hpp"
+#include "hydroride/track_response.hpp"
+#include "hydroride/vehicle.hpp"
 
 namespace hydroride {
 
@@ -78,41 +82,71 @@ SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system, c
                          double speed_mps, int points_per_decade) {
   if (!(speed_mps > 0.0)) throw std::invalid_argument("spectral_rms: the speed must be > 0");
   if (points_per_decade < 1) throw std::invalid_argument("spectral_rms: points_per_decade must be >= 1");
-  const auto band = road_spectrum_band(road);
-  const double f_lo = speed_mps * band[0], f_hi = speed_mps * band[1];
-  const double decades = std::log10(f_hi / f_lo);
-  const int intervals = std::max(2, static_cast<int>(std::ceil(decades * points_per_decade)));
-  const double step = std::log(f_hi / f_lo) / intervals;
+  return spectral_rms(truck, system, spectral_grid(road, speed_mps, truck.wheelbase_m, points_per_decade));
+}
 
+namespace {
+
+// What one grid point adds to an output's mean square, from its two track responses.
+double track_power(double weight, double coherence, Complex left, Complex right) {
+  return weight * (std::norm(left) + std::norm(right) + 2.0 * coherence * std::real(left * std::conj(right)));
+}
+
+// Strut i's compression d_i = zu_i - z + x_i theta - y_i phi (strut_deflection_gradient).
+Complex strut_travel(const LinearTruck& truck, const TrackVector& q, int i) {
+  return q[3 + i] - q[0] + truck.x_m[i] * q[1] - truck.y_m[i] * q[2];
+}
+
+TrackResponder responder(const LinearSystem& system, const SpectralGrid& grid) {
+  return TrackResponder(system, grid.frequency_Hz.front(), grid.frequency_Hz.back());
+}
+
+}  // namespace
+
+SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system, const SpectralGrid& grid) {
+  const TrackResponder tracks = responder(system, grid);
   const std::size_t points = truck.points.size();
   double heave = 0, pitch = 0, roll = 0, wk = 0;
   std::array<double, kCorners> travel{}, rate{}, tyre{};
   std::vector<std::array<double, 4>> point_sums(points, {0, 0, 0, 0});
-  for (int k = 0; k <= intervals; ++k) {
-    // Trapezoid in ln f: integral of S df = integral of S f d(ln f).
-    const double f = k == intervals ? f_hi : f_lo * std::exp(step * k);
-    const double weight = f * step * (k == 0 || k == intervals ? 0.5 : 1.0);
-    const FrequencyResponse r = frequency_response(truck, system, f);
-    auto psd = [&](const WheelResponse& h) {
-      return weight * road_output_psd(h, road, truck.wheelbase_m, speed_mps, f);
-    };
+  for (std::size_t k = 0; k < grid.frequency_Hz.size(); ++k) {
+    const double weight = grid.weight_m2[k];
+    if (weight == 0.0) continue;
+    const double f = grid.frequency_Hz[k], gamma = grid.coherence[k];
+    const Complex delay = grid.rear_delay[k];
+    const TrackResponse r = tracks.at(f, delay);
+    const double w = 2.0 * kPi * f;
+    const Complex iw(0.0, w);
+    auto power = [&](Complex left, Complex right) { return track_power(weight, gamma, left, right); };
+    const Complex heave_l = -w * w * r.left[0], heave_r = -w * w * r.right[0];
+    const Complex pitch_l = -w * w * r.left[1], pitch_r = -w * w * r.right[1];
+    const Complex roll_l = -w * w * r.left[2], roll_r = -w * w * r.right[2];
     const double wk2 = wk_magnitude(f) * wk_magnitude(f);
-    const double heave_psd = psd(r.heave_acc);
-    heave += heave_psd;
-    wk += wk2 * heave_psd;
-    pitch += psd(r.pitch_acc);
-    roll += psd(r.roll_acc);
+    const double heave_power = power(heave_l, heave_r);
+    heave += heave_power;
+    wk += wk2 * heave_power;
+    pitch += power(pitch_l, pitch_r);
+    roll += power(roll_l, roll_r);
     for (int i = 0; i < kCorners; ++i) {
-      travel[i] += psd(r.travel[i]);
-      rate[i] += psd(r.travel_rate[i]);
-      tyre[i] += psd(r.tyre_load[i]);
+      const Complex d_l = strut_travel(truck, r.left, i), d_r = strut_travel(truck, r.right, i);
+      travel[i] += power(d_l, d_r);
+      rate[i] += power(iw * d_l, iw * d_r);
+      // Tyre deflection w_i - zu_i: the road under wheel i is the track's own input.
+      const bool left_wheel = i == front_left || i == rear_left;
+      const Complex road = corner_axle(i) == Axle::rear ? delay : Complex(1.0);
+      const Complex tyre_l = (left_wheel ? road : Complex(0.0)) - r.left[3 + i];
+      const Complex tyre_r = (left_wheel ? Complex(0.0) : road) - r.right[3 + i];
+      const Complex tyre_law = truck.tyre_k_Npm[i] + iw * truck.tyre_c_Nspm[i];
+      tyre[i] += power(tyre_law * tyre_l, tyre_law * tyre_r);
     }
     for (std::size_t p = 0; p < points; ++p) {
-      const double vertical = psd(r.point_acc[p][0]);
+      const auto& at = truck.points[p];
+      const double vertical = power(heave_l - at.x_m * pitch_l + at.y_m * roll_l,
+                                    heave_r - at.x_m * pitch_r + at.y_m * roll_r);
       point_sums[p][0] += wk2 * vertical;
       point_sums[p][1] += vertical;
-      point_sums[p][2] += psd(r.point_acc[p][1]);
-      point_sums[p][3] += psd(r.point_acc[p][2]);
+      point_sums[p][2] += power(-at.h_m * roll_l, -at.h_m * roll_r);
+      point_sums[p][3] += power(at.h_m * pitch_l, at.h_m * pitch_r);
     }
   }
   SpectralRms out;
@@ -128,6 +162,24 @@ SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system, c
   for (const auto& s : point_sums)
     out.points.push_back({std::sqrt(s[0]), std::sqrt(s[1]), std::sqrt(s[2]), std::sqrt(s[3])});
   return out;
+}
+
+std::array<double, kCorners> strut_velocity_rms(const LinearTruck& truck, const LinearSystem& system,
+                                                const SpectralGrid& grid) {
+  const TrackResponder tracks = responder(system, grid);
+  std::array<double, kCorners> rate{};
+  for (std::size_t k = 0; k < grid.frequency_Hz.size(); ++k) {
+    const double weight = grid.weight_m2[k];
+    if (weight == 0.0) continue;
+    const double f = grid.frequency_Hz[k];
+    const TrackResponse r = tracks.at(f, grid.rear_delay[k]);
+    const Complex iw(0.0, 2.0 * kPi * f);
+    for (int i = 0; i < kCorners; ++i)
+      rate[i] += track_power(weight, grid.coherence[k], iw * strut_travel(truck, r.left, i),
+                             iw * strut_travel(truck, r.right, i));
+  }
+  for (double& r : rate) r = std::sqrt(r);
+  return rate;
 }
 
 std::vector<std::pair<std::string, double>> spectral_metrics(const LinearTruck& truck,
@@ -157,66 +209,6 @@ std::vector<std::string> spectral_metric_names(const Candidate& candidate) {
     for (const char* suffix : kPointMetricSuffixes) names.push_back(point.name + "_" + suffix);
   }
   return names;
-}
-
-double statistical_damping_Nspm(const StrutModel& strut, double opening, double sigma_v_mps) {
-  if (!(sigma_v_mps > 0.0)) throw std::invalid_argument("statistical_damping_Nspm: sigma must be > 0");
-  // E[F v] = integral of F(v) v phi(v) dv by Simpson's rule on each side of v = 0 (where
-  // the check valves switch), out to 10 sigma (the rest is below e^-50).
-  constexpr int kIntervals = 2000;  // per side, even
-  const double h = 10.0 * sigma_v_mps / kIntervals;
-  const double norm = 1.0 / (sigma_v_mps * std::sqrt(2.0 * kPi));
-  double sum = 0.0;
-  for (const double side : {1.0, -1.0}) {
-    for (int k = 0; k <= kIntervals; ++k) {
-      const double v = side * k * h;
-      const double simpson = (k == 0 || k == kIntervals) ? 1.0 : (k % 2 ? 4.0 : 2.0);
-      const double density = norm * std::exp(-0.5 * (v / sigma_v_mps) * (v / sigma_v_mps));
-      sum += simpson * strut.damper_force_N(v, opening) * v * density;
-    }
-  }
-  const double expectation = sum * h / 3.0;
-  return expectation / (sigma_v_mps * sigma_v_mps);
-}
-
-EquivalentLinearSystem equivalent_linear_system(const LinearTruck& truck, const RoadSpectrum& road,
-                                                double speed_mps, double tolerance,
-                                                int max_iterations) {
-  EquivalentLinearSystem e;
-  bool any_statistical = false;
-  for (int i = 0; i < kCorners; ++i) {
-    switch (truck.damper[i]) {
-      case DamperLinearisation::linear: e.damper_Nspm[i] = truck.linear_c_Nspm[i]; break;
-      case DamperLinearisation::ideal_active: e.damper_Nspm[i] = 0.0; break;
-      case DamperLinearisation::statistical:
-        any_statistical = true;
-        e.damper_Nspm[i] = statistical_damping_Nspm(truck.struts[i], truck.valve_opening[i], 0.1);
-        break;
-    }
-  }
-  e.system = assemble_linear_system(truck, e.damper_Nspm);
-  e.rms = spectral_rms(truck, e.system, road, speed_mps);
-  if (!any_statistical) return e;
-  e.converged = false;
-  while (e.iterations < max_iterations) {
-    ++e.iterations;
-    double change = 0.0;
-    for (int i = 0; i < kCorners; ++i) {
-      if (truck.damper[i] != DamperLinearisation::statistical) continue;
-      const double sigma = std::max(e.rms.travel_rate_mps[i], 1e-9);
-      const double wanted = statistical_damping_Nspm(truck.struts[i], truck.valve_opening[i], sigma);
-      change = std::max(change, std::abs(wanted - e.damper_Nspm[i]) / e.damper_Nspm[i]);
-      e.damper_Nspm[i] = std::sqrt(e.damper_Nspm[i] * wanted);
-    }
-    e.last_change = change;
-    e.system = assemble_linear_system(truck, e.damper_Nspm);
-    e.rms = spectral_rms(truck, e.system, road, speed_mps);
-    if (change <= tolerance) {
-      e.converged = true;
-      break;
-    }
-  }
-  return e;
 }
 
 }  // namespace hydroride

@@ -20,6 +20,7 @@
 
 #include "hydroride/linear_model.hpp"
 #include "hydroride/road.hpp"
+#include "hydroride/spectral_grid.hpp"
 
 namespace hydroride {
 
@@ -64,9 +65,21 @@ struct SpectralRms {
 inline constexpr int kSpectralPointsPerDecade = 400;
 
 // RMS responses on the road at speed u > 0 (throws std::invalid_argument otherwise).
+// frequency_response and road_output_psd above are the quadrature's definition, one
+// frequency at a time; the integrals run on the road's tabulated grid (spectral_grid.hpp)
+// with both tracks' responses from track_response.hpp (modal superposition where it
+// checks out against the direct solve), which gives the same sums to rounding.
+// Cost: about 1 us per grid point on the reference truck (some 1200 points at 50 km/h on
+// a harmonic ISO 8608 road) after one eigendecomposition.
 SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system,
                          const RoadSpectrum& road, double speed_mps,
                          int points_per_decade = kSpectralPointsPerDecade);
+// The same on a grid built for this truck's wheelbase.
+SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system, const SpectralGrid& grid);
+// Only the struts' stroke velocity RMS (SpectralRms::travel_rate_mps): what each pass of
+// the damper iteration needs, at a fraction of spectral_rms's cost.
+std::array<double, kCorners> strut_velocity_rms(const LinearTruck& truck, const LinearSystem& system,
+                                                const SpectralGrid& grid);
 
 // The spectral RMS under the simulator's metric keys (metrics.hpp): the body
 // accelerations, the Wk-weighted heave, the worst strut's travel and the worst wheel's
@@ -100,9 +113,12 @@ struct EquivalentLinearSystem {
   bool converged = true;
 };
 inline constexpr double kLinearisationTolerance = 1e-6;  // relative, every c_eq
-// Fixed point c = c_eq(sigma_v(c)), from sigma_v = 0.1 m/s, each step moving c to the
-// geometric mean of c and c_eq(sigma_v(c)) (the plain step overshoots: c_eq grows as
-// sigma_v, which falls roughly as c^-1/2), until no c changes by more than `tolerance`.
+// Fixed point c = c_eq(sigma_v(c)), from c_eq at sigma_v = 0.1 m/s, by Anderson-accelerated
+// steps in ln c (the plain step overshoots: c_eq grows as sigma_v, which falls roughly as
+// c^-1/2), until no c_eq(sigma_v(c)) differs from its c by more than `tolerance`
+// (relative); c then takes one more step, and `rms` is of that system. Each pass computes
+// the struts' velocities only (strut_velocity_rms), the last one every output, all on one
+// grid. Typically 4 to 6 passes for the reference truck's orifice dampers.
 EquivalentLinearSystem equivalent_linear_system(const LinearTruck& truck, const RoadSpectrum& road,
                                                 double speed_mps,
                                                 double tolerance = kLinearisationTolerance,
