@@ -60,6 +60,13 @@ double weighted_mean(const std::vector<double>& values, const std::vector<double
   return sum / total;
 }
 
+// True when every member has the same value: its mean is that value, exactly, and its
+// spread exactly 0 (a weighted sum divided by its weights rounds away from it by an ulp,
+// which would print as an interval of rounding noise around a seed-free figure).
+bool all_equal(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), [&](double v) { return v == values.front(); });
+}
+
 double kish(const std::vector<double>& weights) {
   double sum = 0.0, sum_squares = 0.0;
   for (const double w : weights) {
@@ -261,6 +268,7 @@ double effective_sample_size(const std::vector<double>& weights, std::size_t n) 
 
 double weighted_std(const std::vector<double>& values, const std::vector<double>& weights) {
   const std::vector<double> w = checked_weights("weighted_std", values, weights);
+  if (all_equal(values)) return 0.0;
   return std_of(values, w, weighted_mean(values, w));
 }
 
@@ -271,8 +279,9 @@ MeanInterval mean_interval(const std::vector<double>& values, const std::vector<
   MeanInterval interval;
   interval.n = values.size();
   interval.n_eff = kish(w);
-  interval.mean = weighted_mean(values, w);
-  interval.std = std_of(values, w, interval.mean);
+  interval.constant = all_equal(values);
+  interval.mean = interval.constant ? values.front() : weighted_mean(values, w);
+  interval.std = interval.constant ? 0.0 : std_of(values, w, interval.mean);
   interval.low = interval.high = interval.mean;
   interval.defined = interval.n_eff > 1.0;
   // A zero spread gives a zero width even where t is infinite (n_eff just above 1).

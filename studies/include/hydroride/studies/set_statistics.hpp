@@ -69,12 +69,16 @@ double weighted_std(const std::vector<double>& values, const std::vector<double>
 
 // A mean with its two-sided confidence interval, mean +- t * std / sqrt(n_eff), t from
 // Student's t with n_eff - 1 (possibly fractional) degrees of freedom. With one member
-// (n_eff <= 1) the interval is [mean, mean] and `defined` is false.
+// (n_eff <= 1) the interval is [mean, mean] and `defined` is false. When every member has
+// the same value (`constant`: a seed-free spectral figure over a set whose members differ
+// only in their road seed, or a count that never moves) the mean is that value exactly,
+// std 0 and the interval [mean, mean], with no rounding noise. weighted_std is then 0 too.
 struct MeanInterval {
   double mean = 0, std = 0, low = 0, high = 0, half_width = 0;
   double n_eff = 0;
   std::size_t n = 0;
   bool defined = false;
+  bool constant = false;
 };
 MeanInterval mean_interval(const std::vector<double>& values,
                            const std::vector<double>& weights = {}, double confidence = 0.95);
