@@ -43,16 +43,18 @@ Names names_of(const studies::Study& study, const OptimizeSpec& spec) {
   return names;
 }
 
-// "0.1234 ± 0.0056" (the 95% half-width), or the mean alone for one member.
-std::string with_interval(const studies::MeanInterval& i, const char* format = "%.4g") {
-  if (!i.defined) return fmt(i.mean, format);
+// "0.1234 ± 0.0056" (the 95% half-width), or the mean alone for one member, and for a
+// seed-free figure (a spectral one: `seed_free`) that every member shares, which has no
+// spread to show.
+std::string with_interval(const studies::MeanInterval& i, bool seed_free, const char* format = "%.4g") {
+  if (!i.defined || (seed_free && i.constant)) return fmt(i.mean, format);
   return fmt(i.mean, format) + " ± " + fmt(i.half_width, "%.2g");
 }
 
-std::string pct_interval(const MetricStatistics& row) {
+std::string pct_interval(const MetricStatistics& row, bool seed_free = false) {
   if (!row.has_improvement) return "-";
   const auto& i = row.improvement_pct;
-  if (!i.defined) return fmt(i.mean, "%+.1f") + "%";
+  if (!i.defined || (seed_free && i.constant)) return fmt(i.mean, "%+.1f") + "%";
   return fmt(i.mean, "%+.1f") + "% [" + fmt(i.low, "%+.1f") + ", " + fmt(i.high, "%+.1f") + "]";
 }
 
@@ -183,10 +185,12 @@ std::string validation_violations(const OptimizeSpec& spec, const Score& score) 
 }
 
 // One table per group of scenarios: a lone scenario's values, a set's means with their
-// intervals and paired improvements.
+// intervals and paired improvements (`seed_free`: spectral figures, a value all members
+// share printed alone).
 void scenario_sections(std::ostringstream& md, const studies::Study& study, const OptimizeSpec& spec,
                        const Names& names, const std::string& base_name, const PointResult& base,
-                       const PointResult& best, const PointResult* start, const PointResult* failsafe) {
+                       const PointResult& best, const PointResult* start, const PointResult* failsafe,
+                       bool seed_free) {
   for (const auto& group : scenario_groups(names.groups)) {
     const bool set = group.members.size() > 1;
     const int first = group.members.front();
@@ -217,11 +221,11 @@ void scenario_sections(std::ostringstream& md, const studies::Study& study, cons
             p.baseline == base_name)
           paper = fmt(p.improvement_pct, "%+.2f") + "%";
       }
-      auto value = [](const std::vector<MetricStatistics>& rows, std::size_t k, bool baseline) {
-        return rows.empty() ? std::string("-") : with_interval(baseline ? rows[k].baseline : rows[k].value);
+      auto value = [seed_free](const std::vector<MetricStatistics>& rows, std::size_t k, bool baseline) {
+        return rows.empty() ? std::string("-") : with_interval(baseline ? rows[k].baseline : rows[k].value, seed_free);
       };
-      auto pct = [](const std::vector<MetricStatistics>& rows, std::size_t k) {
-        return rows.empty() ? std::string("-") : pct_interval(rows[k]);
+      auto pct = [seed_free](const std::vector<MetricStatistics>& rows, std::size_t k) {
+        return rows.empty() ? std::string("-") : pct_interval(rows[k], seed_free);
       };
       const auto& any = !b.empty() ? b : !st.empty() ? st : fs;
       md << "| `" << metric << "` | " << value(any, m, true) << " | " << (start ? value(st, m, false) + " | " : "")
@@ -476,11 +480,16 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
      << "); positive is better. A set's figures are means over its members with the half-width of their 95% "
         "interval (Student's t); its improvements are paired, road by road, with their 95% interval in brackets. "
         "The paper's figures are for its own truck (MODEL.md 9).";
+  const bool spectral = spec.fidelity == Fidelity::spectral;
+  if (spectral)
+    md << " The figures here are spectral, so seed-free: the members of a set that differ only in their road seed "
+          "share one value, printed exactly and without an interval (it has no spread).";
   if (failsafe)
     md << " *Failsafe* is the best design's hardware with the valve held at the passive opening: the truck "
           "when the controller fails.";
   md << "\n";
-  scenario_sections(md, study, spec, names, base_name, base, best.result, start ? &start->result : nullptr, failsafe);
+  scenario_sections(md, study, spec, names, base_name, base, best.result, start ? &start->result : nullptr, failsafe,
+                    spectral);
 
   if (run.end.validated) {
     const ValidationView view = validation_view(study, spec);
@@ -511,12 +520,12 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
         for (std::size_t m = 0; m < t.size(); ++m) {
           if (std::find(headline.begin(), headline.end(), t[m].metric) == headline.end()) continue;
           md << "| " << tg.name << " (" << tg.members.size() << " / " << vg.members.size() << ") | `" << t[m].metric
-             << "` | " << pct_interval(t[m]) << " | " << pct_interval(v[m]) << " |\n";
+             << "` | " << pct_interval(t[m], spectral) << " | " << pct_interval(v[m]) << " |\n";
         }
       }
     }
     scenario_sections(md, view.study, view.spec, vnames, base_name, vbase, run.end.best, nullptr,
-                      run.end.has_failsafe ? &run.end.failsafe_validation : nullptr);
+                      run.end.has_failsafe ? &run.end.failsafe_validation : nullptr, false);
   } else {
     md << "\n## Validation\n\nThe study has no `[validation]` table: every figure above is about the roads "
           "the search was tuned on, and may not hold on others.\n";
