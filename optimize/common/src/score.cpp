@@ -82,6 +82,22 @@ void Scorer::gather(int metric, bool relative, const std::vector<int>& scenarios
   }
 }
 
+std::optional<studies::MeanInterval> Scorer::objective_interval(const PointResult& point) const {
+  if (point.status != RunStatus::ok || terms_.empty()) return std::nullopt;
+  for (const Term& term : terms_) {
+    if (term.aggregate.kind != Aggregate::mean || term.scenarios != terms_.front().scenarios) return std::nullopt;
+  }
+  std::vector<double> per_road, weights;
+  for (const int s : terms_.front().scenarios) {
+    double objective = 0.0;
+    for (const Term& term : terms_) objective += term.weight * (point.metrics[s][term.metric] / reference_[s][term.metric]);
+    if (!std::isfinite(objective)) return std::nullopt;
+    per_road.push_back(objective);
+    weights.push_back(weights_[s]);
+  }
+  return studies::mean_interval(per_road, weights);
+}
+
 double Scorer::term_value(int k, const PointResult& point) const {
   const Term& term = terms_[k];
   if (term.aggregate.kind == Aggregate::mean || term.aggregate.kind == Aggregate::worst) {

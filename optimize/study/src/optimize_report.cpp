@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -241,6 +242,13 @@ std::string objective_cell(const Score& score) {
   return fmt(score.objective, "%.5g") + (score.feasible ? "" : " (infeasible)");
 }
 
+// A simulated objective with its 95% interval over the roads in brackets, where it has one.
+std::string objective_cell(const Score& score, const std::optional<studies::MeanInterval>& interval) {
+  if (!score.ran || !interval || !interval->defined) return objective_cell(score);
+  return fmt(score.objective, "%.5g") + " [" + fmt(interval->low, "%.4g") + ", " + fmt(interval->high, "%.4g") + "]" +
+         (score.feasible ? "" : " (infeasible)");
+}
+
 // The spectral study's confirmation: each kept design's spectral and simulated objective
 // and rank, and how far the ranking held.
 // The constraints a score breaks, by name ("-" for none).
@@ -265,14 +273,28 @@ void confirmation_section(std::ostringstream& md, const OptimizeSpec& spec, cons
   }
   md << "The best design and " << c.rows.size() - 1 << " others spread over the spectral ranking of the "
      << "search's distinct designs are simulated on the same scenarios and scored against the simulated reference "
-     << "(objective " << fmt(c.reference_objective, "%.5g") << ").\n\n";
-  md << "| spectral rank | spectral objective | simulated objective | simulated rank | breaks (spectral) | breaks "
-        "(simulated) |\n|---:|---:|---:|---:|---|---|\n";
+     << "(objective " << fmt(c.reference_objective, "%.5g") << ").";
+  const bool intervals = std::any_of(c.intervals.begin(), c.intervals.end(), [](const auto& i) { return i && i->defined; });
+  if (intervals)
+    md << " In brackets the simulated objective's 95% interval over the roads (Student's t of the per-road "
+          "objective, each road's metrics over the reference's on that road: paired).";
+  // The validation column: only when the reference ran there too.
+  const bool validation = c.validated && c.validation_reference.status == RunStatus::ok;
+  if (validation)
+    md << " The validation column is the same designs simulated on the validation roads, against the reference "
+          "there (objective " << fmt(c.validation_reference_objective, "%.5g") << ").";
+  else if (c.validated)
+    md << " The reference did not run on the validation roads (" << c.validation_reference.reason
+       << "), so the designs are not scored there.";
+  md << "\n\n| spectral rank | spectral objective | simulated objective | simulated rank | "
+     << (validation ? "validation objective | " : "") << "breaks (spectral) | breaks (simulated) |\n|---:|---:|---:|---:|"
+     << (validation ? "---:|" : "") << "---|---|\n";
   for (std::size_t k = 0; k < c.rows.size(); ++k) {
     const LoggedEvaluation& row = run.evaluations[c.rows[k]];
-    md << "| " << c.spectral_ranks[k] << " | " << objective_cell(row.score) << " | " << objective_cell(c.scores[k])
-       << " | " << c.time_ranks[k] << " | " << broken(spec, row.score) << " | " << broken(spec, c.scores[k])
-       << " |\n";
+    md << "| " << c.spectral_ranks[k] << " | " << objective_cell(row.score) << " | "
+       << objective_cell(c.scores[k], c.intervals[k]) << " | " << c.time_ranks[k] << " | ";
+    if (validation) md << objective_cell(c.validation_scores[k], c.validation_intervals[k]) << " | ";
+    md << broken(spec, row.score) << " | " << broken(spec, c.scores[k]) << " |\n";
   }
   md << "\nRank correlation (Spearman) of the two rankings (feasible designs first, as the search ranks them): "
      << fmt(c.rank_correlation, "%.3f") << "; of the objectives alone: " << fmt(c.objective_correlation, "%.3f")
@@ -291,6 +313,10 @@ Json confirmation_json(const Names& names, const OptimizeRun& run) {
   out["objective_rank_correlation"] =
       std::isfinite(c.objective_correlation) ? Json(c.objective_correlation) : Json(nullptr);
   out["same_feasibility_verdict"] = c.same_verdict;
+  if (c.validated) {
+    out["validation_reference_status"] = run_status_name(c.validation_reference.status);
+    out["validation_reference_objective"] = c.validation_reference_objective;
+  }
   Json designs = Json::array();
   for (std::size_t k = 0; k < c.scores.size(); ++k) {
     const LoggedEvaluation& row = run.evaluations[c.rows[k]];
@@ -302,9 +328,18 @@ Json confirmation_json(const Names& names, const OptimizeRun& run) {
     d["spectral_feasible"] = row.score.feasible;
     d["time_rank"] = c.time_ranks[k];
     d["time_objective"] = c.scores[k].objective;
+    const auto& interval = c.intervals[k];
+    d["time_objective_ci95"] =
+        interval && interval->defined ? Json::array({interval->low, interval->high}) : Json(nullptr);
     d["time_feasible"] = c.scores[k].feasible;
     d["time_status"] = run_status_name(c.results[k].status);
     d["time_metrics"] = metrics_json(names, c.results[k]);
+    if (c.validated && c.validation_reference.status == RunStatus::ok) {
+      const auto& v = c.validation_intervals[k];
+      d["validation_objective"] = c.validation_scores[k].ran ? Json(c.validation_scores[k].objective) : Json(nullptr);
+      d["validation_objective_ci95"] = v && v->defined ? Json::array({v->low, v->high}) : Json(nullptr);
+      d["validation_feasible"] = c.validation_scores[k].feasible;
+    }
     designs.push_back(std::move(d));
   }
   out["designs"] = std::move(designs);

@@ -116,7 +116,29 @@ std::vector<std::pair<int, int>> confirmation_rows(const OptimizeRun& run, int c
   return rows;
 }
 
-Confirmation confirm(const OptimizeSpec& spec, const DesignProblem& problem, const StudyEvaluator& evaluator,
+// The confirmed designs and the reference on the validation roads (a study with
+// [validation]), scored there against the simulated reference.
+void validate_confirmation(const studies::Study& study, const OptimizeSpec& spec, cluster::CellExecutor& executor,
+                           int threads, const std::vector<Candidate>& designs, Confirmation& out) {
+  const ValidationView view = validation_view(study, spec);
+  if (view.empty()) return;
+  const DesignProblem validation(view.study, view.spec);
+  std::vector<Candidate> batch{validation.study_candidate(spec.objective.reference)};
+  batch.insert(batch.end(), designs.begin(), designs.end());
+  auto results = SimulatorEvaluator(validation, executor, threads).run(batch);
+  out.validated = true;
+  out.validation_reference = results.front();
+  if (out.validation_reference.status != RunStatus::ok) return;  // the report says so
+  const Scorer scorer(view.spec, validation.metric_names(), validation.scenario_names(), out.validation_reference);
+  out.validation_reference_objective = scorer.reference_objective();
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    out.validation_scores.push_back(scorer.score(results[k]));
+    out.validation_intervals.push_back(scorer.objective_interval(results[k]));
+  }
+}
+
+Confirmation confirm(const studies::Study& study, const OptimizeSpec& spec, const DesignProblem& problem,
+                     const StudyEvaluator& evaluator, cluster::CellExecutor& executor, int threads,
                      OptimizeRun& run) {
   Confirmation out;
   std::vector<Candidate> batch{problem.study_candidate(spec.objective.reference)};
@@ -134,8 +156,10 @@ Confirmation confirm(const OptimizeSpec& spec, const DesignProblem& problem, con
   std::vector<double> spectral_order, time_order;
   for (std::size_t k = 1; k < results.size(); ++k) {
     out.scores.push_back(scorer.score(results[k]));
+    out.intervals.push_back(scorer.objective_interval(results[k]));
     out.results.push_back(std::move(results[k]));
   }
+  validate_confirmation(study, spec, executor, threads, std::vector<Candidate>(batch.begin() + 1, batch.end()), out);
   std::vector<int> by_time(out.scores.size());
   std::iota(by_time.begin(), by_time.end(), 0);
   std::stable_sort(by_time.begin(), by_time.end(),
@@ -287,7 +311,8 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
   result.speed.time_seconds = evaluator.time_tally().seconds;
   if (result.best >= 0)
     result.end = evaluate_end(study, spec, problem, evaluator, executor, result, options.threads);
-  if (result.best >= 0 && spec.fidelity == Fidelity::spectral) result.confirmation = confirm(spec, problem, evaluator, result);
+  if (result.best >= 0 && spec.fidelity == Fidelity::spectral)
+    result.confirmation = confirm(study, spec, problem, evaluator, executor, options.threads, result);
   result.cpu_time_s = process_cpu_time_s() - cpu_start_s;
   return result;
 }

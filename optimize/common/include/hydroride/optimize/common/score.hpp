@@ -14,6 +14,7 @@
 // +1 on every constraint: the optimiser sees it as infeasible.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,13 @@ class Scorer {
   double failure_objective() const { return failure_objective_; }
   // Value of one term (before its weight) for a point that ran.
   double term_value(int term, const PointResult& point) const;
+  // The objective as a mean over roads with its 95% interval (studies::mean_interval of
+  // the per-scenario objective o_s = sum_k weight_k metric_k(x, s) / metric_k(ref, s),
+  // with the scenarios' weights): paired with the reference road by road by
+  // construction, its mean the objective to rounding. Only when every term is a mean
+  // over the same scenarios (then the objective is exactly that mean); nullopt
+  // otherwise, or when the point did not run.
+  std::optional<studies::MeanInterval> objective_interval(const PointResult& point) const;
 
  private:
   struct Term { int metric; double weight; std::vector<int> scenarios; studies::AggregateSpec aggregate; };

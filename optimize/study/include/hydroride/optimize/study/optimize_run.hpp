@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,8 +55,18 @@ struct Confirmation {
   std::vector<int> spectral_ranks;  // 1-based, among the search rows that ran, by `better`
   std::vector<PointResult> results; // simulated, parallel to rows
   std::vector<Score> scores;        // against the simulated reference
+  // The simulated objective's 95% interval over the roads, paired with the reference
+  // (Scorer::objective_interval); none where the objective's terms do not allow it.
+  std::vector<std::optional<studies::MeanInterval>> intervals;
   PointResult reference;
   double reference_objective = 0.0;
+  // With [validation]: the same designs and the reference simulated on the validation
+  // roads, scored against the reference there (parallel to rows).
+  bool validated = false;
+  PointResult validation_reference;
+  double validation_reference_objective = 0.0;
+  std::vector<Score> validation_scores;
+  std::vector<std::optional<studies::MeanInterval>> validation_intervals;
   std::vector<int> time_ranks;      // 1-based, among the confirmed designs by `better`
   double rank_correlation = 0.0;    // Spearman of the two rankings (feasibility first)
   double objective_correlation = 0.0;  // Spearman of the two objectives, feasibility aside
