@@ -253,6 +253,32 @@ TEST_CASE("one member gives a mean without an interval") {
   CHECK_FALSE(mean_interval({7.5, 9.0}, {1.0, 0.0}).defined);
 }
 
+TEST_CASE("members that all share one value give that value exactly, with no spread") {
+  // A seed-free (spectral) figure repeated over a set's seeds: the weighted sum rounds
+  // away from it, which printed as "0.7787 ± 9.9e-17".
+  for (const double value : {0.7786553746318818, 0.1, 1.0 / 3.0, 0.06836245230083392}) {
+    for (const std::size_t n : {3u, 7u, 8u, 16u}) {
+      const std::vector<double> values(n, value);
+      const std::vector<double> weights(n, 0.3);
+      const MeanInterval i = mean_interval(values, weights);
+      INFO(value << " x " << n);
+      CHECK(i.constant);
+      CHECK(i.mean == value);
+      CHECK(i.std == 0.0);
+      CHECK(i.low == value);
+      CHECK(i.high == value);
+      CHECK(i.half_width == 0.0);
+      CHECK(weighted_std(values, weights) == 0.0);
+      const MeanInterval paired = paired_improvement_interval(values, std::vector<double>(n, 0.9));
+      CHECK(paired.constant);
+      CHECK(paired.half_width == 0.0);
+    }
+  }
+  const MeanInterval varied = mean_interval({1.0, 1.0, 1.0 + 1e-15});
+  CHECK_FALSE(varied.constant);
+  CHECK(varied.std > 0.0);
+}
+
 TEST_CASE("a weighted mean interval uses n_eff and a fractional t") {
   // Values 1, 3 with weights 1, 3: mean 2.5, std sqrt(2), n_eff 1.6, t with 0.6 dof.
   const MeanInterval interval = mean_interval({1.0, 3.0}, {1.0, 3.0});

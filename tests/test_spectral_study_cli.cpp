@@ -1,6 +1,8 @@
 // Studies with fidelity = "spectral" end to end: an optimize run on the linear model
 // writes its confirmation and speed, gives the same best.json at 1 and 2 threads, and
-// continues a log cut mid-row to the uninterrupted run's files; a spectral Pareto front
+// continues a log cut mid-row to the uninterrupted run's files; its confirmation gives
+// each simulated objective its interval and, with [validation], the validation roads'
+// objective, and a seed-only set's spectral figures print once without an interval; a spectral Pareto front
 // is simulated at the end; a spectral uncertainty study runs; what has no spectral form (a bump scenario, a peak metric, an on-off law,
 // a simulated term in a spectral study) is one line naming the file, key and value, and
 // exit code 2, for optimize and pareto alike.
@@ -149,6 +151,45 @@ TEST_CASE("a spectral design study reports its confirmation and speed, and resum
   REQUIRE(code == 0);
   CHECK(read_text(cut / "best.json") == read_text(two / "best.json"));
   CHECK(without_times(cut / "evaluations.csv") == without_times(two / "evaluations.csv"));
+}
+
+TEST_CASE("a spectral study's confirmation gives each simulated objective its interval over the roads, and the "
+          "validation roads' objective; its seed-free figures print without intervals") {
+  // Three seeds of one road (one spectral answer) and the empty truck, with validation roads.
+  const std::string text = with(with(kStudy, "[design.orifice_front]",
+                                     "[scenario_set.c_set]\ntemplate = \"c_loaded\"\ngrid = { seed = \"1..3\" }\n"
+                                     "[validation]\nseeds = \"201..202\"\n[design.orifice_front]"),
+                                "scenarios = [\"c_loaded\", \"c_empty\"]", "scenarios = [\"c_set\", \"c_empty\"]");
+  const std::string study = write_study("intervals.toml", text);
+  const fs::path out = kDir / "intervals";
+  fs::remove_all(out);
+  int code = -1;
+  const std::string output = optimize(study, out, code, "--threads 2 --set optimize.max_evaluations=12");
+  INFO(output);
+  REQUIRE(code == 0);
+  const auto best = nlohmann::json::parse(read_text(out / "best.json"));
+  const auto& confirmation = best.at("time_domain_confirmation");
+  CHECK(confirmation.at("validation_reference_status") == "ok");
+  REQUIRE(confirmation.at("designs").size() >= 3);
+  for (const auto& design : confirmation.at("designs")) {
+    INFO(design.dump());
+    for (const char* side : {"time", "validation"}) {
+      const double objective = design.at(std::string(side) + "_objective").get<double>();
+      const auto& interval = design.at(std::string(side) + "_objective_ci95");
+      REQUIRE(interval.is_array());
+      CHECK(interval[0].get<double>() <= objective);
+      CHECK(objective <= interval[1].get<double>());
+      CHECK(interval[0].get<double>() < interval[1].get<double>());  // simulated roads differ
+    }
+  }
+  const std::string summary = read_text(out / "summary.md");
+  CHECK_THAT(summary, Catch::Contains("| validation objective |") && Catch::Contains("95% interval over the roads"));
+  // The set's spectral figures: the one value its three seeds share, no interval of noise.
+  const auto table = summary.find("### c_set");
+  REQUIRE(table != std::string::npos);
+  const std::string section = summary.substr(table, summary.find("###", table + 3) - table);
+  CHECK_THAT(section, !Catch::Contains("±") && Catch::Contains("| `rms_heave_acc_mps2` |"));
+  CHECK_THAT(summary, Catch::Contains("seed-free"));
 }
 
 TEST_CASE("what has no spectral form is one line naming the file, key and value, and exit code 2") {
