@@ -174,8 +174,8 @@ TEST_CASE("on one linear system the tabulated integrals equal the per-frequency 
     for (int i = 0; i < kCorners; ++i) {
       CHECK(fast.travel_m[i] == Approx(slow.travel_m[i]).epsilon(1e-10));
       CHECK(fast.tyre_load_ratio[i] == Approx(slow.tyre_load_ratio[i]).epsilon(1e-10));
-      // The iteration's own pass is spectral_rms's figure, bit for bit.
-      CHECK(velocities[i] == fast.travel_rate_mps[i]);
+      // The iteration's own pass (the compressions alone) is spectral_rms's figure.
+      CHECK(velocities[i] == Approx(fast.travel_rate_mps[i]).epsilon(1e-12));
     }
   }
 }

@@ -166,7 +166,10 @@ SpectralRms spectral_rms(const LinearTruck& truck, const LinearSystem& system, c
 
 std::array<double, kCorners> strut_velocity_rms(const LinearTruck& truck, const LinearSystem& system,
                                                 const SpectralGrid& grid) {
-  const TrackResponder tracks = responder(system, grid);
+  // The strut compressions alone: a third fewer products per frequency than all of q.
+  OutputRows compressions(kCorners, kLinearDof);
+  for (int i = 0; i < kCorners; ++i) compressions.row(i) = strut_deflection_gradient(truck, i).transpose();
+  const TrackResponder tracks(system, grid.frequency_Hz.front(), grid.frequency_Hz.back(), compressions);
   std::array<double, kCorners> rate{};
   for (std::size_t k = 0; k < grid.frequency_Hz.size(); ++k) {
     const double weight = grid.weight_m2[k];
@@ -174,9 +177,7 @@ std::array<double, kCorners> strut_velocity_rms(const LinearTruck& truck, const 
     const double f = grid.frequency_Hz[k];
     const TrackResponse r = tracks.at(f, grid.rear_delay[k]);
     const Complex iw(0.0, 2.0 * kPi * f);
-    for (int i = 0; i < kCorners; ++i)
-      rate[i] += track_power(weight, grid.coherence[k], iw * strut_travel(truck, r.left, i),
-                             iw * strut_travel(truck, r.right, i));
+    for (int i = 0; i < kCorners; ++i) rate[i] += track_power(weight, grid.coherence[k], iw * r.left[i], iw * r.right[i]);
   }
   for (double& r : rate) r = std::sqrt(r);
   return rate;

@@ -28,8 +28,9 @@ auto track_input(const Columns& at_s, int front, int rear, Complex rear_delay) {
 
 }  // namespace
 
-TrackResponder::TrackResponder(const LinearSystem& system, double check_low_Hz, double check_high_Hz)
-    : system_(system) {
+TrackResponder::TrackResponder(const LinearSystem& system, double check_low_Hz, double check_high_Hz,
+                               const OutputRows& outputs)
+    : system_(system), outputs_(outputs) {
   constexpr int n = kLinearDof;
   Eigen::Matrix<double, kStates, kStates> a = Eigen::Matrix<double, kStates, kStates>::Zero();
   const LinearMatrix inv_mass = system.mass.inverse();
@@ -43,7 +44,7 @@ TrackResponder::TrackResponder(const LinearSystem& system, double check_low_Hz, 
   const Eigen::Matrix<Complex, kStates, kStates> v_inv = lu.inverse();
   if (!v_inv.allFinite()) return;
   eigenvalues_ = solver.eigenvalues();
-  shapes_ = v.topRows<n>();
+  shapes_ = outputs.cast<Complex>() * v.topRows<n>();
   // x' = A x + [0; M^-1 (K_r w + C_r w')]: the input enters through V^-1's velocity columns.
   const Eigen::Matrix<Complex, kStates, n> into = v_inv.rightCols<n>() * inv_mass.cast<Complex>();
   from_k_ = into * system.road_stiffness.cast<Complex>();
@@ -102,7 +103,7 @@ TrackResponse TrackResponder::direct(double frequency_Hz, Complex rear_delay) co
   tracks.col(0) = track_input(input, front_left, rear_left, rear_delay);
   tracks.col(1) = track_input(input, front_right, rear_right, rear_delay);
   const Eigen::Matrix<Complex, kLinearDof, 2> q = dynamic.partialPivLu().solve(tracks);
-  return {q.col(0), q.col(1)};
+  return {outputs_.cast<Complex>() * q.col(0), outputs_.cast<Complex>() * q.col(1)};
 }
 
 }  // namespace hydroride

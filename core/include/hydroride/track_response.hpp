@@ -13,7 +13,8 @@
 // modes at equal damping, as in four identical quarter cars) makes V ill-conditioned.
 //
 // Cost: building it, one 14x14 eigendecomposition and a few direct solves (tens of us);
-// at(), about 200 complex multiply-adds (modal) or a 7x7 complex LU (direct).
+// at(), about 60 + 28 r complex multiply-adds for r outputs (modal) or a 7x7 complex LU
+// (direct).
 #pragma once
 
 #include <Eigen/Dense>
@@ -23,9 +24,12 @@
 
 namespace hydroride {
 
-using TrackVector = Eigen::Matrix<std::complex<double>, kLinearDof, 1>;
+// Linear functions of q the caller wants (rows of at most kLinearDof), q itself by default:
+// the damper iteration asks for the four strut compressions only.
+using OutputRows = Eigen::Matrix<double, Eigen::Dynamic, kLinearDof, Eigen::RowMajor, kLinearDof, kLinearDof>;
+using TrackVector = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, kLinearDof, 1>;
 struct TrackResponse {
-  TrackVector left, right;  // q per metre of road height on the left / right track
+  TrackVector left, right;  // the outputs per metre of road height on the left / right track
 };
 
 inline constexpr double kModalCheckTolerance = 1e-9;
@@ -33,8 +37,9 @@ inline constexpr double kModalCheckTolerance = 1e-9;
 class TrackResponder {
  public:
   // `check_low_Hz`, `check_high_Hz`: the band the responses will be asked for (the check
-  // covers its ends).
-  TrackResponder(const LinearSystem& system, double check_low_Hz, double check_high_Hz);
+  // covers its ends); `outputs`: what at() returns, rows of linear functions of q.
+  TrackResponder(const LinearSystem& system, double check_low_Hz, double check_high_Hz,
+                 const OutputRows& outputs = OutputRows::Identity(kLinearDof, kLinearDof));
   TrackResponse at(double frequency_Hz, std::complex<double> rear_delay) const;
   // The direct solve, whatever the modal form would give (the reference, and the check).
   TrackResponse direct(double frequency_Hz, std::complex<double> rear_delay) const;
@@ -46,9 +51,11 @@ class TrackResponder {
   TrackResponse modal_at(double frequency_Hz, std::complex<double> rear_delay) const;
 
   LinearSystem system_;
+  OutputRows outputs_;
   bool modal_ = false;
   StateVector eigenvalues_;
-  Eigen::Matrix<std::complex<double>, kLinearDof, kStates> shapes_;    // V's q rows
+  // The outputs' modal shapes: outputs times V's q rows.
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, kStates, 0, kLinearDof, kStates> shapes_;
   Eigen::Matrix<std::complex<double>, kStates, kCorners> from_k_, from_c_;  // V^-1 [0; M^-1 K_r], C_r
 };
 
