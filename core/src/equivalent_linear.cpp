@@ -105,6 +105,45 @@ class AndersonStep {
 
 }  // namespace
 
+namespace {
+
+// A coarse grid for the first passes: a quarter of a full pass's cost, and a fixed point
+// within the full grid's tolerance of the full grid's on the reference truck (at 50
+// points per decade it is not: the full grid then takes 3 passes instead of 1). The full
+// grid's passes start there and decide.
+constexpr int kCoarsePointsPerDecade = 100;
+constexpr double kCoarseTolerance = 1e-4;
+
+// Iterates c (the statistical corners of e.damper_Nspm) on `grid` until no c_eq(sigma_v(c))
+// differs from its c by more than `tolerance`, counting passes into e.iterations.
+bool iterate_dampers(const LinearTruck& truck, const SpectralGrid& grid, const std::vector<int>& statistical,
+                     double tolerance, int max_iterations, EquivalentLinearSystem& e) {
+  const int n = static_cast<int>(statistical.size());
+  AndersonStep anderson(n);
+  Eigen::VectorXd x(n), f(n);
+  while (e.iterations < max_iterations) {
+    ++e.iterations;
+    const auto sigma = strut_velocity_rms(truck, e.system, grid);
+    double change = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const int i = statistical[j];
+      const double wanted =
+          statistical_damping_Nspm(truck.struts[i], truck.valve_opening[i], std::max(sigma[i], 1e-9));
+      change = std::max(change, std::abs(wanted - e.damper_Nspm[i]) / e.damper_Nspm[i]);
+      x[j] = std::log(e.damper_Nspm[i]);
+      f[j] = std::log(wanted) - x[j];
+    }
+    e.last_change = change;
+    const Eigen::VectorXd next = anderson.next(x, f);
+    for (int j = 0; j < n; ++j) e.damper_Nspm[statistical[j]] = std::exp(next[j]);
+    e.system = assemble_linear_system(truck, e.damper_Nspm);
+    if (change <= tolerance) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 EquivalentLinearSystem equivalent_linear_system(const LinearTruck& truck, const RoadSpectrum& road,
                                                 double speed_mps, double tolerance,
                                                 int max_iterations) {
@@ -125,31 +164,11 @@ EquivalentLinearSystem equivalent_linear_system(const LinearTruck& truck, const 
   e.system = assemble_linear_system(truck, e.damper_Nspm);
   if (!statistical.empty()) {
     // Each pass needs only the struts' velocities; every output waits for the last system.
-    e.converged = false;
-    const int n = static_cast<int>(statistical.size());
-    AndersonStep anderson(n);
-    Eigen::VectorXd x(n), f(n);
-    while (e.iterations < max_iterations) {
-      ++e.iterations;
-      const auto sigma = strut_velocity_rms(truck, e.system, grid);
-      double change = 0.0;
-      for (int j = 0; j < n; ++j) {
-        const int i = statistical[j];
-        const double wanted = statistical_damping_Nspm(truck.struts[i], truck.valve_opening[i],
-                                                       std::max(sigma[i], 1e-9));
-        change = std::max(change, std::abs(wanted - e.damper_Nspm[i]) / e.damper_Nspm[i]);
-        x[j] = std::log(e.damper_Nspm[i]);
-        f[j] = std::log(wanted) - x[j];
-      }
-      e.last_change = change;
-      const Eigen::VectorXd next = anderson.next(x, f);
-      for (int j = 0; j < n; ++j) e.damper_Nspm[statistical[j]] = std::exp(next[j]);
-      e.system = assemble_linear_system(truck, e.damper_Nspm);
-      if (change <= tolerance) {
-        e.converged = true;
-        break;
-      }
-    }
+    // The coarse passes only find a start: whether they settle does not matter, the full
+    // grid's passes decide.
+    const SpectralGrid coarse = spectral_grid(road, speed_mps, truck.wheelbase_m, kCoarsePointsPerDecade);
+    iterate_dampers(truck, coarse, statistical, std::max(tolerance, kCoarseTolerance), max_iterations, e);
+    e.converged = iterate_dampers(truck, grid, statistical, tolerance, max_iterations, e);
   }
   e.rms = spectral_rms(truck, e.system, grid);
   return e;

@@ -117,8 +117,11 @@ inline constexpr double kLinearisationTolerance = 1e-6;  // relative, every c_eq
 // steps in ln c (the plain step overshoots: c_eq grows as sigma_v, which falls roughly as
 // c^-1/2), until no c_eq(sigma_v(c)) differs from its c by more than `tolerance`
 // (relative); c then takes one more step, and `rms` is of that system. Each pass computes
-// the struts' velocities only (strut_velocity_rms), the last one every output, all on one
-// grid. Typically 4 to 6 passes for the reference truck's orifice dampers.
+// the struts' velocities only (strut_velocity_rms), first on a coarse grid (100 points per
+// decade) to a start, then on the full grid, which alone decides convergence; every
+// output once, on the full grid, for the last system. The reference truck's orifice
+// dampers take 3 coarse passes and 1 full one (the old damped iteration took 10 full
+// passes of every output); `iterations` counts both kinds.
 EquivalentLinearSystem equivalent_linear_system(const LinearTruck& truck, const RoadSpectrum& road,
                                                 double speed_mps,
                                                 double tolerance = kLinearisationTolerance,
