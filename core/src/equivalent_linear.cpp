@@ -33,25 +33,32 @@ const std::array<double, kGaussIntervals + 1>& gauss_shape() {
   return table;
 }
 
-}  // namespace
-
-double statistical_damping_Nspm(const StrutModel& strut, double opening, double sigma_v_mps) {
-  if (!(sigma_v_mps > 0.0)) throw std::invalid_argument("statistical_damping_Nspm: sigma must be > 0");
+// c_eq by Simpson's rule on every `stride`-th node of the full quadrature (stride 1: the
+// full rule; kGaussIntervals / stride must stay even).
+double statistical_damping(const StrutModel& strut, double opening, double sigma_v_mps, int stride) {
   // E[F v] = integral of F(v) v phi(v) dv by Simpson's rule on each side of v = 0 (where
   // the check valves switch).
   const auto& shape = gauss_shape();
-  const double h = kGaussReach * sigma_v_mps / kGaussIntervals;
+  const int intervals = kGaussIntervals / stride;
+  const double h = kGaussReach * sigma_v_mps / intervals;
   const double norm = 1.0 / (sigma_v_mps * std::sqrt(2.0 * kPi));
   double sum = 0.0;
   for (const double side : {1.0, -1.0}) {
-    for (int k = 0; k <= kGaussIntervals; ++k) {
+    for (int k = 0; k <= intervals; ++k) {
       const double v = side * k * h;
-      const double simpson = (k == 0 || k == kGaussIntervals) ? 1.0 : (k % 2 ? 4.0 : 2.0);
-      sum += simpson * strut.damper_force_N(v, opening) * v * (norm * shape[k]);
+      const double simpson = (k == 0 || k == intervals) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+      sum += simpson * strut.damper_force_N(v, opening) * v * (norm * shape[k * stride]);
     }
   }
   const double expectation = sum * h / 3.0;
   return expectation / (sigma_v_mps * sigma_v_mps);
+}
+
+}  // namespace
+
+double statistical_damping_Nspm(const StrutModel& strut, double opening, double sigma_v_mps) {
+  if (!(sigma_v_mps > 0.0)) throw std::invalid_argument("statistical_damping_Nspm: sigma must be > 0");
+  return statistical_damping(strut, opening, sigma_v_mps, 1);
 }
 
 namespace {
@@ -109,15 +116,20 @@ namespace {
 
 // A coarse grid for the first passes: a quarter of a full pass's cost, and a fixed point
 // within the full grid's tolerance of the full grid's on the reference truck (at 50
-// points per decade it is not: the full grid then takes 3 passes instead of 1). The full
-// grid's passes start there and decide.
+// points per decade it is not: the full grid then takes 3 passes instead of 1). Its c_eq
+// take every 10th node of the damper quadrature (a tenth of its force evaluations, a
+// difference far below kCoarseTolerance for a smooth law). The full grid's passes, with
+// the full quadrature, start there and decide.
 constexpr int kCoarsePointsPerDecade = 100;
 constexpr double kCoarseTolerance = 1e-4;
+constexpr int kCoarseQuadratureStride = 10;
+static_assert(kGaussIntervals % (2 * kCoarseQuadratureStride) == 0, "Simpson needs an even count");
 
 // Iterates c (the statistical corners of e.damper_Nspm) on `grid` until no c_eq(sigma_v(c))
-// differs from its c by more than `tolerance`, counting passes into e.iterations.
+// differs from its c by more than `tolerance`, counting passes into e.iterations; c_eq
+// by statistical_damping at `stride`.
 bool iterate_dampers(const LinearTruck& truck, const SpectralGrid& grid, const std::vector<int>& statistical,
-                     double tolerance, int max_iterations, EquivalentLinearSystem& e) {
+                     double tolerance, int stride, int max_iterations, EquivalentLinearSystem& e) {
   const int n = static_cast<int>(statistical.size());
   AndersonStep anderson(n);
   Eigen::VectorXd x(n), f(n);
@@ -128,7 +140,7 @@ bool iterate_dampers(const LinearTruck& truck, const SpectralGrid& grid, const s
     for (int j = 0; j < n; ++j) {
       const int i = statistical[j];
       const double wanted =
-          statistical_damping_Nspm(truck.struts[i], truck.valve_opening[i], std::max(sigma[i], 1e-9));
+          statistical_damping(truck.struts[i], truck.valve_opening[i], std::max(sigma[i], 1e-9), stride);
       change = std::max(change, std::abs(wanted - e.damper_Nspm[i]) / e.damper_Nspm[i]);
       x[j] = std::log(e.damper_Nspm[i]);
       f[j] = std::log(wanted) - x[j];
@@ -167,8 +179,9 @@ EquivalentLinearSystem equivalent_linear_system(const LinearTruck& truck, const 
     // The coarse passes only find a start: whether they settle does not matter, the full
     // grid's passes decide.
     const SpectralGrid coarse = spectral_grid(road, speed_mps, truck.wheelbase_m, kCoarsePointsPerDecade);
-    iterate_dampers(truck, coarse, statistical, std::max(tolerance, kCoarseTolerance), max_iterations, e);
-    e.converged = iterate_dampers(truck, grid, statistical, tolerance, max_iterations, e);
+    iterate_dampers(truck, coarse, statistical, std::max(tolerance, kCoarseTolerance), kCoarseQuadratureStride,
+                    max_iterations, e);
+    e.converged = iterate_dampers(truck, grid, statistical, tolerance, 1, max_iterations, e);
   }
   e.rms = spectral_rms(truck, e.system, grid);
   return e;
