@@ -19,8 +19,9 @@
 //   some terms are spectral, the spectral evaluator too for their spectral_<metric>
 //   columns. It keeps the time each side took, for the run's report of speed.
 //
-// Cost: one spectral cell is about ten spectral RMS integrals (kSpectralPointsPerDecade
-// points a decade, each a complex 7x7 solve); cells run in parallel over `threads`.
+// Cost: one spectral cell is about a millisecond on the reference truck (the damper
+// iteration's passes, then one RMS integral of every output: equivalent_linear_system);
+// cells run in parallel over `threads`.
 // Throws what the linear model threw (std::exception), after every thread has finished.
 #pragma once
 
