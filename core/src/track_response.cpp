@@ -53,6 +53,8 @@ TrackResponder::TrackResponder(const LinearSystem& system, double check_low_Hz, 
   // Trust the modal form only where it reproduces the direct solve.
   std::vector<double> checks = {check_low_Hz, check_high_Hz};
   for (int k = 0; k < kStates; ++k) {
+    // A conjugate pair once: its members share the frequency.
+    if (eigenvalues_[k].imag() < 0.0) continue;
     const double f = std::abs(eigenvalues_[k]) / (2.0 * kPi);
     if (f > check_low_Hz && f < check_high_Hz) checks.push_back(f);
   }
