@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -43,16 +44,18 @@ Names names_of(const studies::Study& study, const OptimizeSpec& spec) {
   return names;
 }
 
-// "0.1234 ± 0.0056" (the 95% half-width), or the mean alone for one member.
-std::string with_interval(const studies::MeanInterval& i, const char* format = "%.4g") {
-  if (!i.defined) return fmt(i.mean, format);
+// "0.1234 ± 0.0056" (the 95% half-width), or the mean alone for one member, and for a
+// seed-free figure (a spectral one: `seed_free`) that every member shares, which has no
+// spread to show.
+std::string with_interval(const studies::MeanInterval& i, bool seed_free, const char* format = "%.4g") {
+  if (!i.defined || (seed_free && i.constant)) return fmt(i.mean, format);
   return fmt(i.mean, format) + " ± " + fmt(i.half_width, "%.2g");
 }
 
-std::string pct_interval(const MetricStatistics& row) {
+std::string pct_interval(const MetricStatistics& row, bool seed_free = false) {
   if (!row.has_improvement) return "-";
   const auto& i = row.improvement_pct;
-  if (!i.defined) return fmt(i.mean, "%+.1f") + "%";
+  if (!i.defined || (seed_free && i.constant)) return fmt(i.mean, "%+.1f") + "%";
   return fmt(i.mean, "%+.1f") + "% [" + fmt(i.low, "%+.1f") + ", " + fmt(i.high, "%+.1f") + "]";
 }
 
@@ -183,10 +186,12 @@ std::string validation_violations(const OptimizeSpec& spec, const Score& score) 
 }
 
 // One table per group of scenarios: a lone scenario's values, a set's means with their
-// intervals and paired improvements.
+// intervals and paired improvements (`seed_free`: spectral figures, a value all members
+// share printed alone).
 void scenario_sections(std::ostringstream& md, const studies::Study& study, const OptimizeSpec& spec,
                        const Names& names, const std::string& base_name, const PointResult& base,
-                       const PointResult& best, const PointResult* start, const PointResult* failsafe) {
+                       const PointResult& best, const PointResult* start, const PointResult* failsafe,
+                       bool seed_free) {
   for (const auto& group : scenario_groups(names.groups)) {
     const bool set = group.members.size() > 1;
     const int first = group.members.front();
@@ -217,11 +222,11 @@ void scenario_sections(std::ostringstream& md, const studies::Study& study, cons
             p.baseline == base_name)
           paper = fmt(p.improvement_pct, "%+.2f") + "%";
       }
-      auto value = [](const std::vector<MetricStatistics>& rows, std::size_t k, bool baseline) {
-        return rows.empty() ? std::string("-") : with_interval(baseline ? rows[k].baseline : rows[k].value);
+      auto value = [seed_free](const std::vector<MetricStatistics>& rows, std::size_t k, bool baseline) {
+        return rows.empty() ? std::string("-") : with_interval(baseline ? rows[k].baseline : rows[k].value, seed_free);
       };
-      auto pct = [](const std::vector<MetricStatistics>& rows, std::size_t k) {
-        return rows.empty() ? std::string("-") : pct_interval(rows[k]);
+      auto pct = [seed_free](const std::vector<MetricStatistics>& rows, std::size_t k) {
+        return rows.empty() ? std::string("-") : pct_interval(rows[k], seed_free);
       };
       const auto& any = !b.empty() ? b : !st.empty() ? st : fs;
       md << "| `" << metric << "` | " << value(any, m, true) << " | " << (start ? value(st, m, false) + " | " : "")
@@ -235,6 +240,13 @@ void scenario_sections(std::ostringstream& md, const studies::Study& study, cons
 std::string objective_cell(const Score& score) {
   if (!score.ran) return "did not run";
   return fmt(score.objective, "%.5g") + (score.feasible ? "" : " (infeasible)");
+}
+
+// A simulated objective with its 95% interval over the roads in brackets, where it has one.
+std::string objective_cell(const Score& score, const std::optional<studies::MeanInterval>& interval) {
+  if (!score.ran || !interval || !interval->defined) return objective_cell(score);
+  return fmt(score.objective, "%.5g") + " [" + fmt(interval->low, "%.4g") + ", " + fmt(interval->high, "%.4g") + "]" +
+         (score.feasible ? "" : " (infeasible)");
 }
 
 // The spectral study's confirmation: each kept design's spectral and simulated objective
@@ -261,14 +273,28 @@ void confirmation_section(std::ostringstream& md, const OptimizeSpec& spec, cons
   }
   md << "The best design and " << c.rows.size() - 1 << " others spread over the spectral ranking of the "
      << "search's distinct designs are simulated on the same scenarios and scored against the simulated reference "
-     << "(objective " << fmt(c.reference_objective, "%.5g") << ").\n\n";
-  md << "| spectral rank | spectral objective | simulated objective | simulated rank | breaks (spectral) | breaks "
-        "(simulated) |\n|---:|---:|---:|---:|---|---|\n";
+     << "(objective " << fmt(c.reference_objective, "%.5g") << ").";
+  const bool intervals = std::any_of(c.intervals.begin(), c.intervals.end(), [](const auto& i) { return i && i->defined; });
+  if (intervals)
+    md << " In brackets the simulated objective's 95% interval over the roads (Student's t of the per-road "
+          "objective, each road's metrics over the reference's on that road: paired).";
+  // The validation column: only when the reference ran there too.
+  const bool validation = c.validated && c.validation_reference.status == RunStatus::ok;
+  if (validation)
+    md << " The validation column is the same designs simulated on the validation roads, against the reference "
+          "there (objective " << fmt(c.validation_reference_objective, "%.5g") << ").";
+  else if (c.validated)
+    md << " The reference did not run on the validation roads (" << c.validation_reference.reason
+       << "), so the designs are not scored there.";
+  md << "\n\n| spectral rank | spectral objective | simulated objective | simulated rank | "
+     << (validation ? "validation objective | " : "") << "breaks (spectral) | breaks (simulated) |\n|---:|---:|---:|---:|"
+     << (validation ? "---:|" : "") << "---|---|\n";
   for (std::size_t k = 0; k < c.rows.size(); ++k) {
     const LoggedEvaluation& row = run.evaluations[c.rows[k]];
-    md << "| " << c.spectral_ranks[k] << " | " << objective_cell(row.score) << " | " << objective_cell(c.scores[k])
-       << " | " << c.time_ranks[k] << " | " << broken(spec, row.score) << " | " << broken(spec, c.scores[k])
-       << " |\n";
+    md << "| " << c.spectral_ranks[k] << " | " << objective_cell(row.score) << " | "
+       << objective_cell(c.scores[k], c.intervals[k]) << " | " << c.time_ranks[k] << " | ";
+    if (validation) md << objective_cell(c.validation_scores[k], c.validation_intervals[k]) << " | ";
+    md << broken(spec, row.score) << " | " << broken(spec, c.scores[k]) << " |\n";
   }
   md << "\nRank correlation (Spearman) of the two rankings (feasible designs first, as the search ranks them): "
      << fmt(c.rank_correlation, "%.3f") << "; of the objectives alone: " << fmt(c.objective_correlation, "%.3f")
@@ -287,6 +313,10 @@ Json confirmation_json(const Names& names, const OptimizeRun& run) {
   out["objective_rank_correlation"] =
       std::isfinite(c.objective_correlation) ? Json(c.objective_correlation) : Json(nullptr);
   out["same_feasibility_verdict"] = c.same_verdict;
+  if (c.validated) {
+    out["validation_reference_status"] = run_status_name(c.validation_reference.status);
+    out["validation_reference_objective"] = c.validation_reference_objective;
+  }
   Json designs = Json::array();
   for (std::size_t k = 0; k < c.scores.size(); ++k) {
     const LoggedEvaluation& row = run.evaluations[c.rows[k]];
@@ -298,9 +328,18 @@ Json confirmation_json(const Names& names, const OptimizeRun& run) {
     d["spectral_feasible"] = row.score.feasible;
     d["time_rank"] = c.time_ranks[k];
     d["time_objective"] = c.scores[k].objective;
+    const auto& interval = c.intervals[k];
+    d["time_objective_ci95"] =
+        interval && interval->defined ? Json::array({interval->low, interval->high}) : Json(nullptr);
     d["time_feasible"] = c.scores[k].feasible;
     d["time_status"] = run_status_name(c.results[k].status);
     d["time_metrics"] = metrics_json(names, c.results[k]);
+    if (c.validated && c.validation_reference.status == RunStatus::ok) {
+      const auto& v = c.validation_intervals[k];
+      d["validation_objective"] = c.validation_scores[k].ran ? Json(c.validation_scores[k].objective) : Json(nullptr);
+      d["validation_objective_ci95"] = v && v->defined ? Json::array({v->low, v->high}) : Json(nullptr);
+      d["validation_feasible"] = c.validation_scores[k].feasible;
+    }
     designs.push_back(std::move(d));
   }
   out["designs"] = std::move(designs);
@@ -476,11 +515,16 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
      << "); positive is better. A set's figures are means over its members with the half-width of their 95% "
         "interval (Student's t); its improvements are paired, road by road, with their 95% interval in brackets. "
         "The paper's figures are for its own truck (MODEL.md 9).";
+  const bool spectral = spec.fidelity == Fidelity::spectral;
+  if (spectral)
+    md << " The figures here are spectral, so seed-free: the members of a set that differ only in their road seed "
+          "share one value, printed exactly and without an interval (it has no spread).";
   if (failsafe)
     md << " *Failsafe* is the best design's hardware with the valve held at the passive opening: the truck "
           "when the controller fails.";
   md << "\n";
-  scenario_sections(md, study, spec, names, base_name, base, best.result, start ? &start->result : nullptr, failsafe);
+  scenario_sections(md, study, spec, names, base_name, base, best.result, start ? &start->result : nullptr, failsafe,
+                    spectral);
 
   if (run.end.validated) {
     const ValidationView view = validation_view(study, spec);
@@ -511,12 +555,12 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
         for (std::size_t m = 0; m < t.size(); ++m) {
           if (std::find(headline.begin(), headline.end(), t[m].metric) == headline.end()) continue;
           md << "| " << tg.name << " (" << tg.members.size() << " / " << vg.members.size() << ") | `" << t[m].metric
-             << "` | " << pct_interval(t[m]) << " | " << pct_interval(v[m]) << " |\n";
+             << "` | " << pct_interval(t[m], spectral) << " | " << pct_interval(v[m]) << " |\n";
         }
       }
     }
     scenario_sections(md, view.study, view.spec, vnames, base_name, vbase, run.end.best, nullptr,
-                      run.end.has_failsafe ? &run.end.failsafe_validation : nullptr);
+                      run.end.has_failsafe ? &run.end.failsafe_validation : nullptr, false);
   } else {
     md << "\n## Validation\n\nThe study has no `[validation]` table: every figure above is about the roads "
           "the search was tuned on, and may not hold on others.\n";
