@@ -64,6 +64,17 @@ class ObjectiveScorer {
     return m;
   }
 
+  // Each objective's interval over the roads: a "sum" objective is its Scorer's, whose
+  // objective it is; a "rms" one has none.
+  ObjectiveIntervals intervals(const PointResult& result) const {
+    ObjectiveIntervals out;
+    for (std::size_t k = 0; k < scorers_.size(); ++k) {
+      if (spec_.objectives[k].combine == Combine::sum) out.push_back(scorers_[k].objective_interval(result));
+      else out.push_back(std::nullopt);
+    }
+    return out;
+  }
+
  private:
   const ParetoSpec& spec_;
   std::vector<Scorer> scorers_;
@@ -171,6 +182,7 @@ ParetoValidation validate_front(const studies::Study& study, const ParetoSpec& s
     Score first;
     const MultiScore score = scorer.score(results[k], first);
     const bool marker = k < run.markers.size();
+    if (!marker) out.point_intervals.push_back(scorer.intervals(results[k]));
     (marker ? out.markers : out.points).push_back(std::move(results[k]));
     (marker ? out.marker_scores : out.point_scores).push_back(score);
   }
@@ -198,6 +210,7 @@ FrontConfirmation confirm_front(const ParetoSpec& spec, const DesignProblem& pro
   for (std::size_t k = 1; k < results.size(); ++k) {
     Score first;
     out.scores.push_back(scorer.score(results[k], first));
+    out.intervals.push_back(scorer.intervals(results[k]));
     out.points.push_back(std::move(results[k]));
   }
   for (std::size_t a = 0; a < out.scores.size(); ++a) {

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,16 @@
 #include "hydroride/optimize/common/run_directory.hpp"
 #include "hydroride/optimize/pareto/pareto_method.hpp"
 #include "hydroride/optimize/pareto/pareto_spec.hpp"
+#include "hydroride/studies/set_statistics.hpp"
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/study_document.hpp"
 
 namespace hydroride::optimize {
+
+// Per objective: its 95% interval over the roads, paired with the reference
+// (Scorer::objective_interval); none for a "rms" objective (an RMS of means is not a mean
+// over roads) or one whose terms do not allow it, or a point that did not run.
+using ObjectiveIntervals = std::vector<std::optional<studies::MeanInterval>>;
 
 // A front and its quality against the study's reference point.
 struct FrontQuality {
@@ -56,17 +63,21 @@ struct ParetoValidation {
   bool ran = false;
   std::vector<PointResult> points, markers;     // parallel to front.points and markers
   std::vector<MultiScore> point_scores, marker_scores;
+  std::vector<ObjectiveIntervals> point_intervals;  // parallel to points
   std::vector<std::string> metric_names, scenario_names, groups;
   std::vector<double> weights;
 };
 
 // A spectral study's front simulated at the end (not logged): each front point and the
-// reference on the training scenarios, scored against the simulated reference.
+// reference on the training scenarios, scored against the simulated reference. Its
+// validation side is ParetoValidation: the validation roads are always simulated, so the
+// front's points there are already the confirmation's.
 struct FrontConfirmation {
   bool ran = false;
   PointResult reference;
   std::vector<PointResult> points;        // parallel to front.points
   std::vector<MultiScore> scores;
+  std::vector<ObjectiveIntervals> intervals;  // parallel to points
   int still_front = 0;                    // simulated points no other simulated point dominates
   int feasible = 0;                       // simulated points that keep every constraint
   std::vector<double> rank_correlation;   // per objective: Spearman, spectral against simulated
