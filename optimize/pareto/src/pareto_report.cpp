@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -95,6 +96,38 @@ std::string tuple(const std::vector<double>& values) {
   std::string text = "(";
   for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + fmt(values[i]);
   return text + ")";
+}
+
+// The same with each objective's 95% interval in brackets where it has one:
+// "(0.912 [0.88, 0.944], 1.03)".
+std::string tuple(const std::vector<double>& values, const ObjectiveIntervals& intervals) {
+  std::string text = "(";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    text += (i ? ", " : "") + fmt(values[i]);
+    const auto& interval = i < intervals.size() ? intervals[i] : std::nullopt;
+    if (interval && interval->defined) text += " [" + fmt(interval->low) + ", " + fmt(interval->high) + "]";
+  }
+  return text + ")";
+}
+
+bool any_interval(const std::vector<ObjectiveIntervals>& points) {
+  for (const auto& point : points) {
+    for (const auto& interval : point) {
+      if (interval && interval->defined) return true;
+    }
+  }
+  return false;
+}
+
+// Per objective name: [low, high], or null where the objective has no interval.
+Json intervals_json(const ParetoSpec& spec, const ObjectiveIntervals& intervals) {
+  Json out = Json::object();
+  for (std::size_t i = 0; i < spec.objectives.size(); ++i) {
+    const auto& interval = i < intervals.size() ? intervals[i] : std::nullopt;
+    out[spec.objectives[i].name] =
+        interval && interval->defined ? Json::array({interval->low, interval->high}) : Json(nullptr);
+  }
+  return out;
 }
 
 std::string join(const std::vector<std::string>& fields) {
@@ -268,10 +301,20 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
       correlation[spec.objectives[i].name] = number(c.rank_correlation[i]);
     confirmation["rank_correlation"] = correlation;
     Json simulated = Json::array();
-    for (std::size_t p = 0; p < c.scores.size(); ++p)
-      simulated.push_back({{"objectives", named(spec, c.scores[p].objectives)},
-                           {"feasible", c.scores[p].feasible},
-                           {"status", run_status_name(c.points[p].status)}});
+    for (std::size_t p = 0; p < c.scores.size(); ++p) {
+      Json point = {{"objectives", named(spec, c.scores[p].objectives)},
+                    {"objectives_ci95", intervals_json(spec, c.intervals[p])},
+                    {"feasible", c.scores[p].feasible},
+                    {"status", run_status_name(c.points[p].status)}};
+      // The validation roads' side, beside the training one as optimize's best.json has it.
+      if (run.validation.ran) {
+        const auto& v = run.validation;
+        point["validation_objectives"] = named(spec, v.point_scores[p].objectives);
+        point["validation_objectives_ci95"] = intervals_json(spec, v.point_intervals[p]);
+        point["validation_feasible"] = v.point_scores[p].feasible;
+      }
+      simulated.push_back(std::move(point));
+    }
     confirmation["points"] = simulated;
     json["time_domain_confirmation"] = confirmation;
   }
@@ -334,11 +377,23 @@ std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpe
     if (c.reference.status != RunStatus::ok) {
       md << "The reference did not run in the time domain (" << c.reference.reason << ").\n";
     } else {
-      md << "Every front point simulated on the same scenarios, against the simulated reference:\n\n"
-            "| point | spectral objectives | simulated objectives | feasible simulated |\n|---:|---|---|---|\n";
-      for (std::size_t p = 0; p < c.scores.size(); ++p)
+      const auto& v = run.validation;
+      md << "Every front point simulated on the same scenarios, against the simulated reference.";
+      if (any_interval(c.intervals) || (v.ran && any_interval(v.point_intervals)))
+        md << " In brackets a simulated objective's 95% interval over the roads (Student's t of the per-road "
+              "objective, each road's metrics over the reference's on that road: paired); a \"rms\" objective, "
+              "or one not a mean over the same scenarios in every term, has none.";
+      if (v.ran)
+        md << " The validation column is the same points simulated on the validation roads, against the reference "
+              "there (the Validation section's run).";
+      md << "\n\n| point | spectral objectives | simulated objectives | " << (v.ran ? "validation objectives | " : "")
+         << "feasible simulated |\n|---:|---|---|" << (v.ran ? "---|" : "") << "---|\n";
+      for (std::size_t p = 0; p < c.scores.size(); ++p) {
         md << "| " << p + 1 << " | " << tuple(run.evaluations[run.front.points[p]].objectives) << " | "
-           << tuple(c.scores[p].objectives) << " | " << (c.scores[p].feasible ? "yes" : "**no**") << " |\n";
+           << tuple(c.scores[p].objectives, c.intervals[p]) << " | ";
+        if (v.ran) md << tuple(v.point_scores[p].objectives, v.point_intervals[p]) << " | ";
+        md << (c.scores[p].feasible ? "yes" : "**no**") << " |\n";
+      }
       md << "\n" << c.feasible << " of " << c.scores.size() << " points keep their constraints when simulated, and "
          << c.still_front << " of them stay mutually non-dominated. Rank correlation (Spearman) of the spectral and "
          << "simulated objectives over the front:";

@@ -7,7 +7,11 @@
 //               each, by which point), the subproblems, and, when the peer ran, peer:
 //               algorithm, population, generations, evaluations, hypervolume, front_points;
 //               with [validation], each point's and marker's objectives, constraints and
-//               paired improvements on the held-out scenarios, and the warnings
+//               paired improvements on the held-out scenarios, and the warnings; for a
+//               spectral study, time_domain_confirmation: each front point simulated,
+//               its objectives with objectives_ci95 (per objective [low, high] over the
+//               roads, or null) and, with [validation], validation_objectives,
+//               validation_objectives_ci95 and validation_feasible
 //   summary.md  the same for reading
 // None of it depends on the machine, the thread count or interruptions (the run times
 // are in evaluations.csv only).
