@@ -2,10 +2,13 @@
 // writes its confirmation and speed, gives the same best.json at 1 and 2 threads, and
 // continues a log cut mid-row to the uninterrupted run's files; its confirmation gives
 // each simulated objective its interval and, with [validation], the validation roads'
-// objective, and a seed-only set's spectral figures print once without an interval; a spectral Pareto front
-// is simulated at the end; a spectral uncertainty study runs; what has no spectral form (a bump scenario, a peak metric, an on-off law,
-// a simulated term in a spectral study) is one line naming the file, key and value, and
-// exit code 2, for optimize and pareto alike.
+// objective, and a seed-only set's spectral figures print once without an interval; a
+// spectral Pareto front is simulated at the end, each point's simulated objectives with
+// their intervals (centred on them) and, with [validation], its validation roads'
+// objectives, the same at 1 and 2 threads; a spectral uncertainty study runs; what has no
+// spectral form (a bump scenario, a peak metric, an on-off law, a simulated term in a
+// spectral study) is one line naming the file, key and value, and exit code 2, for
+// optimize and pareto alike.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -329,6 +332,79 @@ enabled = false
   const double simulated = confirmation["points"][0]["objectives"]["ride"].get<double>();
   CHECK(simulated != spectral);
   CHECK(simulated == Approx(spectral).epsilon(0.3));
+  // The default attitude objective is an RMS of two means, not a mean over roads: no interval.
+  CHECK(confirmation["points"][0]["objectives_ci95"]["ride"].is_array());
+  CHECK(confirmation["points"][0]["objectives_ci95"]["attitude"].is_null());
   const std::string summary = read_text(out / "summary.md");
   CHECK_THAT(summary, Catch::Contains("## Time-domain confirmation") && Catch::Contains("Speed of this session: "));
+}
+
+TEST_CASE("a spectral Pareto front's confirmation gives each simulated objective its interval over the roads, and "
+          "the validation roads' objectives, the same at 1 and 2 threads") {
+  // Three seeds of one road and the empty truck, two "sum" objectives, validation roads.
+  const std::string study = kStudy;
+  const std::string text = with(study.substr(0, study.find("[optimize]")), "[design.orifice_front]",
+                                "[scenario_set.c_set]\ntemplate = \"c_loaded\"\ngrid = { seed = \"1..3\" }\n"
+                                "[validation]\nseeds = \"201..202\"\n[design.orifice_front]") +
+                           R"([pareto]
+controller = "tuned"
+fidelity = "spectral"
+scenarios = ["c_set", "c_empty"]
+reference_point = [1.5, 1.5]
+methods = ["screen", "weighted"]
+[[pareto.objective]]
+name = "heave"
+terms = [{ metric = "rms_heave_acc_mps2" }]
+[[pareto.objective]]
+name = "pitch"
+terms = [{ metric = "rms_pitch_acc_radps2" }]
+[pareto.screen]
+points = 12
+[pareto.weighted]
+divisions = 2
+evaluations = 8
+[pareto.peer]
+enabled = false
+)";
+  const std::string file = write_study("front_intervals.toml", text);
+  const fs::path one = kDir / "front_one", two = kDir / "front_two";
+  int code = -1;
+  for (const auto& [dir, threads] : {std::pair{one, 1}, std::pair{two, 2}}) {
+    fs::remove_all(dir);
+    const std::string output = fixtures::run_command(
+        "pareto " + file + " --out " + dir.string() + " --threads " + std::to_string(threads), code);
+    INFO(output);
+    REQUIRE(code == 0);
+  }
+  CHECK(read_text(one / "front.json") == read_text(two / "front.json"));
+  // summary.md up to its speed line, the one figure of the machine.
+  const auto before_speed = [](const std::string& text) { return text.substr(0, text.find("Speed of this session")); };
+  CHECK(before_speed(read_text(one / "summary.md")) == before_speed(read_text(two / "summary.md")));
+
+  const auto front = nlohmann::json::parse(read_text(two / "front.json"));
+  const auto& points = front.at("time_domain_confirmation").at("points");
+  REQUIRE(points.size() == front.at("front_points").get<std::size_t>());
+  REQUIRE(points.size() >= 1);
+  for (const auto& point : points) {
+    INFO(point.dump());
+    for (const char* side : {"", "validation_"}) {
+      for (const char* objective : {"heave", "pitch"}) {
+        const double value = point.at(std::string(side) + "objectives").at(objective).get<double>();
+        const auto& interval = point.at(std::string(side) + "objectives_ci95").at(objective);
+        REQUIRE(interval.is_array());
+        CHECK(interval[0].get<double>() <= value);
+        CHECK(value <= interval[1].get<double>());
+        CHECK(interval[0].get<double>() < interval[1].get<double>());  // simulated roads differ
+        // Student's t about the per-road objectives' mean, which is this objective: centred
+        // on it (bracketing alone lets another objective's wide interval pass).
+        CHECK((interval[0].get<double>() + interval[1].get<double>()) / 2.0 == Approx(value).epsilon(1e-9));
+      }
+    }
+  }
+  // The validation column is the Validation section's run of the same points.
+  for (std::size_t p = 0; p < points.size(); ++p)
+    CHECK(points[p].at("validation_objectives") == front.at("points")[p].at("validation").at("objectives"));
+  const std::string summary = read_text(two / "summary.md");
+  const std::string section = summary.substr(summary.find("## Time-domain confirmation"));
+  CHECK_THAT(section, Catch::Contains("| validation objectives |") && Catch::Contains("95% interval over the roads"));
 }
