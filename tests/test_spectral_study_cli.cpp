@@ -183,6 +183,9 @@ TEST_CASE("a spectral study's confirmation gives each simulated objective its in
       CHECK(interval[0].get<double>() <= objective);
       CHECK(objective <= interval[1].get<double>());
       CHECK(interval[0].get<double>() < interval[1].get<double>());  // simulated roads differ
+      // Student's t about the per-road objectives' mean, which is this objective: centred
+      // on it (an interval of another design or side would not be).
+      CHECK(0.5 * (interval[0].get<double>() + interval[1].get<double>()) == Approx(objective).epsilon(1e-9));
     }
   }
   const std::string summary = read_text(out / "summary.md");
