@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -260,6 +259,7 @@ nlohmann::ordered_json time_with_and_without(const Scenario& scenario, const std
 // The cost on one and on all threads, and on one thread with a body point on the truck
 // (a cab: its DEL counter runs with the frame metrics; its RMS keys run in both).
 void run_frame_cost(const BenchOptions& options) {
+  const studies::RunDirectoryLock lock(options.out, "bench");
   const double load_before = load_average();
   auto document = studies::StudyDocument::from_string(kReferenceScenario, "<bench scenario>");
   document.merge_under(studies::StudyDocument::embedded_reference_truck());
@@ -288,9 +288,8 @@ void run_frame_cost(const BenchOptions& options) {
       {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()},
                    {"load_average_1min_before", load_before}, {"load_average_1min_after", load_average()}}},
   };
-  std::filesystem::create_directories(options.out);
   const auto file = std::filesystem::path(options.out) / "bench_frame_metrics.json";
-  std::ofstream(file) << result.dump(2) << "\n";
+  studies::write_file_atomically(file, result.dump(2) + "\n");
   std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
 }
 
