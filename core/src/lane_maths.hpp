@@ -54,9 +54,9 @@ template <bool kFused>
 
 // The tyre's force (MODEL.md 2): k (h - zu) + c (h' - zu') + F_static, and it cannot
 // pull (>= 0), as the absolute force and its deviation from F_static. The kernel fuses the
-// damping product into the deviation and floors that at -F_static (`neg_static_N`, kept
-// premultiplied); the reference adds F_static first, floors the absolute force at 0 and
-// takes the deviation back off it.
+// damping product into the deviation and floors that at -F_static (`neg_static_N`, which
+// the kernel negates in place, exactly); the reference adds F_static first, floors the
+// absolute force at 0 and takes the deviation back off it.
 struct TyreForce {
   double absolute_N, deviation_N;
 };
