@@ -155,6 +155,41 @@ TEST_CASE("the incremental counter gives the offline count at any point, its res
   CHECK(largest_residue < 64);  // flat in run length: no stored history
 }
 
+TEST_CASE("advance() with its turning points pushed later counts as add() does") {
+  // The batched kernel's way: it finds the turns sample by sample and pushes them in
+  // batches, the pushes of two signals interleaved.
+  std::mt19937_64 random(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Counter direct_a({3.0}), direct_b({5.0, 3.0}, true), later_a({3.0}), later_b({5.0, 3.0}, true);
+  std::vector<std::pair<Counter*, double>> waiting;
+  double a = 0.0, b = 0.0;
+  long turns = 0;
+  for (int k = 0; k < 50000; ++k) {
+    a = 0.95 * a + normal(random);
+    b = 0.99 * b + normal(random);
+    direct_a.add(a);
+    direct_b.add(b);
+    double point = 0.0;
+    if (later_a.advance(a, point)) waiting.emplace_back(&later_a, point);
+    if (later_b.advance(b, point)) waiting.emplace_back(&later_b, point);
+    if (waiting.size() >= 300 || k == 49999) {
+      turns += static_cast<long>(waiting.size());
+      for (const auto& [counter, turning_point] : waiting) counter->push(turning_point);
+      waiting.clear();
+    }
+  }
+  CHECK(turns > 10000);  // a real test: many batches of many turns
+  CHECK(later_a.damage_sum(0) == direct_a.damage_sum(0));  // the same sums in the same order
+  CHECK(later_b.damage_sum(0) == direct_b.damage_sum(0));
+  CHECK(later_b.damage_sum(1) == direct_b.damage_sum(1));
+  const std::vector<Cycle> cycles = later_b.cycles(), expected = direct_b.cycles();
+  REQUIRE(cycles.size() == expected.size());
+  for (std::size_t k = 0; k < cycles.size(); ++k) {
+    CHECK(cycles[k].range == expected[k].range);
+    CHECK(cycles[k].count == expected[k].count);
+  }
+}
+
 TEST_CASE("a range-mean matrix keeps every count") {
   const std::vector<Cycle> cycles = count_cycles({-2, 1, -3, 5, -1, 3, -4, 4, -2});
   const Matrix m = bin_cycles(cycles, 18, 4);  // ranges in bins of 0.5, means of 0.5 over [-1, 1]

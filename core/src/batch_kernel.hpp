@@ -167,7 +167,7 @@ class BlockKernel {
   }
   // z - x theta at the axle of corner i (both corners of an axle sit at the same x).
   [[gnu::always_inline]] inline double axle_point(int i, int l, double z, double theta) const {
-    return at_axle<true>(a_.x[i][l], z, theta);
+    return at_axle<true>(a_.axle_x[i >> 1][l], z, theta);
   }
   // The body's accelerations of lane l from its four strut force deviations.
   [[gnu::always_inline]] inline void body_acc(int l, const double (&dev)[kCorners], double q1, double q2,
@@ -277,7 +277,7 @@ void BlockKernel<W, kFast>::body_acc(int l, const double (&dev)[kCorners], doubl
                                      const Drive& d, double& heave, double& pitch, double& roll) const {
   double x[kCorners], y[kCorners];
   for (int i = 0; i < kCorners; ++i) {
-    x[i] = a_.x[i][l];
+    x[i] = a_.axle_x[i >> 1][l];
     y[i] = a_.y[i][l];
   }
   const BodyAccelerations acc =
@@ -461,7 +461,7 @@ void BlockKernel<W, kFast>::control_pass(const BlockForces<W>& f, const Drive& d
     double x[kCorners], y[kCorners], spring_dev[kCorners];
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      x[i] = a_.x[i][l];
+      x[i] = a_.axle_x[i >> 1][l];
       y[i] = a_.y[i][l];
       spring_dev[i] = f.spring_dev[i][l];
     }
@@ -470,7 +470,7 @@ void BlockKernel<W, kFast>::control_pass(const BlockForces<W>& f, const Drive& d
                                              s.q[2][l], d.ax_mps2, d.ay_mps2);
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
-      const double zsd = body_at_corner<true>(a_.x[i][l], a_.y[i][l], s.qd[0][l], s.qd[1][l], s.qd[2][l]);
+      const double zsd = body_at_corner<true>(x[i], y[i], s.qd[0][l], s.qd[1][l], s.qd[2][l]);
       const double v = f.velocity[i][l];
       const double hold = x_cmd_[i][l];
       const CornerGains k{a_.k_body[i][l], a_.k_wheel[i][l],     a_.k_heave[i][l],   a_.k_pitch[i][l],
@@ -556,7 +556,8 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
     if (sums_.frame_on() && in_window) sums_.add_frame(a_, forces, roads[0], d[0].x_m);
     if (has_points_) {
       for (int l = 0; l < count_; ++l)
-        accumulate_points(lanes_[l], {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, wk, in_window);
+        accumulate_points(lanes_[l], {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, wk, in_window,
+                          &sums_.deferred());
     }
     if (series) record(*series, t, d[0], k1, forces, roads[0]);
     alignas(kLaneAlignment) double sum[W];

@@ -34,8 +34,10 @@ template <int W>
 struct alignas(kLaneAlignment) BlockArrays {
   using Lanes = double[W];
   using CornerLanes = double[kCorners][W];
-  // Body and corners.
-  CornerLanes x, y, inv_unsprung, tyre_k, tyre_c, tyre_static, strut_static, inv_tau;
+  // Body and corners. The x of an axle once, not once a corner: a block's step reads about
+  // as many lines as the L1 cache holds (an array of W = 16 lanes is 2 lines a corner).
+  double axle_x[2][W];  // the front and the rear axle's x (both corners of an axle share it)
+  CornerLanes y, inv_unsprung, tyre_k, tyre_c, tyre_static, strut_static, inv_tau;
   Lanes inv_sprung, inv_pitch, inv_roll, sprung_h_pitch, sprung_h_roll, weight_h_pitch, weight_h_roll;
   // Strut coefficients (fast kind), premultiplied as strut_law::gas_and_orifice() takes them.
   CornerLanes s_static, s_max, piston_area, volume0, co_volume, lock_volume, gas_A1, attraction_A1,
@@ -51,7 +53,6 @@ struct alignas(kLaneAlignment) BlockArrays {
   // Puts a prepared lane's coefficients in column l.
   void pack(int l, const LaneConfig& c) {
     for (int i = 0; i < kCorners; ++i) {
-      x[i][l] = c.x[i & ~1];  // the axle's x (both its corners have it; see at_axle())
       y[i][l] = c.y[i];
       inv_unsprung[i][l] = c.inv_unsprung[i];
       tyre_k[i][l] = c.tyre_k[i];
@@ -96,6 +97,7 @@ struct alignas(kLaneAlignment) BlockArrays {
       k_net_pitch[i][l] = g.net_pitch[i];
       k_net_roll[i][l] = g.net_roll[i];
     }
+    for (int axle = 0; axle < 2; ++axle) axle_x[axle][l] = c.x[2 * axle];
     mode[l] = c.gains.mode;
     inv_sprung[l] = c.inv_sprung;
     inv_pitch[l] = c.inv_pitch_inertia;

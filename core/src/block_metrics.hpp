@@ -14,11 +14,16 @@
 #include <limits>
 
 #include "block_layout.hpp"
+#include "deferred_pushes.hpp"
 #include "hydroride/frame_loads.hpp"
 #include "hydroride/iso2631.hpp"
 #include "hydroride/rainflow.hpp"
 #include "metric_sums.hpp"
 #include "step_inputs.hpp"
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 namespace hydroride::detail {
 
@@ -68,6 +73,10 @@ class BlockMetricSums {
  public:
   BlockMetricSums(Lane* lanes, int count) {
     for (int j = 0; j < kStrutPoints; ++j) strut_bit_[j] = std::uint64_t{1} << j;
+    room_ = kPoints + 8;  // DeferredPushes::add8 writes eight entries
+    for (int l = 0; l < count; ++l) {
+      if (lanes[l].config.fatigue.enabled) room_ += static_cast<int>(lanes[l].config.points.size());
+    }
     for (int l = 0; l < W; ++l) {
       const bool counted = l < count && lanes[l].config.fatigue.enabled;
       frame_on_ = frame_on_ || counted;
@@ -88,8 +97,11 @@ class BlockMetricSums {
   void add_frame(const BlockArrays<W>& a, const BlockForces<W>& f, const CornerRoad& road, double x_m);
   // The Wk-weighted heave acceleration of lane l at the last sample.
   double weighted(int l) const { return metrics_.weighted[l]; }
-  // Hands the turning points waiting in pending_ to their counters, in the order they came.
-  void flush_turns();
+  // The pushes that wait (the turning points of the frame's channels, and of the body
+  // points' counters, which the kernel hands here after add_frame()).
+  DeferredPushes& deferred() { return deferred_; }
+  // Hands the turning points waiting in deferred() to their counters, in the order they came.
+  void flush_turns() { deferred_.flush(); }
   // Hands the block's sums to a lane's accumulator, for finish_metrics(); the window ended
   // with the front axle at end_x_m. After flush_turns().
   void store(int l, Accumulator& a, double end_x_m) const;
@@ -112,6 +124,14 @@ class BlockMetricSums {
   // leaves as they are; advance_turns() moves them on to this step's samples.
   [[gnu::always_inline]] inline Turns turn_tests(const double* strut_samples, const double* twist_N) const;
   [[gnu::always_inline]] inline void advance_turns(const double* strut_samples, const double* twist_N);
+  // With AVX-512 (and whole vectors of lanes): turn_tests(), the queueing of the turned
+  // points and advance_turns() in one pass of eight points at a time, the turned points
+  // compressed into the queue (DeferredPushes::add8) rather than found bit by bit in a
+  // loop whose exit no predictor learns (that loop cost a block about 2.5% of its time).
+#if defined(__AVX512F__)
+  static constexpr bool kVectorTurns = W % 8 == 0;
+  [[gnu::always_inline]] inline void vector_turns(const double* strut_samples, const double* twist_N);
+#endif
 
   BlockMetrics<W> metrics_;
   BlockFrame<W> frame_;
@@ -119,16 +139,12 @@ class BlockMetricSums {
   bool frame_on_ = false;  // some lane counts its frame loads
   Turns counted_;  // the bits of the counted points
   alignas(kLaneAlignment) std::uint64_t strut_bit_[kStrutPoints];  // 1 << j, point j's bit
-  struct PendingTurn {
-    double point;
-    rainflow::Counter* counter;
-  };
-  // Flushed when a full step of turns might not fit: every few hundred steps (a block's
-  // points turn about twice a step); shorter batches cost the kernel more cache misses.
-  static constexpr int kPendingTurns = 1024;
-  static_assert(kPendingTurns > kPoints);
-  PendingTurn pending_[kPendingTurns];
-  int pending_count_ = 0;
+  // The pushes wait for a batch: flushed when a step's worth of turns might not fit, every
+  // five hundred steps (a block's points turn about twice a step); shorter batches cost the
+  // kernel more cache misses (DeferredPushes).
+  DeferredPushes deferred_;
+  int room_ = 0;  // entries a step may write: every point's, the body points'
+  static_assert(DeferredPushes::kCapacity > 2 * kPoints);
 };
 
 template <int W>
@@ -218,26 +234,57 @@ void BlockMetricSums<W>::frame_pass(const BlockArrays<W>& __restrict a, const Bl
     }
     return;
   }
-  // Every channel of every lane through rainflow::passes_turn's test (turn_tests()).
+  // The turned points wait in deferred_ (see DeferredPushes), in the order of the points.
+  deferred_.make_room(room_);
+#if defined(__AVX512F__)
+  if constexpr (kVectorTurns) {
+    vector_turns(strut_samples, twist_N);
+    return;
+  }
+#endif
+  // Every channel of every lane through rainflow::passes_turn's test (turn_tests()), and
+  // the turned points queued (about two of a block's points turn in a step). One loop over
+  // both words: its exit is a branch no predictor learns, so one loop costs one miss a
+  // step, not one a word.
   const Turns turned = turn_tests(strut_samples, twist_N);
-  const double* before = m.last;
-  // The points wait in a list (written in order) and go to their counters in long
-  // batches: each counter is heap memory of its own lane, and reaching one in the middle
-  // of the step's work missed the cache at nearly every turn; a batch of many steps'
-  // turns reaches each counter several times while its lines are in cache. One loop
-  // over both words: its exit is a branch no predictor can learn (about two points of a
-  // block turn in a step, at random), so one loop costs one miss a step, not one a word.
   std::uint64_t struts = turned.struts & counted_.struts, twist = turned.twist & counted_.twist;
+  const double* before = m.last;
   while ((struts | twist) != 0) {
     const bool strut = struts != 0;
     const int j = strut ? std::countr_zero(struts) : kStrutPoints + std::countr_zero(twist);
-    pending_[pending_count_++] = {before[j], counter_[j]};
+    deferred_.add(before[j], counter_[j], true);
     struts &= struts - 1;  // 0 stays 0
     twist = strut ? twist : twist & (twist - 1);
   }
   advance_turns(strut_samples, twist_N);
-  if (pending_count_ > kPendingTurns - kPoints) flush_turns();
 }
+
+#if defined(__AVX512F__)
+template <int W>
+void BlockMetricSums<W>::vector_turns(const double* __restrict strut_samples, const double* __restrict twist_N) {
+  double* __restrict last = frame_.last;
+  double* __restrict slope = frame_.slope;
+  const __m512d zero = _mm512_setzero_pd();
+  int queued = deferred_.size();
+  // Eight points at a time, rainflow::passes_turn's operations as they are.
+  const auto pass = [&](const double* samples, int j) {
+    const __m512d sample = _mm512_loadu_pd(samples), before = _mm512_loadu_pd(last + j);
+    const __m512d was = _mm512_loadu_pd(slope + j), step = _mm512_sub_pd(sample, before);
+    const __m512i counters = _mm512_loadu_si512(counter_ + j);
+    const __mmask8 turned = _mm512_cmp_pd_mask(_mm512_mul_pd(step, was), zero, _CMP_LT_OQ) &
+                            _mm512_test_epi64_mask(counters, counters);  // and counted
+    queued = deferred_.add8(queued, before, counters, turned);
+    // slope = step != 0 ? step : slope (unordered: a NaN step is not 0, as in C++).
+    _mm512_storeu_pd(slope + j, _mm512_mask_blend_pd(_mm512_cmp_pd_mask(step, zero, _CMP_NEQ_UQ), was, step));
+    _mm512_storeu_pd(last + j, sample);
+  };
+#pragma GCC unroll 8
+  for (int j = 0; j < kStrutPoints; j += 8) pass(strut_samples + j, j);
+#pragma GCC unroll 2
+  for (int l = 0; l < W; l += 8) pass(twist_N + l, kStrutPoints + l);
+  deferred_.resize(queued);
+}
+#endif
 
 template <int W>
 typename BlockMetricSums<W>::Turns BlockMetricSums<W>::turn_tests(const double* __restrict strut_samples,
@@ -262,12 +309,6 @@ void BlockMetricSums<W>::advance_turns(const double* __restrict strut_samples, c
   double* __restrict slope = frame_.slope;
   for (int j = 0; j < kStrutPoints; ++j) rainflow::advance_turn(strut_samples[j], last[j], slope[j]);
   for (int l = 0; l < W; ++l) rainflow::advance_turn(twist_N[l], last[kStrutPoints + l], slope[kStrutPoints + l]);
-}
-
-template <int W>
-void BlockMetricSums<W>::flush_turns() {
-  for (int n = 0; n < pending_count_; ++n) pending_[n].counter->push(pending_[n].point);
-  pending_count_ = 0;
 }
 
 template <int W>

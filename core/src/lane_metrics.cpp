@@ -40,7 +40,7 @@ double accumulate(Lane& lane, const std::array<double, 3>& body_acc, const Corne
 }
 
 void accumulate_points(Lane& lane, const std::array<double, 3>& body_acc, const WkFilter& wk,
-                       bool in_window) {
+                       bool in_window, DeferredPushes* deferred) {
   const LaneConfig& c = lane.config;
   Accumulator& a = lane.acc;
   const double heave = body_acc[0], pitch = body_acc[1], roll = body_acc[2];
@@ -54,7 +54,15 @@ void accumulate_points(Lane& lane, const std::array<double, 3>& body_acc, const 
       const double lateral = -g.h_m * roll, longitudinal = g.h_m * pitch;
       add_square<false>(a.points[p].sum_lateral2, lateral);
       add_square<false>(a.points[p].sum_longitudinal2, longitudinal);
-      if (c.fatigue.enabled) a.points[p].vertical_counter.add(vertical);
+      if (!c.fatigue.enabled) continue;
+      rainflow::Counter& counter = a.points[p].vertical_counter;
+      if (deferred) {
+        double point = 0.0;
+        const bool turned = counter.advance(vertical, point);
+        deferred->add(point, &counter, turned);
+      } else {
+        counter.add(vertical);
+      }
     }
   }
 }

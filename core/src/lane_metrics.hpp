@@ -10,6 +10,7 @@
 
 #include <array>
 
+#include "deferred_pushes.hpp"
 #include "lane.hpp"
 
 namespace hydroride::detail {
@@ -20,9 +21,11 @@ namespace hydroride::detail {
 double accumulate(Lane& lane, const std::array<double, 3>& body_acc, const CornerForces& f,
                   const WkFilter& wk, double dt, bool in_window);
 // The body points' part of accumulate(), in plain arithmetic in both paths (the batched
-// kernel calls it for its lanes' points).
+// kernel calls it for its lanes' points). With `deferred`, the points' rainflow counters'
+// pushes wait there (the batched kernel's, which has made room for them); without, they
+// are done at once.
 void accumulate_points(Lane& lane, const std::array<double, 3>& body_acc, const WkFilter& wk,
-                       bool in_window);
+                       bool in_window, DeferredPushes* deferred = nullptr);
 // The frame loads of one in-window sample: strut forces, the road heights under the
 // corners, the front axle's position.
 void accumulate_frame(Lane& lane, const CornerForces& f, const double (&road_height_m)[kCorners],

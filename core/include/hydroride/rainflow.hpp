@@ -67,6 +67,17 @@ class alignas(64) Counter {
     if (passes_turn(sample, last_, slope_)) push(previous);
   }
 
+  // add() without its push: true when the sample before `sample` was a turning point, which
+  // `turning_point` receives, for the caller to push later (in the order they came).
+  bool advance(double sample, double& turning_point) {
+    if (!started_) {
+      start(sample);
+      return false;
+    }
+    turning_point = last_;
+    return passes_turn(sample, last_, slope_);
+  }
+
   // The pieces of add() for a caller that detects the turns itself (the batched kernel):
   // the first sample, each turning point, and the detection's state at the end.
   void start(double first_sample);
