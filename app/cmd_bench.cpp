@@ -219,7 +219,7 @@ nlohmann::ordered_json time_with_and_without(const Scenario& scenario, const std
                                              int threads, int repeats, const std::string& what) {
   auto without = with;
   for (Candidate& c : without) c.truck.fatigue.enabled = false;
-  std::vector<double> on_wall, off_wall, on_cpu, off_cpu, cost_wall, cost_cpu;
+  std::vector<double> on_wall, off_wall, on_cpu, off_cpu, cost_wall, cost_cpu, loss_cpu;
   for (int r = 0; r < repeats; ++r) {
     progress("frame metrics on and off, " + what + ", " + std::to_string(threads) + " thread(s), turn " +
              std::to_string(r + 1));
@@ -237,6 +237,7 @@ nlohmann::ordered_json time_with_and_without(const Scenario& scenario, const std
     off_cpu.push_back(off.cpu_s);
     cost_wall.push_back(100.0 * (on.wall_s / off.wall_s - 1.0));
     cost_cpu.push_back(100.0 * (on.cpu_s / off.cpu_s - 1.0));
+    loss_cpu.push_back(100.0 * (1.0 - off.cpu_s / on.cpu_s));  // of the evaluations per CPU second
   }
   const double n = static_cast<double>(with.size());
   auto range = [](const std::vector<double>& v) {
@@ -253,6 +254,13 @@ nlohmann::ordered_json time_with_and_without(const Scenario& scenario, const std
       {"cost_pct_cpu_range", range(cost_cpu)},
       {"cost_pct_wall_per_turn", cost_wall},
       {"cost_pct_cpu_per_turn", cost_cpu},
+      // The share of the throughput the metrics take, 1 - (evaluations/s with)/(without):
+      // a cost of +c% in time is c/(1 + c/100)% of the throughput.
+      {"throughput_loss_pct_cpu_median", median(loss_cpu)},
+      // The fastest turn of each against the other's: a host's spells only slow a run, so
+      // the fastest are the least disturbed.
+      {"cost_pct_cpu_fastest", 100.0 * (*std::min_element(on_cpu.begin(), on_cpu.end()) /
+                                            *std::min_element(off_cpu.begin(), off_cpu.end()) - 1.0)},
   };
 }
 
