@@ -162,11 +162,13 @@ TEST_CASE("advance() with its turning points pushed later counts as add() does")
   std::normal_distribution<double> normal(0.0, 1.0);
   Counter direct_a({3.0}), direct_b({5.0, 3.0}, true), later_a({3.0}), later_b({5.0, 3.0}, true);
   std::vector<std::pair<Counter*, double>> waiting;
+  std::vector<double> signal_a;
   double a = 0.0, b = 0.0;
   long turns = 0;
   for (int k = 0; k < 50000; ++k) {
     a = 0.95 * a + normal(random);
     b = 0.99 * b + normal(random);
+    signal_a.push_back(a);
     direct_a.add(a);
     direct_b.add(b);
     double point = 0.0;
@@ -180,6 +182,8 @@ TEST_CASE("advance() with its turning points pushed later counts as add() does")
   }
   CHECK(turns > 10000);  // a real test: many batches of many turns
   CHECK(later_a.damage_sum(0) == direct_a.damage_sum(0));  // the same sums in the same order
+  // The one-exponent counter (its own code for the closing) against the offline count.
+  CHECK(direct_a.damage_sum(0) == damage_sum(count_cycles(signal_a), 3.0));
   CHECK(later_b.damage_sum(0) == direct_b.damage_sum(0));
   CHECK(later_b.damage_sum(1) == direct_b.damage_sum(1));
   const std::vector<Cycle> cycles = later_b.cycles(), expected = direct_b.cycles();

@@ -553,7 +553,6 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
       }
     }
     sums_.add(a_, k1, forces, wk, dt, in_window);
-    if (sums_.frame_on() && in_window) sums_.add_frame(a_, forces, roads[0], d[0].x_m);
     if (has_points_) {
       for (int l = 0; l < count_; ++l)
         accumulate_points(lanes_[l], {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, wk, in_window,
@@ -588,6 +587,7 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
         }
       }
     }
+    if (sums_.frame_on() && in_window) sums_.add_frame(a_, forces, roads[0], d[0].x_m);
     advance_drive(d, dt, x, u);
   }
   sums_.flush_turns();

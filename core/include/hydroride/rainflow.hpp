@@ -89,6 +89,7 @@ class alignas(64) Counter {
     if (size_ == stack_.size()) grow();
     double* s = stack_.data();
     s[size_++] = turning_point;
+    if (!general_ && size_ > 3) close_without_branch(s);
     // Step 2-3: X the newest range, Y the one before it; stop while X < Y.
     while (size_ >= 3) {
       const std::size_t n = size_;
@@ -138,6 +139,20 @@ class alignas(64) Counter {
     close_general(a, b, range, count);
   }
   void close_general(double a, double b, double range, double count);
+  // Step 4 once, as selects rather than a branch (for the one exponent, off the starting
+  // point): whether a turn closes a cycle is a coin no predictor learns (a random load
+  // closes one at about every other push), and the loop in push() then branches only on
+  // a second closure, which is rare. The same operations as close() and step 4.
+  void close_without_branch(double* s) {
+    const std::size_t n = size_;
+    const double x = distance(s[n - 1], s[n - 2]), y = distance(s[n - 2], s[n - 3]);
+    const bool closes = !(x < y);
+    double power = y;
+    for (int k = 1; k < first_power_; ++k) power *= y;
+    fast_sum_ = closes ? fast_sum_ + 1.0 * power : fast_sum_;
+    s[n - 3] = closes ? s[n - 1] : s[n - 3];
+    size_ = closes ? n - 2 : n;
+  }
   void grow();  // doubles the stack's room
   Counter ended() const;  // a copy with the last sample pushed as the end point
 
