@@ -140,9 +140,9 @@ class alignas(64) Counter {
   }
   void close_general(double a, double b, double range, double count);
   // Step 4 once, as selects rather than a branch (for the one exponent, off the starting
-  // point): whether a turn closes a cycle is a coin no predictor learns (a random load
-  // closes one at about every other push), and the loop in push() then branches only on
-  // a second closure, which is rare. The same operations as close() and step 4.
+  // point): whether a turn closes a cycle is a coin no predictor learns, and the loop in
+  // push() then branches only on whether a second one closes. The same operations as
+  // close() and step 4.
   void close_without_branch(double* s) {
     const std::size_t n = size_;
     const double x = distance(s[n - 1], s[n - 2]), y = distance(s[n - 2], s[n - 3]);
