@@ -3,6 +3,7 @@
 // benchmark itself, never asserted here.)
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -42,4 +43,30 @@ TEST_CASE("bench writes bench.json with its figures, consistent with each other"
   }
   CHECK(bench.at("machine").at("cores").get<int>() >= 1);
   CHECK(!bench.at("machine").at("cpu_model").get<std::string>().empty());
+}
+
+TEST_CASE("bench --frame-cost writes each case's cost, its share of the throughput and the fastest turns'") {
+  const auto dir = fixtures::scratch_dir("hydroride_test_bench_frame");
+  std::filesystem::remove_all(dir);
+  int code = -1;
+  const std::string output =
+      fixtures::run_command("bench --frame-cost --candidates 4 --repeats 3 --threads 2 --out " + dir.string(), code);
+  INFO(output);
+  REQUIRE(code == 0);
+  std::ifstream in(dir / "bench_frame_metrics.json");
+  const auto bench = nlohmann::json::parse(in);
+  REQUIRE(bench.at("runs").size() == 3);  // 1 thread, 2 threads, 1 thread with a cab point
+  for (const auto& [name, run] : bench.at("runs").items()) {
+    INFO(name);
+    REQUIRE(run.at("cost_pct_cpu_per_turn").size() == 3);
+    // A time cost of c% takes c / (1 + c/100)% of the throughput, and the transform is
+    // monotone, so the medians of three turns correspond.
+    const double cost = run.at("cost_pct_cpu_median");
+    CHECK(run.at("throughput_loss_pct_cpu_median").get<double>() ==
+          Approx(100.0 * (1.0 - 1.0 / (1.0 + cost / 100.0))).margin(1e-9));
+    CHECK(std::isfinite(run.at("cost_pct_cpu_fastest").get<double>()));
+    const double with_ms = run.at("cpu_ms_per_eval_with"), without_ms = run.at("cpu_ms_per_eval_without");
+    CHECK(with_ms > 0.0);
+    CHECK(without_ms > 0.0);
+  }
 }
