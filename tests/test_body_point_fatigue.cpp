@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 
 #include "../core/src/lane_metrics.hpp"
 #include "hydroride/constants.hpp"
@@ -93,6 +94,35 @@ TEST_CASE("the body points' DEL of the batched kernel agrees with the reference 
       CHECK(batch[k].metric(key) > 0.0);
       CHECK(batch[k].metric(key) == Approx(reference.metric(key)).epsilon(1e-10));
       CHECK(batch[k].metric(key) == lone.metric(key));  // a candidate's numbers do not depend on its block
+    }
+  }
+}
+
+TEST_CASE("a block with more body points than its push queue holds a step of counts them at once, the same") {
+  // 30 points a lane, 480 in a block of 16: past half the queue, so their pushes are done
+  // at once (BlockMetricSums::point_queue) while the frame channels' still wait.
+  TruckParams truck = fixtures::reference_truck();
+  for (int p = 0; p < 30; ++p) {
+    std::string name = "p";
+    name += std::to_string(p);
+    truck.points.push_back({name, -1.0 + 0.25 * p, 1.5 - 0.1 * p, 4.0});
+  }
+  const Scenario scenario = fixtures::iso_scenario('D', 30 / 3.6, 4.0, 1.0, 7);
+  std::vector<Candidate> candidates;
+  for (int k = 0; k < 16; ++k) {
+    Candidate c{truck, fixtures::controller(ControlLaw::skyhook)};
+    c.controller.c_sky_front_Nspm = 1.0e5 + 2.0e4 * k;
+    candidates.push_back(c);
+  }
+  const std::vector<RunResult> batch = simulate_batch(scenario, candidates, 2);
+  for (const int k : {0, 15}) {
+    INFO("candidate " << k);
+    REQUIRE(batch[k].status == RunStatus::ok);
+    const RunResult lone = simulate(scenario, candidates[k]);
+    for (const char* key : {"p0_vertical_acc_del_mps2", "p29_vertical_acc_del_mps2", "twist_del_N"}) {
+      INFO(key);
+      CHECK(batch[k].metric(key) > 0.0);
+      CHECK(batch[k].metric(key) == lone.metric(key));
     }
   }
 }

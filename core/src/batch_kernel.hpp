@@ -553,10 +553,11 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
       }
     }
     sums_.add(a_, k1, forces, wk, dt, in_window);
+    if (sums_.frame_on() && in_window) sums_.make_room_for_step();
     if (has_points_) {
       for (int l = 0; l < count_; ++l)
         accumulate_points(lanes_[l], {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, wk, in_window,
-                          &sums_.deferred());
+                          sums_.point_queue());
     }
     if (series) record(*series, t, d[0], k1, forces, roads[0]);
     alignas(kLaneAlignment) double sum[W];

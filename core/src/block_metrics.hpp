@@ -73,10 +73,12 @@ class BlockMetricSums {
  public:
   BlockMetricSums(Lane* lanes, int count) {
     for (int j = 0; j < kStrutPoints; ++j) strut_bit_[j] = std::uint64_t{1} << j;
-    room_ = kPoints + 8;  // DeferredPushes::add8 writes eight entries
+    int points = 0;
     for (int l = 0; l < count; ++l) {
-      if (lanes[l].config.fatigue.enabled) room_ += static_cast<int>(lanes[l].config.points.size());
+      if (lanes[l].config.fatigue.enabled) points += static_cast<int>(lanes[l].config.points.size());
     }
+    points_queued_ = kPoints + 8 + points <= DeferredPushes::kCapacity / 2;
+    room_ = kPoints + 8 + (points_queued_ ? points : 0);  // DeferredPushes::add8 writes eight entries
     for (int l = 0; l < W; ++l) {
       const bool counted = l < count && lanes[l].config.fatigue.enabled;
       frame_on_ = frame_on_ || counted;
@@ -97,9 +99,13 @@ class BlockMetricSums {
   void add_frame(const BlockArrays<W>& a, const BlockForces<W>& f, const CornerRoad& road, double x_m);
   // The Wk-weighted heave acceleration of lane l at the last sample.
   double weighted(int l) const { return metrics_.weighted[l]; }
-  // The pushes that wait (the turning points of the frame's channels, and of the body
-  // points' counters, which the kernel hands here after add_frame()).
-  DeferredPushes& deferred() { return deferred_; }
+  // The pushes that wait: the turning points of the frame's channels, and of the body
+  // points' counters, which the kernel queues here. Each in-window step starts with
+  // make_room_for_step(), before anything of the step is queued.
+  void make_room_for_step() { deferred_.make_room(room_); }
+  // The queue for the body points' counters; null (push at once) for a block whose points
+  // are too many for one step's room in it.
+  DeferredPushes* point_queue() { return points_queued_ ? &deferred_ : nullptr; }
   // Hands the turning points waiting in deferred() to their counters, in the order they came.
   void flush_turns() { deferred_.flush(); }
   // Hands the block's sums to a lane's accumulator, for finish_metrics(); the window ended
@@ -143,7 +149,8 @@ class BlockMetricSums {
   // five hundred steps (a block's points turn about twice a step); shorter batches cost the
   // kernel more cache misses (DeferredPushes).
   DeferredPushes deferred_;
-  int room_ = 0;  // entries a step may write: every point's, the body points'
+  int room_ = 0;  // entries a step may write: every point's, the body points' if queued
+  bool points_queued_ = false;  // the body points' pushes wait in deferred_ too
   static_assert(DeferredPushes::kCapacity > 2 * kPoints);
 };
 
@@ -234,8 +241,8 @@ void BlockMetricSums<W>::frame_pass(const BlockArrays<W>& __restrict a, const Bl
     }
     return;
   }
-  // The turned points wait in deferred_ (see DeferredPushes), in the order of the points.
-  deferred_.make_room(room_);
+  // The turned points wait in deferred_ (see DeferredPushes), in the order of the points
+  // (the step made room for them, make_room_for_step()).
 #if defined(__AVX512F__)
   if constexpr (kVectorTurns) {
     vector_turns(strut_samples, twist_N);
