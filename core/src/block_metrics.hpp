@@ -106,7 +106,7 @@ class BlockMetricSums {
   // The queue for the body points' counters; null (push at once) for a block whose points
   // are too many for one step's room in it.
   DeferredPushes* point_queue() { return points_queued_ ? &deferred_ : nullptr; }
-  // Hands the turning points waiting in deferred() to their counters, in the order they came.
+  // Hands the turning points that wait to their counters, in the order they came.
   void flush_turns() { deferred_.flush(); }
   // Hands the block's sums to a lane's accumulator, for finish_metrics(); the window ended
   // with the front axle at end_x_m. After flush_turns().
