@@ -264,7 +264,7 @@ typename BlockKernel<W, kFast>::Corner BlockKernel<W, kFast>::corner(
   }
   c.strut_dev = c.spring_dev + c.damper;
   // The floor of the tyre's deviation, -static, negated here (exact) rather than kept as
-  // an array of its own: the block's arrays fill the L1 cache, and one more costs misses.
+  // an array of its own: one array fewer for the step to read.
   c.tyre_dev = tyre_force<true>(a_.tyre_k[i][l], a_.tyre_c[i][l], a_.tyre_static[i][l], -a_.tyre_static[i][l],
                                 road_height - zu, road_rate - zud)
                    .deviation_N;

@@ -34,8 +34,8 @@ template <int W>
 struct alignas(kLaneAlignment) BlockArrays {
   using Lanes = double[W];
   using CornerLanes = double[kCorners][W];
-  // Body and corners. The x of an axle once, not once a corner: a block's step reads about
-  // as many lines as the L1 cache holds (an array of W = 16 lanes is 2 lines a corner).
+  // Body and corners; the x of an axle once, not once a corner (two arrays fewer for the
+  // step to read).
   double axle_x[2][W];  // the front and the rear axle's x (both corners of an axle share it)
   CornerLanes y, inv_unsprung, tyre_k, tyre_c, tyre_static, strut_static, inv_tau;
   Lanes inv_sprung, inv_pitch, inv_roll, sprung_h_pitch, sprung_h_roll, weight_h_pitch, weight_h_roll;

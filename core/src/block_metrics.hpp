@@ -58,8 +58,7 @@ struct alignas(kLaneAlignment) BlockFrame {
   // Each channel's last sample and slope (rainflow::passes_turn's state). A turning point
   // is the sample before the newest: a step tests every point first, takes the turned
   // ones' points from `last`, then moves `last` and `slope` on (one buffer, not two taken
-  // in turn: the kernel's step already fills the L1 cache, and every line more costs it
-  // misses of its own).
+  // in turn: fewer lines for the step to touch).
   // Point k W + l is channel k of lane l.
   double last[kFatigueChannels * W]{};
   double slope[kFatigueChannels * W]{};
@@ -143,8 +142,9 @@ class BlockMetricSums {
   BlockFrame<W> frame_;
   rainflow::Counter* counter_[kPoints];  // point j's counter; null: its lane is not counted
   bool frame_on_ = false;  // some lane counts its frame loads
-  Turns counted_;  // the bits of the counted points
-  alignas(kLaneAlignment) std::uint64_t strut_bit_[kStrutPoints];  // 1 << j, point j's bit
+  // The portable turn pass's: the bits of the counted points, and 1 << j, point j's bit.
+  Turns counted_;
+  alignas(kLaneAlignment) std::uint64_t strut_bit_[kStrutPoints];
   // The pushes wait for a batch: flushed when a step's worth of turns might not fit, every
   // five hundred steps (a block's points turn about twice a step); shorter batches cost the
   // kernel more cache misses (DeferredPushes).
