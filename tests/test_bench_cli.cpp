@@ -12,16 +12,24 @@
 #include "sim_fixtures.hpp"
 #include "scratch_dir.hpp"
 
-TEST_CASE("bench writes bench.json with its figures, consistent with each other") {
-  const auto dir = fixtures::scratch_dir("hydroride_test_bench");
+namespace {
+
+// Runs `bench <options> --out <a scratch dir>` and reads the JSON file it writes.
+nlohmann::json run_bench(const std::string& options, const std::string& scratch, const std::string& file) {
+  const auto dir = fixtures::scratch_dir(scratch);
   std::filesystem::remove_all(dir);
   int code = -1;
-  const std::string output =
-      fixtures::run_command("bench --candidates 8 --repeats 1 --threads 2 --out " + dir.string(), code);
+  const std::string output = fixtures::run_command("bench " + options + " --out " + dir.string(), code);
   INFO(output);
   REQUIRE(code == 0);
-  std::ifstream in(dir / "bench.json");
-  const auto bench = nlohmann::json::parse(in);
+  std::ifstream in(dir / file);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("bench writes bench.json with its figures, consistent with each other") {
+  const auto bench = run_bench("--candidates 8 --repeats 1 --threads 2", "hydroride_test_bench", "bench.json");
   CHECK(bench.at("candidates") == 8);
   CHECK(bench.at("threads") == 2);
   CHECK(bench.at("block_size").get<int>() >= 1);
@@ -46,15 +54,8 @@ TEST_CASE("bench writes bench.json with its figures, consistent with each other"
 }
 
 TEST_CASE("bench --frame-cost writes each case's cost, its share of the throughput and the fastest turns'") {
-  const auto dir = fixtures::scratch_dir("hydroride_test_bench_frame");
-  std::filesystem::remove_all(dir);
-  int code = -1;
-  const std::string output =
-      fixtures::run_command("bench --frame-cost --candidates 4 --repeats 3 --threads 2 --out " + dir.string(), code);
-  INFO(output);
-  REQUIRE(code == 0);
-  std::ifstream in(dir / "bench_frame_metrics.json");
-  const auto bench = nlohmann::json::parse(in);
+  const auto bench = run_bench("--frame-cost --candidates 4 --repeats 3 --threads 2", "hydroride_test_bench_frame",
+                               "bench_frame_metrics.json");
   REQUIRE(bench.at("runs").size() == 3);  // 1 thread, 2 threads, 1 thread with a cab point
   for (const auto& [name, run] : bench.at("runs").items()) {
     INFO(name);
