@@ -5,87 +5,82 @@ For every operating point (scenario, controller) in DIR/frequency_response.csv i
 draws, on log-log axes, the body accelerations (heave, pitch, roll), each body point's
 vertical acceleration, the front-left and rear-left suspension travel and dynamic tyre
 load, per metre of road height, one line per input pattern (in phase, left/right
-anti-phase, front left wheel alone), with the modes of DIR/modes.json marked:
-DIR/frequency_response_<scenario>_<controller>.png.
+anti-phase, front left wheel alone), with the modes of DIR/modes.json marked (grey
+lines) and listed in the spare panel: DIR/frequency_response_<scenario>_<controller>.png.
 
 Usage: plot_modes.py DIR
 """
 import argparse
-import csv
-import json
 import pathlib
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import plot_style as ps
 
-
-def read_rows(path):
-    with open(path, newline="") as f:
-        reader = csv.DictReader(f)
-        return reader.fieldnames, list(reader)
+CORNER_COLUMNS = ["front_left_travel_m_per_m", "rear_left_travel_m_per_m",
+                  "front_left_dyn_tyre_load_N_per_m", "rear_left_dyn_tyre_load_N_per_m"]
 
 
 def panels(columns):
-    fixed = [
-        ("heave_acc_mps2_per_m", "heave acc. [(m/s$^2$)/m]"),
-        ("pitch_acc_radps2_per_m", "pitch acc. [(rad/s$^2$)/m]"),
-        ("roll_acc_radps2_per_m", "roll acc. [(rad/s$^2$)/m]"),
-    ]
-    points = [(c, c.replace("_vertical_acc_mps2_per_m", "") + " vertical acc. [(m/s$^2$)/m]")
-              for c in columns if c.endswith("_vertical_acc_mps2_per_m")]
-    corners = [
-        ("front_left_travel_m_per_m", "front left travel [m/m]"),
-        ("rear_left_travel_m_per_m", "rear left travel [m/m]"),
-        ("front_left_dyn_tyre_load_N_per_m", "front left tyre load [N/m]"),
-        ("rear_left_dyn_tyre_load_N_per_m", "rear left tyre load [N/m]"),
-    ]
-    return fixed + points + corners
+    body = ["heave_acc_mps2_per_m", "pitch_acc_radps2_per_m", "roll_acc_radps2_per_m"]
+    points = [c for c in columns if c.endswith("_vertical_acc_mps2_per_m")]
+    return [c for c in body + points + CORNER_COLUMNS if c in columns]
+
+
+def modes_of(path):
+    """{(scenario, controller): modes} of modes.json, or {} without one."""
+    if not path.exists():
+        return {}
+    data = ps.read_json(path)
+    return {(op["scenario"], op["controller"]): op["modes"] for op in ps.field(data, path, "operating_points")}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("dir", type=pathlib.Path)
+    parser.add_argument("dir", type=pathlib.Path, help="the --out directory of hydroride modes")
     args = parser.parse_args()
-    columns, rows = read_rows(args.dir / "frequency_response.csv")
-    modes = {}
-    modes_file = args.dir / "modes.json"
-    if modes_file.exists():
-        for op in json.loads(modes_file.read_text())["operating_points"]:
-            modes[(op["scenario"], op["controller"])] = op["modes"]
+    path = args.dir / "frequency_response.csv"
+    columns, rows = ps.read_csv(path, ["scenario", "controller", "input", "frequency_Hz"])
+    chosen = panels(columns)
+    if not chosen:
+        raise ps.InputError(f"{path}: none of the response columns (e.g. heave_acc_mps2_per_m)")
+    modes = modes_of(args.dir / "modes.json")
     groups = {}
     for row in rows:
         groups.setdefault((row["scenario"], row["controller"]), {}).setdefault(row["input"], []).append(row)
+    written = []
     for (scenario, controller), inputs in groups.items():
-        chosen = panels(columns)
         cols = 3
-        nrows = (len(chosen) + cols - 1) // cols
-        fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.0 * nrows), squeeze=False)
-        for ax, (column, label) in zip(axes.flat, chosen):
+        nrows = (len(chosen) + 1 + cols - 1) // cols  # one panel more: the list of modes
+        fig, axes = ps.figure(nrows, cols, figsize=(4.3 * cols, 3.1 * nrows))
+        these = [m for m in modes.get((scenario, controller), []) if m["frequency_Hz"] > 0
+                 and not m["real_eigenvalue"]]
+        for ax, column in zip(axes.flat, chosen):
+            values = {name: ps.numbers(path, series, column) for name, series in inputs.items()}
             # A symmetric input leaves the antisymmetric outputs at round-off; leave those
             # points out (below 1e-9 of the panel's largest value) rather than plot 1e-30.
-            top = max(float(r[column]) for series in inputs.values() for r in series)
-            for name, series in inputs.items():
-                f = [float(r["frequency_Hz"]) for r in series]
-                y = [float(r[column]) if float(r[column]) > 1e-9 * top else float("nan") for r in series]
-                ax.loglog(f, y, label=name.replace("_", " "))
-            for mode in modes.get((scenario, controller), []):
-                if mode["frequency_Hz"] > 0 and not mode["real_eigenvalue"]:
-                    ax.axvline(mode["frequency_Hz"], color="0.8", lw=0.6, zorder=0)
-            ax.set_title(label, fontsize=9)
+            top = max(np.nanmax(v) for v in values.values())
+            for k, (name, series) in enumerate(inputs.items()):
+                f = ps.numbers(path, series, "frequency_Hz")
+                y = np.where(values[name] > 1e-9 * top, values[name], np.nan)
+                ax.loglog(f, y, color=ps.style(k)["color"], lw=1.2, label=name.replace("_", " "))
+            for mode in these:
+                ax.axvline(mode["frequency_Hz"], color="0.65", lw=0.6, zorder=0)
+            ax.set_title(ps.label(column), fontsize=9)
             ax.set_xlabel("frequency [Hz]", fontsize=8)
             ax.grid(True, which="both", lw=0.3)
-        for ax in list(axes.flat)[len(chosen):]:
+        spare = list(axes.flat)[len(chosen):]
+        for ax in spare:
             ax.axis("off")
-        axes.flat[0].legend(fontsize=7)
-        fig.suptitle(f"{scenario} / {controller}: response per metre of road (grey: modes)")
-        fig.tight_layout()
-        out = args.dir / f"frequency_response_{scenario}_{controller}.png"
-        fig.savefig(out, dpi=110)
-        plt.close(fig)
-        print(f"Wrote {out}")
+        axes.flat[0].legend(title="road input", fontsize=7, title_fontsize=7)
+        if these and spare:
+            lines = [f"{m['name']}: {m['frequency_Hz']:.2f} Hz, ζ = {m['damping_ratio']:.2f}" for m in these]
+            spare[0].text(0.02, 0.98, "modes (grey lines)\n" + "\n".join(lines), transform=spare[0].transAxes,
+                          va="top", fontsize=8, family="monospace")
+        fig.suptitle(f"{scenario} / {controller}: response per metre of road height")
+        ps.save(fig, args.dir / f"frequency_response_{scenario}_{controller}.png", written)
+    ps.report(written)
 
 
 if __name__ == "__main__":
-    main()
+    ps.run(main, "plot_modes.py")
