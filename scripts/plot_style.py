@@ -274,3 +274,39 @@ def run(main, script):
         traceback.print_exc()
         sys.exit(3)
     sys.exit(code or 0)
+
+
+def label_points(ax, x, y, texts, fontsize=7):
+    """Labels scattered points without overlaps: each label (in the order given, the
+    important first) takes the nearest free place of a few rings around its point, with a
+    leader line when it sits away from it. Call once the axes' limits are final."""
+    fig = ax.figure
+    fig.canvas.draw()  # the layout settles: pixel positions hold from here on
+    renderer = fig.canvas.get_renderer()
+    to_pixels = ax.transData.transform
+    frame = ax.get_window_extent(renderer)
+    points = [to_pixels((a, b)) for a, b in zip(x, y)]
+    taken = [matplotlib.transforms.Bbox.from_extents(px - 4, py - 4, px + 4, py + 4) for px, py in points]
+    scale = fig.dpi / 72.0
+    rings = [(r, a) for r in (5, 12, 20, 30, 42, 56) for a in range(0, 360, 30)]
+    for (a, b), text in zip(zip(x, y), texts):
+        best = None
+        for radius, angle in rings:
+            dx, dy = radius * math.cos(math.radians(angle)), radius * math.sin(math.radians(angle))
+            ha = "left" if dx > 1 else "right" if dx < -1 else "center"
+            va = "bottom" if dy > 1 else "top" if dy < -1 else "center"
+            trial = ax.annotate(text, (a, b), xytext=(dx, dy), textcoords="offset points", fontsize=fontsize,
+                                ha=ha, va=va)
+            box = trial.get_window_extent(renderer).padded(1.5 * scale)
+            trial.remove()
+            overlap = sum(box.overlaps(t) for t in taken) + (0 if frame.contains(box.x0, box.y0)
+                                                              and frame.contains(box.x1, box.y1) else 1)
+            if best is None or overlap < best[0]:
+                best = (overlap, dx, dy, ha, va, box)
+            if overlap == 0:
+                break
+        _, dx, dy, ha, va, box = best
+        leader = dict(arrowstyle="-", color="0.5", lw=0.5, shrinkA=0, shrinkB=2) if math.hypot(dx, dy) > 10 else None
+        ax.annotate(text, (a, b), xytext=(dx, dy), textcoords="offset points", fontsize=fontsize, ha=ha, va=va,
+                    arrowprops=leader)
+        taken.append(box)
