@@ -1,138 +1,173 @@
 #!/usr/bin/env python3
 """Plots of a `hydroride pareto` run directory.
 
-    scripts/plot_front.py DIR [--variables NAME NAME]
+    scripts/plot_front.py DIR [--variables NAME NAME] [--study FILE]
 
 DIR/front.png: the front (and the NSGA-II peer's, when it ran) over every evaluated
 design, faded, with the marker designs (passive, skyhook, the paper's) labelled; on the
-left up to the reference point, on the right the fronts close up.
-DIR/front_variables.png: two design variables (default: the first two) along the front,
-against the first objective. Reads DIR/front.json, DIR/front.csv and DIR/evaluations.csv.
-With three objectives the third is the colour.
+left everything up to the reference point, markers included, on the right the fronts
+close up. Each axis names its objective, the metric's unit and its reference (1 = the
+reference design). DIR/front_variables.png: design variables (default: the first two)
+along the front, against the first objective; a variable the study searches on a log
+scale is drawn on a log axis, in its display unit (MPa, kN s/m, mm). With three
+objectives the third is the colour. Reads DIR/front.json, DIR/front.csv and, when it is
+there, DIR/evaluations.csv (git-ignored: without it the faded cloud and the peer's front
+are left out). The variables' scales come from the study: --study, else
+studies/<study name>.toml of the repository.
 """
 import argparse
-import csv
-import json
-import os
+import math
+import pathlib
 import sys
+import tomllib
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def number(text):
-    return float(text) if text not in ("", None) else float("nan")
+import plot_style as ps
 
 
 def non_dominated(points):
-    front = []
-    for p in points:
-        dominated = any(all(q[i] <= p[i] for i in range(len(p))) and q != p for q in points)
-        if not dominated:
-            front.append(p)
+    front = [p for p in points
+             if not any(all(q[i] <= p[i] for i in range(len(p))) and q != p for q in points)]
     return sorted(set(front))
+
+
+def objective_label(objective):
+    """"ride: ISO 2631 Wk-weighted RMS acceleration [m/s²] over passive's (1 = passive)"."""
+    name, reference = objective["name"], objective.get("reference", "")
+    text = objective.get("label", name).split(": ", 1)[-1]
+    if reference and text.endswith(f" / {reference}"):
+        text = text[:-len(f" / {reference}")]
+    if text.startswith("rms(") and text.endswith(")"):
+        metrics = [m.strip() for m in text[4:-1].split(",")]
+        text = "RMS of\n" + ",\n".join(ps.label(m) for m in metrics) + ",\neach"
+    else:
+        text = ps.label(text) + "\n"
+    return f"{name}: {text} over {reference}'s (1 = {reference})" if reference else f"{name}: {text}"
+
+
+def design_scales(study_path):
+    """{variable: "log" | "linear"} of the study's [design.<name>] tables ({} without a study)."""
+    if study_path is None or not study_path.exists():
+        return {}
+    try:
+        study = tomllib.loads(study_path.read_text())
+    except (OSError, tomllib.TOMLDecodeError) as error:
+        raise ps.InputError(f"{study_path}: cannot read the study ({error})") from None
+    return {name: table.get("scale", "linear") for name, table in study.get("design", {}).items()}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("dir")
-    parser.add_argument("--variables", nargs=2, metavar="NAME", help="design variables of the second plot")
+    parser.add_argument("dir", type=pathlib.Path, help="the --out directory of hydroride pareto")
+    parser.add_argument("--variables", nargs="+", metavar="NAME", help="design variables of the second plot")
+    parser.add_argument("--study", type=pathlib.Path, help="the study file (the variables' scales)")
     args = parser.parse_args()
-    try:
-        with open(os.path.join(args.dir, "front.json")) as f:
-            summary = json.load(f)
-        front = read_csv(os.path.join(args.dir, "front.csv"))
-        evaluations = read_csv(os.path.join(args.dir, "evaluations.csv"))
-    except (OSError, ValueError) as error:
-        sys.exit(f"plot_front.py: {error}")
-
-    names = [o["name"] for o in summary["objectives"]]
-    labels = [o["label"] for o in summary["objectives"]]
+    summary_path = args.dir / "front.json"
+    summary = ps.read_json(summary_path)
+    objectives = ps.field(summary, summary_path, "objectives")
+    names = [o["name"] for o in objectives]
     columns = ["obj_" + n for n in names]
+    header, front = ps.read_csv(args.dir / "front.csv", columns)
+    evaluations_path = args.dir / "evaluations.csv"
+    evaluations = ps.read_csv(evaluations_path, columns + ["status", "search", "phase", "feasible"])[1] \
+        if evaluations_path.exists() else []
+    if not evaluations:
+        print(f"plot_front.py: no {evaluations_path}: the evaluated designs and the peer's front left out",
+              file=sys.stderr)
     three = len(names) == 3
+    ref = ps.field(summary, summary_path, "reference_point")
 
-    def objectives(rows):
-        return [tuple(number(r[c]) for c in columns) for r in rows]
+    def points_of(rows, path):
+        return list(zip(*(ps.numbers(path, rows, c) for c in columns))) if rows else []
 
-    ran = [r for r in evaluations if r["status"] == "ok" and r["search"] != "-1"]
-    faded = objectives(ran)
+    faded = points_of([r for r in evaluations if r["status"] == "ok" and r["search"] != "-1"], evaluations_path)
     peer_rows = [r for r in evaluations if r["phase"] == "peer" and r["feasible"] == "1"]
-    peer = non_dominated(objectives(peer_rows)) if peer_rows else []
-    ours = objectives(front)
-    ref = summary["reference_point"]
+    peer = non_dominated(points_of(peer_rows, evaluations_path))
+    ours = points_of(front, args.dir / "front.csv")
+    markers = [(m["name"], [m["objectives"][n] for n in names]) for m in summary.get("markers", [])
+               if m["objectives"].get(names[0]) is not None]
 
-    def draw(ax, legend):
-        ax.scatter([p[0] for p in faded], [p[1] for p in faded], s=4, color="0.8",
-                   label="every evaluated design, feasible or not")
+    def draw(ax, whole_view):
+        if faded:
+            ax.scatter([p[0] for p in faded], [p[1] for p in faded], s=4, color="0.8",
+                       label="every evaluated design, feasible or not")
         if peer:
             ax.plot([p[0] for p in peer], [p[1] for p in peer], "s", ms=4, mfc="none", color="tab:orange",
                     label=f"NSGA-II front (hypervolume {summary['peer']['hypervolume']:.4g})")
-        style = dict(c=[p[2] for p in ours], cmap="viridis") if three else dict(color="tab:blue")
+        look = dict(c=[p[2] for p in ours], cmap="viridis") if three else dict(color="tab:blue")
         points = ax.scatter([p[0] for p in ours], [p[1] for p in ours], s=18, zorder=3,
-                            label=f"front (hypervolume {summary['hypervolume']:.4g})", **style)
-        for marker in summary["markers"]:
-            o = [marker["objectives"][n] for n in names]
-            if o[0] is None:
-                continue
-            ax.plot(o[0], o[1], "k^", ms=8, zorder=4)
-            ax.annotate(marker["name"], (o[0], o[1]), textcoords="offset points", xytext=(6, 4))
-        ax.plot(ref[0], ref[1], "kx", ms=8)
-        ax.annotate("reference point", (ref[0], ref[1]), textcoords="offset points", xytext=(-90, 6))
-        ax.set_xlabel(labels[0] + " (ratio, 1)")
-        ax.set_ylabel(labels[1] + " (ratio, 1)")
-        ax.grid(True, alpha=0.3)
-        if legend:
-            ax.legend(loc="upper center", fontsize=8)
+                            label=f"front (hypervolume {summary['hypervolume']:.4g})", **look)
+        for name, o in markers:
+            # The whole view's limits hold every marker: drawn unclipped, none is cut in half.
+            ax.plot(o[0], o[1], "k^", ms=8, zorder=4, clip_on=not whole_view)
+            if not whole_view:  # the whole view places its labels once its limits are set
+                ax.annotate(name, (o[0], o[1]), textcoords="offset points", xytext=(6, 4))
+        ax.plot(ref[0], ref[1], "kx", ms=8, clip_on=not whole_view)
+        ax.annotate("reference point", (ref[0], ref[1]), textcoords="offset points", xytext=(-6, 6), ha="right")
+        ax.set_xlabel(objective_label(objectives[0]))
+        ax.set_ylabel(objective_label(objectives[1]))
+        if whole_view:
+            ax.legend(loc="upper center")
         return points
 
-    # Left: everything up to the reference point; right: the fronts close up, where the
-    # method and the peer differ by a few per cent.
-    fig, (whole, close) = plt.subplots(1, 2, figsize=(14, 6))
-    points = draw(whole, legend=True)
-    draw(close, legend=False)
+    # Left: everything up to the reference point, the markers inside; right: the fronts
+    # close up, where the method and the peer differ by a few per cent.
+    fig, axes = ps.figure(1, 2, figsize=(14.5, 6.4))
+    whole, close = axes[0]
+    points = draw(whole, whole_view=True)
     if three:
-        fig.colorbar(points, ax=close, label=labels[2])
-    shown = ours + peer + [tuple(ref)]
-    lo = [min(p[i] for p in shown) for i in range(2)]
-    whole.set_xlim(lo[0] - 0.05 * (ref[0] - lo[0]), ref[0] + 0.05 * (ref[0] - lo[0]))
-    whole.set_ylim(lo[1] - 0.05 * (ref[1] - lo[1]), ref[1] + 0.05 * (ref[1] - lo[1]))
+        fig.colorbar(points, ax=close, label=objective_label(objectives[2]))
     fronts = ours + peer
+    shown = fronts + [tuple(o) for _, o in markers] + [tuple(ref)]
+    for i, limits in enumerate((whole.set_xlim, whole.set_ylim)):
+        low = min(p[i] for p in shown)
+        high = max(p[i] for p in shown)
+        limits(low - 0.06 * (high - low), high + 0.06 * (high - low))
+    if markers:
+        ps.label_points(whole, [o[0] for _, o in markers], [o[1] for _, o in markers],
+                        [name for name, _ in markers], fontsize=9)
+    draw(close, whole_view=False)
     if fronts:
         for i, limits in enumerate((close.set_xlim, close.set_ylim)):
             low, high = min(p[i] for p in fronts), max(p[i] for p in fronts)
             pad = 0.1 * (high - low) if high > low else 0.01 * max(abs(low), 1e-12)
             limits(low - pad, high + pad)
     whole.set_title(f"{summary['study']}: {len(front)} front points of {summary['evaluations']} evaluations")
-    close.set_title("the fronts close up")
-    fig.tight_layout()
-    fig.savefig(os.path.join(args.dir, "front.png"), dpi=110)
+    close.set_title("the fronts close up (markers outside it not shown)")
+    written = []
+    ps.save(fig, args.dir / "front.png", written)
 
-    variables = [c for c in front[0].keys() if c not in columns and c not in ("search", "eval", "phase")] if front else []
+    variables = [c for c in header if c not in columns and c not in ("search", "eval", "phase")]
     chosen = args.variables or variables[:2]
     for name in chosen:
         if name not in variables:
-            sys.exit(f"plot_front.py: --variables: '{name}' is not a design variable (they are: {', '.join(variables)})")
+            raise ps.InputError(f"--variables: '{name}' is not a design variable (they are: {', '.join(variables)})")
     if front and chosen:
-        fig, axes = plt.subplots(len(chosen), 1, figsize=(8, 3 * len(chosen)), sharex=True)
-        axes = axes if len(chosen) > 1 else [axes]
-        x = [number(r[columns[0]]) for r in front]
-        for ax, name in zip(axes, chosen):
-            ax.plot(x, [number(r[name]) for r in front], "o-", ms=3)
-            ax.set_ylabel(name)
-            ax.grid(True, alpha=0.3)
-        axes[-1].set_xlabel(labels[0] + " (ratio, 1)")
-        axes[0].set_title("design variables along the front")
-        fig.tight_layout()
-        fig.savefig(os.path.join(args.dir, "front_variables.png"), dpi=120)
-    print(f"Wrote {os.path.join(args.dir, 'front.png')} and front_variables.png")
+        study = args.study or ps.REPOSITORY / "studies" / f"{summary['study']}.toml"
+        scales = design_scales(study)
+        fig, axes = ps.figure(len(chosen), 1, figsize=(8.5, 2.9 * len(chosen) + 0.6), sharex=True)
+        axes = axes[:, 0]
+        x = ps.numbers(args.dir / "front.csv", front, columns[0])
+        order = np.argsort(x)
+        for k, (ax, name) in enumerate(zip(axes, chosen)):
+            y, text = ps.scaled(name, ps.numbers(args.dir / "front.csv", front, name))
+            ax.plot(x[order], y[order], "o-", ms=3, lw=1, color=ps.COLOURS[k % len(ps.COLOURS)])
+            logarithmic = scales.get(name) == "log" or (not scales and ps.spans_decades(y, 1.0))
+            if logarithmic and np.all(y > 0):
+                ax.set_yscale("log")
+                ax.yaxis.set_major_formatter(ps.plt.FuncFormatter(lambda v, _: f"{v:g}"))
+                narrow = math.log10(y.max() / y.min()) < 1.2  # under a decade or so: label the minor ticks
+                ax.yaxis.set_minor_formatter(ps.plt.FuncFormatter(
+                    lambda v, _, narrow=narrow: f"{v:g}" if narrow else ""))
+                text += " (log axis)"
+            ax.set_ylabel(text)
+            ax.grid(True, which="both", alpha=0.25)
+        axes[-1].set_xlabel(objective_label(objectives[0]))
+        axes[0].set_title(f"{summary['study']}: design variables along the front, by the first objective")
+        ps.save(fig, args.dir / "front_variables.png", written)
+    ps.report(written)
 
 
 if __name__ == "__main__":
-    main()
+    ps.run(main, "plot_front.py")
