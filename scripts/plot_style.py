@@ -71,6 +71,13 @@ WORDS = {
     "rl": "RL", "rr": "RR", "cg": "CG",
 }
 
+# Whole quantities whose words alone would not say it.
+NAMES = {
+    "iso2631_wk_rms": "ISO 2631 Wk-weighted RMS acceleration",
+    "vdv": "vibration dose value (VDV)",
+    "c_sky_front": "skyhook gain front", "c_sky_rear": "skyhook gain rear",
+}
+
 # Dimensionless metrics: their unit is 1.
 DIMENSIONLESS = ("_ratio", "_use", "_fraction", "_hits", "_per_hour", "_per_1000km", "_opening")
 
@@ -104,7 +111,7 @@ def quantity(name):
     tokens, unit, rest = split_name(name)
     if unit is not None and rest[:2] == ["per", "m"]:
         rest = rest[2:]
-    text = words(tokens)
+    text = NAMES.get("_".join(tokens)) or words(tokens)
     return f"{text}, {words(rest)}" if rest else text
 
 
