@@ -20,44 +20,13 @@ import argparse
 import math
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")  # files only, no display needed
-import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-import numpy as np  # noqa: E402
+import plot_style as ps  # the shared look: no tick offsets, long colour cycle, opaque legends
 
-# Unit suffixes of column names, as token sequences, longest first where they overlap.
-UNITS = [
-    (("m", "per", "s2"), "m/s²"),
-    (("m", "per", "s"), "m/s"),
-    (("rad", "per", "s2"), "rad/s²"),
-    (("rad", "per", "s"), "rad/s"),
-    (("cycles", "per", "m"), "cycles/m"),
-    (("mps175",), "m/s^1.75"),
-    (("mps2",), "m/s²"),
-    (("mps",), "m/s"),
-    (("radps2",), "rad/s²"),
-    (("radps",), "rad/s"),
-    (("Nspm",), "N s/m"),
-    (("Npm",), "N/m"),
-    (("kgm2",), "kg m²"),
-    (("m3",), "m³"),
-    (("m2",), "m²"),
-    (("mm",), "mm"),
-    (("MPa",), "MPa"),
-    (("Pa",), "Pa"),
-    (("kN",), "kN"),
-    (("N",), "N"),
-    (("m",), "m"),
-    (("s",), "s"),
-    (("kg",), "kg"),
-    (("J",), "J"),
-    (("W",), "W"),
-    (("K",), "K"),
-    (("rad",), "rad"),
-    (("deg",), "deg"),
-    (("Hz",), "Hz"),
-]
+plt = ps.plt
+# Unit suffixes of column names (the shared table).
+UNITS = ps.UNITS
 
 # ISO 8608 classes: geometric mean G_d(n0) = 4^(k+1) 1e-6 m^3, k = 1 (A) .. 8 (H).
 ISO_CLASSES = [(chr(ord("A") + k - 1), 4.0 ** (k + 1) * 1e-6) for k in range(1, 9)]
@@ -146,11 +115,15 @@ def plot_lines(figure, x_name, x, series):
     for ax, members in zip(axes, groups.values()):
         parts = [split_name(name) for name, _ in members]
         shared = len({(q, u) for q, u, _ in parts}) == 1
-        for (name, y), (_, _, rest) in zip(members, parts):
-            ax.plot(x, y, linewidth=1.0, label=(rest or label(name)) if shared else label(name))
         quantity, unit, _ = parts[0]
-        if not shared:
-            quantity = "value"
+        # 6e5 N drawn as 600 kN, 0.02 m as 20 mm: no exponent above the axis.
+        factor, unit = ps.display_scale(unit, np.concatenate([y for _, y in members]))
+        for (name, y), (q, _, rest) in zip(members, parts):
+            text = (rest or q) if shared else (f"{q}, {rest}" if rest else q)
+            ax.plot(x, y / factor, linewidth=1.0, label=text)
+        if not shared:  # one unit, several quantities: name them (a few) on the axis
+            names = list(dict.fromkeys(q for q, _, _ in parts))
+            quantity = ", ".join(names) if len(names) <= 3 else "value"
         ax.set_ylabel(quantity if unit is None else f"{quantity} [{unit}]")
         if len(members) > 1 or parts[0][2]:
             ax.legend()
@@ -226,14 +199,19 @@ def main(argv):
         x = data[:, names.index(x_name)]
         series = [(name, data[:, names.index(name)]) for name in wanted]
         panels = 1 if args.psd else len({split_name(name)[1] for name in wanted})
-        figure = plt.figure(figsize=(9, max(5.5, 3.0 * panels)))
+        figure = plt.figure(figsize=(9, max(5.5, 3.0 * panels)), layout="constrained")
         top = (plot_psd if args.psd else plot_lines)(figure, x_name, x, series)
     except CsvError as error:
         print(f"plot_csv: error: {error}", file=sys.stderr)
         return 2
     top.set_title(args.title if args.title is not None else args.csv)
-    figure.tight_layout()
-    figure.savefig(args.out, dpi=120)
+    written = []
+    try:
+        ps.save(figure, args.out, written)
+    except ps.InputError as error:
+        print(f"plot_csv: error: {error}", file=sys.stderr)
+        return 2
+    ps.report(written)
     return 0
 
 

@@ -33,7 +33,7 @@ MARKERS = ["o", "s", "^", "v", "D", "P", "X", "<", ">", "*"]
 plt.rcParams.update({
     "axes.formatter.useoffset": False,      # no "+2.6e6" beside an axis
     "axes.formatter.use_mathtext": True,
-    "axes.formatter.limits": (-4, 5),       # plain numbers from 1e-4 to 1e5
+    "axes.formatter.limits": (-4, 6),       # plain numbers from 1e-4 to 1e6
     "axes.grid": True,
     "grid.alpha": 0.3,
     "axes.prop_cycle": cycler(linestyle=LINE_STYLES) * cycler(color=COLOURS),
@@ -255,7 +255,7 @@ def field(data, path, *keys):
     return data
 
 
-def find_hydroride(given, script):
+def find_hydroride(given):
     """The hydroride binary: --hydroride, else $HYDRORIDE, else PATH, else the build tree's."""
     for source, candidate in (("--hydroride", given), ("HYDRORIDE", os.environ.get("HYDRORIDE"))):
         if candidate:
@@ -263,7 +263,7 @@ def find_hydroride(given, script):
             if not found:
                 raise InputError(f"{source} {candidate}: no such executable")
             return found
-    found = shutil.which("hydroride") or shutil.which(REPOSITORY / "build" / "app" / "hydroride")
+    found = shutil.which("hydroride") or shutil.which(str(REPOSITORY / "build" / "app" / "hydroride"))
     if not found:
         raise InputError(f"no hydroride binary: give --hydroride PATH, set HYDRORIDE or put it on PATH "
                          f"(not in {REPOSITORY / 'build' / 'app'} either)")
