@@ -90,6 +90,7 @@ def main():
     if feasible.any():
         ax.set_ylim(axes[0][0].get_ylim())
     ax.set_xscale("log")  # most of a search's progress is in its first tens of evaluations
+    ps.plain_log_ticks(ax.xaxis)
     ax.set_xlabel("evaluation within the search (counted from 1, log axis)")
     ax.set_ylabel("best feasible objective so far [1]")
     ax.set_title("each search on its own (searches without a feasible point not drawn)", fontsize=10)

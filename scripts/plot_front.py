@@ -16,7 +16,6 @@ are left out). The variables' scales come from the study: --study, else
 studies/<study name>.toml of the repository.
 """
 import argparse
-import math
 import pathlib
 import sys
 import tomllib
@@ -156,10 +155,7 @@ def main():
             logarithmic = scales.get(name) == "log" or (not scales and ps.spans_decades(y, 1.0))
             if logarithmic and np.all(y > 0):
                 ax.set_yscale("log")
-                ax.yaxis.set_major_formatter(ps.plt.FuncFormatter(lambda v, _: f"{v:g}"))
-                narrow = math.log10(y.max() / y.min()) < 1.2  # under a decade or so: label the minor ticks
-                ax.yaxis.set_minor_formatter(ps.plt.FuncFormatter(
-                    lambda v, _, narrow=narrow: f"{v:g}" if narrow else ""))
+                ps.plain_log_ticks(ax.yaxis, y)
                 text += " (log axis)"
             ax.set_ylabel(text)
             ax.grid(True, which="both", alpha=0.25)

@@ -317,3 +317,12 @@ def label_points(ax, x, y, texts, fontsize=7):
         ax.annotate(text, (a, b), xytext=(dx, dy), textcoords="offset points", fontsize=fontsize, ha=ha, va=va,
                     arrowprops=leader)
         taken.append(box)
+
+
+def plain_log_ticks(axis, values=None):
+    """Ticks of a log axis at 1, 2 and 5 of each decade (every integer when the values span
+    about a decade or less), written as plain numbers (200, not 2x10^2)."""
+    subs = (1.0, 2.0, 5.0) if values is None or spans_decades(values, 1.2) else tuple(range(1, 10))
+    axis.set_major_locator(matplotlib.ticker.LogLocator(base=10, subs=subs))
+    axis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda value, _: f"{value:g}"))
+    axis.set_minor_formatter(matplotlib.ticker.NullFormatter())
