@@ -12,17 +12,16 @@ constraint is penalised by its violation. Writes OUT/tuned.json and OUT/tuned.pn
 import argparse
 import json
 import os
+import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from scipy.optimize import minimize  # noqa: E402
-
-import hydroride  # noqa: E402
+import numpy as np
+from scipy.optimize import minimize
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, ".."))  # the shared plot style of scripts/
+import plot_style as ps  # noqa: E402  (sets the Agg backend)
+
+import hydroride  # noqa: E402
 
 
 def main():
@@ -88,23 +87,35 @@ def main():
     with open(os.path.join(args.out, "tuned.json"), "w") as f:
         json.dump(summary, f, indent=2)
 
-    fig, ax = plt.subplots(figsize=(6, 5))
+    # On the gains themselves (kN s/m, log axes), not on their log10: the axes read as gains.
+    fig, axes_grid = ps.figure(1, 1, figsize=(6.8, 5.6))
+    ax = axes_grid[0][0]
     shape = (points, points)
-    image = ax.contourf(axes[1], axes[0], screen.objective.reshape(shape), levels=20, cmap="viridis")
-    fig.colorbar(image, ax=ax, label="objective (passive = 2)")
+    front_kN, rear_kN = 10.0 ** axes[0] / 1e3, 10.0 ** axes[1] / 1e3
+    image = ax.contourf(rear_kN, front_kN, screen.objective.reshape(shape), levels=20, cmap="viridis")
+    fig.colorbar(image, ax=ax, label="objective [1] (passive = 2, lower is better)")
     infeasible = ~screen.feasible
-    ax.plot(grid[infeasible, 1], grid[infeasible, 0], "rx", label="screen: infeasible")
-    track = np.array(path)
-    ax.plot(track[:, 1], track[:, 0], "w.-", lw=0.8, ms=3, label="Nelder-Mead")
-    ax.plot(np.log10(gains[1]), np.log10(gains[0]), "w*", ms=14, label="tuned")
-    ax.set_xlabel("log10 c_sky_rear [N s/m]")
-    ax.set_ylabel("log10 c_sky_front [N s/m]")
-    ax.set_title("Skyhook gains: Wk-weighted heave + pitch over passive")
-    ax.legend(loc="lower left", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(args.out, "tuned.png"), dpi=120)
-    print("wrote %s and tuned.png" % os.path.join(args.out, "tuned.json"))
-
+    grid_kN = 10.0 ** grid / 1e3
+    # Dark-edged light markers: they stand out on the dark and the light end of the map and
+    # in the legend's white box alike.
+    ax.plot(grid_kN[infeasible, 1], grid_kN[infeasible, 0], "x", color="tab:red", mew=1.5, ms=7,
+            label="screen: infeasible", clip_on=False)  # the grid's edge points drawn whole
+    track = 10.0 ** np.array(path) / 1e3
+    ax.plot(track[:, 1], track[:, 0], ".-", color="tab:orange", mec="black", mew=0.4, lw=0.9, ms=5,
+            label="Nelder-Mead steps")
+    ax.plot(gains[1] / 1e3, gains[0] / 1e3, "*", color="white", mec="black", mew=1.0, ms=16, label="tuned")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ps.plain_log_ticks(ax.xaxis)
+    ps.plain_log_ticks(ax.yaxis)
+    ax.grid(False)
+    ax.set_xlabel("skyhook gain rear, c_sky_rear [kN s/m]")
+    ax.set_ylabel("skyhook gain front, c_sky_front [kN s/m]")
+    ax.set_title("Skyhook gains: Wk-weighted heave + pitch over passive's")
+    ax.legend(loc="upper right")
+    written = []
+    ps.save(fig, os.path.join(args.out, "tuned.png"), written)
+    print("wrote %s and %s" % (os.path.join(args.out, "tuned.json"), written[0]))
 
 if __name__ == "__main__":
     main()
