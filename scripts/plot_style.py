@@ -68,7 +68,7 @@ UNITS = [
 WORDS = {
     "rms": "RMS", "acc": "acceleration", "dyn": "dynamic", "del": "DEL", "vdv": "VDV",
     "iso2631": "ISO 2631", "wk": "Wk-weighted", "sky": "sky", "fl": "FL", "fr": "FR",
-    "rl": "RL", "rr": "RR", "cg": "CG",
+    "rl": "RL", "rr": "RR", "cg": "CG", "1000km": "1000 km",
 }
 
 # Whole quantities whose words alone would not say it.
