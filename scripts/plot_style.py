@@ -33,7 +33,7 @@ MARKERS = ["o", "s", "^", "v", "D", "P", "X", "<", ">", "*"]
 plt.rcParams.update({
     "axes.formatter.useoffset": False,      # no "+2.6e6" beside an axis
     "axes.formatter.use_mathtext": True,
-    "axes.formatter.limits": (-4, 6),       # plain numbers from 1e-4 to 1e6
+    "axes.formatter.limits": (-5, 9),       # plain numbers, no "x10^6" above an axis
     "axes.grid": True,
     "grid.alpha": 0.3,
     "axes.prop_cycle": cycler(linestyle=LINE_STYLES) * cycler(color=COLOURS),
