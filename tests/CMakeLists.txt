@@ -23,3 +23,9 @@ set_tests_properties(full_disk PROPERTIES TIMEOUT 600)
 foreach(name test_uq_indices test_uq_statistics test_uq_model test_uq_cli test_enum_names)
   target_link_libraries(${name} PRIVATE hydroride_uq)
 endforeach()
+# The plot scripts of scripts/ on tiny inputs, with Debian's python3 (scripts/setup.sh
+# installs matplotlib there) and the Agg backend; plot_rainflow.py runs this hydroride.
+add_test(NAME plot_scripts COMMAND /usr/bin/python3 -m unittest -v test_plot_scripts
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plots)
+set_tests_properties(plot_scripts PROPERTIES
+  ENVIRONMENT "HYDRORIDE=$<TARGET_FILE:hydroride>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
