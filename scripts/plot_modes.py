@@ -17,6 +17,8 @@ import numpy as np
 
 import plot_style as ps
 
+# A response per metre of road below this is round-off (a physical one is above 1e-3).
+ROUND_OFF = 1e-9
 CORNER_COLUMNS = ["front_left_travel_m_per_m", "rear_left_travel_m_per_m",
                   "front_left_dyn_tyre_load_N_per_m", "rear_left_dyn_tyre_load_N_per_m"]
 
@@ -60,7 +62,15 @@ def main():
             # A symmetric input leaves the antisymmetric outputs at round-off; leave those
             # points out (below 1e-9 of the panel's largest value) rather than plot 1e-30.
             top = max(np.nanmax(v) for v in values.values())
-            for k, (name, series) in enumerate(inputs.items()):
+            if top < ROUND_OFF:  # e.g. roll under a law that cancels it: no curve of round-off
+                ax.text(0.5, 0.5, f"zero to round-off\n(largest value {top:.1g})", transform=ax.transAxes,
+                        ha="center", va="center")
+                ax.set_xscale("log")
+                ax.set_xlim(min(ps.numbers(path, s, "frequency_Hz").min() for s in inputs.values()),
+                            max(ps.numbers(path, s, "frequency_Hz").max() for s in inputs.values()))
+                ax.set_yticks([])
+                values = {}
+            for k, (name, series) in enumerate(inputs.items() if values else []):
                 f = ps.numbers(path, series, "frequency_Hz")
                 y = np.where(values[name] > 1e-9 * top, values[name], np.nan)
                 ax.loglog(f, y, color=ps.style(k)["color"], lw=1.2, label=name.replace("_", " "))

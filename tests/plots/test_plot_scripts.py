@@ -188,12 +188,13 @@ class TestFitAndModes(ScriptCase):
         out.mkdir()
         f = np.geomspace(0.1, 50, 30)
         rows = {"scenario": [], "controller": [], "input": [], "frequency_Hz": [], "heave_acc_mps2_per_m": [],
-                "front_left_travel_m_per_m": []}
+                "front_left_travel_m_per_m": [], "roll_acc_radps2_per_m": []}
         for pattern in ("in_phase", "anti_phase"):
             for value in f:
                 for key, item in (("scenario", "road"), ("controller", "passive"), ("input", pattern),
                                   ("frequency_Hz", value), ("heave_acc_mps2_per_m", value ** 2 / (1 + value ** 3)),
-                                  ("front_left_travel_m_per_m", 1 / (1 + value))):
+                                  ("front_left_travel_m_per_m", 1 / (1 + value)),
+                                  ("roll_acc_radps2_per_m", 1e-15 * value)):  # round-off: no curve
                     rows[key].append(item)
         write_csv(out / "frequency_response.csv", rows)
         (out / "modes.json").write_text(json.dumps({"operating_points": [{
