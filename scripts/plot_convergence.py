@@ -43,17 +43,18 @@ def main():
     header, rows = ps.read_csv(path, REQUIRED)
     variables = header[header.index("algorithm") + 1:header.index("objective")]
     reference = [r for r in rows if r["phase"] == "reference"]
-    runs = [r for r in rows if int(r["search"]) >= 0]
+    every_search = ps.numbers(path, rows, "search")
+    runs = [r for r, s in zip(rows, every_search) if s >= 0]
     if not runs:
         raise ps.InputError(f"{path}: no search evaluations to plot")
     objective = ps.numbers(path, runs, "objective")
     feasible = np.array([r["feasible"] == "1" for r in runs])
     ran = np.array([r["status"] == "ok" for r in runs])
-    search = np.array([int(r["search"]) for r in runs])
+    search = ps.numbers(path, runs, "search").astype(int)
     order = np.arange(len(runs))
     searches = sorted(set(search))
     looks = {s: ps.style(k) for k, s in enumerate(searches)}
-    reference_objective = float(reference[0]["objective"]) if reference else None
+    reference_objective = float(ps.numbers(path, reference, "objective")[0]) if reference else None
 
     fig, axes = ps.figure(3, 1, figsize=(11, 12))
     ax = axes[0][0]
@@ -79,7 +80,7 @@ def main():
 
     ax = axes[1][0]
     for s in searches:
-        mine = [r for r in runs if int(r["search"]) == s]
+        mine = [r for r, own in zip(runs, search) if own == s]
         evals = ps.numbers(path, mine, "eval")
         curve = best_so_far(ps.numbers(path, mine, "objective"), [r["feasible"] == "1" for r in mine])
         if np.isfinite(curve).any():

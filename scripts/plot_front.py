@@ -132,6 +132,9 @@ def main():
             low, high = min(p[i] for p in fronts), max(p[i] for p in fronts)
             pad = 0.1 * (high - low) if high > low else 0.01 * max(abs(low), 1e-12)
             limits(low - pad, high + pad)
+    if not evaluations:  # the figure says what it leaves out, not only stderr
+        whole.text(0.99, 0.01, "evaluations.csv not present: the evaluated designs\nand the NSGA-II front are not drawn",
+                   transform=whole.transAxes, ha="right", va="bottom", fontsize=8, color="0.35")
     whole.set_title(f"{summary['study']}: {len(front)} front points of {summary['evaluations']} evaluations")
     close.set_title("the fronts close up (markers outside it not shown)")
     written = []
