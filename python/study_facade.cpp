@@ -1,7 +1,9 @@
 // The study behind the Python module: loading, the two kinds of batch, and one run with
-// its time series. Every number comes from the same calls the command line makes
-// (the local cell executor for the runs, optimize::Scorer for the scores), so the module
-// and the command line agree bit for bit.
+// its time series. Every number comes from the same calls the command line makes: a
+// design batch through the study's evaluator (optimize::StudyEvaluator, which follows the
+// study's fidelity exactly as `hydroride optimize` does) and optimize::Scorer, a
+// controller batch through the local cell executor as `hydroride simulate`; so the
+// module and the command line agree bit for bit.
 #include "study_facade.hpp"
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
+#include "hydroride/optimize/common/spectral_evaluator.hpp"
 
 namespace hydroride::python {
 
@@ -23,44 +26,28 @@ std::string number_text(double value) {
 }
 
 // Per-cell results of every candidate on every scenario, in the flat layout of
-// Evaluation. `precheck` (the optimiser's static check of every load case) answers a
-// candidate that cannot stand without running it, as `hydroride optimize` does.
+// Evaluation.
 struct Cells {
   std::vector<double> metrics;
   std::vector<RunStatus> status;
   std::vector<std::string> reason;
-  std::vector<char> static_fail;  // [candidate]: answered by the precheck
 };
 
+// The study's controllers as `hydroride simulate` runs them: no static precheck, each run
+// reports its own status.
 Cells run_cells(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
-                const std::vector<std::string>& metric_names, bool precheck, int threads) {
+                const std::vector<std::string>& metric_names, int threads) {
   const std::size_t n = candidates.size(), s_count = scenarios.size(), m_count = metric_names.size();
   Cells cells;
   cells.metrics.assign(n * s_count * m_count, std::numeric_limits<double>::quiet_NaN());
   cells.status.assign(n * s_count, RunStatus::ok);
   cells.reason.assign(n * s_count, "");
-  cells.static_fail.assign(n, 0);
-  std::vector<std::size_t> runnable;
-  std::vector<Candidate> batch;
-  for (std::size_t c = 0; c < n; ++c) {
-    const std::string problem = precheck ? optimize::static_infeasibility(candidates[c]) : "";
-    if (problem.empty()) {
-      runnable.push_back(c);
-      batch.push_back(candidates[c]);
-      continue;
-    }
-    cells.static_fail[c] = 1;
-    for (std::size_t s = 0; s < s_count; ++s) {
-      cells.status[c * s_count + s] = RunStatus::infeasible;
-      cells.reason[c * s_count + s] = problem;
-    }
-  }
   cluster::LocalExecutor executor;
-  const cluster::RunGrid grid = executor.run(scenarios, batch, threads);
+  const cluster::RunGrid grid = executor.run(scenarios, candidates, threads);
   for (std::size_t s = 0; s < s_count; ++s) {
-    for (std::size_t k = 0; k < runnable.size(); ++k) {
-      const RunResult& run = grid[s][k];
-      const std::size_t cell = runnable[k] * s_count + s;
+    for (std::size_t c = 0; c < n; ++c) {
+      const RunResult& run = grid[s][c];
+      const std::size_t cell = c * s_count + s;
       cells.status[cell] = run.status;
       cells.reason[cell] = run.reason;
       if (run.status != RunStatus::ok) continue;
@@ -74,21 +61,25 @@ Cells run_cells(const std::vector<Scenario>& scenarios, const std::vector<Candid
   return cells;
 }
 
-// A candidate's cells as the optimiser's PointResult: ok only when every scenario ran
-// ok, the reason of the first failure (its scenario named, unless the candidate failed
-// the static check), NaN metrics where a scenario failed.
-optimize::PointResult point_result(const Cells& cells, std::size_t candidate,
-                                   const std::vector<std::string>& scenario_names, std::size_t metrics) {
-  optimize::PointResult point;
-  const std::size_t s_count = scenario_names.size();
-  for (std::size_t s = 0; s < s_count; ++s) {
-    const std::size_t cell = candidate * s_count + s;
-    point.metrics.emplace_back(cells.metrics.begin() + cell * metrics, cells.metrics.begin() + (cell + 1) * metrics);
-    if (cells.status[cell] == RunStatus::ok || point.status != RunStatus::ok) continue;
-    point.status = cells.status[cell];
-    point.reason = cells.static_fail[candidate] ? cells.reason[cell] : "scenario " + scenario_names[s] + ": " + cells.reason[cell];
+// A design batch's points in the flat layout: cell (c, s) as the evaluator recorded it.
+Cells cells_of(const std::vector<optimize::PointResult>& points, std::size_t scenarios) {
+  Cells cells;
+  for (const auto& point : points) {
+    for (std::size_t s = 0; s < scenarios; ++s) {
+      cells.metrics.insert(cells.metrics.end(), point.metrics[s].begin(), point.metrics[s].end());
+      cells.status.push_back(point.scenario_status[s]);
+      cells.reason.push_back(point.scenario_reason[s]);
+    }
   }
-  return point;
+  return cells;
+}
+
+// The designs through the study's evaluator, on this process's threads.
+std::vector<optimize::PointResult> run_designs(const optimize::DesignProblem& problem,
+                                               const std::vector<Candidate>& candidates, int threads) {
+  cluster::LocalExecutor executor;
+  optimize::StudyEvaluator evaluator(problem, executor, threads);
+  return evaluator.run(candidates);
 }
 
 // The study's controller of that name; InputError listing the study's when there is none.
@@ -192,9 +183,7 @@ void StudyFacade::check_design_values(const std::vector<double>& values, int row
 const optimize::Scorer& StudyFacade::scorer() const {
   std::call_once(scorer_once_, [this] {
     const std::vector<Candidate> reference{problem_->study_candidate(spec_->objective.reference)};
-    const Cells cells = run_cells(problem_->scenarios(), reference, problem_->metric_names(), true, 0);
-    const optimize::PointResult point =
-        point_result(cells, 0, problem_->scenario_names(), problem_->metric_names().size());
+    const optimize::PointResult point = run_designs(*problem_, reference, 0).front();
     scorer_ = std::make_unique<optimize::Scorer>(*spec_, problem_->metric_names(), problem_->scenario_names(), point);
   });
   return *scorer_;
@@ -218,11 +207,9 @@ Evaluation StudyFacade::evaluate_designs(const std::vector<double>& values, int 
                                   values.begin() + static_cast<std::ptrdiff_t>(r + 1) * columns);
     candidates.push_back(problem_->candidate(row));
   }
-  const Cells cells = run_cells(problem_->scenarios(), candidates, problem_->metric_names(), true, threads);
-  std::vector<optimize::PointResult> points;
-  for (int r = 0; r < rows; ++r)
-    points.push_back(point_result(cells, r, problem_->scenario_names(), problem_->metric_names().size()));
-  e = evaluation_of(cells, rows, problem_->scenario_names(), problem_->metric_names());
+  const std::vector<optimize::PointResult> points = run_designs(*problem_, candidates, threads);
+  e = evaluation_of(cells_of(points, problem_->scenarios().size()), rows, problem_->scenario_names(),
+                    problem_->metric_names());
   e.scored = true;
   e.constraint_names = constraint_names();
   for (const auto& point : points) {
@@ -245,9 +232,8 @@ Evaluation StudyFacade::evaluate_controllers(const std::vector<std::string>& con
     for (const auto& name : controllers) candidates.push_back({study_.truck, find_controller(study_, name, path_)});
   }
   for (const auto& c : candidates) names.push_back(c.controller.name);
-  // The command line's `simulate`: no static precheck, each run reports its own status.
   const std::vector<std::string> metrics = metric_names_of(candidates.front());
-  Cells cells = run_cells(study_.scenarios, candidates, metrics, false, threads);
+  Cells cells = run_cells(study_.scenarios, candidates, metrics, threads);
   Evaluation e = evaluation_of(std::move(cells), static_cast<int>(candidates.size()), scenario_names(), metrics);
   e.candidate_names = names;
   return e;

@@ -4,7 +4,8 @@
 - designs of a design study against `hydroride simulate` with the design's values --set;
 - every design `hydroride optimize` logs in evaluations.csv (17 significant digits, so the
   values read back are the ones it ran) against the same designs through Python: metrics,
-  status, objective, constraints and feasibility.
+  status, objective, constraints and feasibility; on a test study and on every shipped
+  design study, the spectral screen among them.
 """
 import csv
 import math
@@ -82,34 +83,78 @@ class DesignStudy(unittest.TestCase):
                                     "row %d %s %s" % (row, scenario, name))
 
     def test_evaluate_equals_optimize_evaluations_csv(self):
-        out = scratch("design_optimize")
-        cli("optimize", DESIGN, "--out", out)
-        with open(os.path.join(out, "evaluations.csv")) as f:
-            rows = [r for r in csv.DictReader(f)]
-        designs = [r for r in rows if r["phase"] not in ("reference", "passive")]
-        self.assertGreaterEqual(len(designs), 10)
-        study = hydroride.Study(DESIGN)
-        X = np.array([[float(r[name]) for name in study.variable_names] for r in designs])
-        result = study.evaluate(X)
-        constraint_names = result.constraint_names
-        self.assertEqual(constraint_names, study.constraint_names)
-        checked = 0
-        for k, r in enumerate(designs):
-            self.assertTrue(same_bits(result.objective[k], float(r["objective"])), "objective of row %d" % k)
-            self.assertEqual(bool(result.feasible[k]), r["feasible"] in ("1", "true", "yes"),
-                             "feasible of row %d: %r" % (k, r["feasible"]))
-            for c, name in enumerate(constraint_names):
-                self.assertTrue(same_bits(result.constraints[k, c], float(r["constraint." + name])))
-            self.assertEqual(all(result.status[k] == "ok"), r["status"] == "ok")
-            for s, scenario in enumerate(result.scenario_names):
-                for m, metric in enumerate(result.metric_names):
-                    logged = r["%s.%s" % (scenario, metric)]
-                    value = float(logged) if logged not in ("", "nan") else math.nan
-                    self.assertTrue(same_bits(result.metrics[k, s, m], value), "%d %s %s" % (k, scenario, metric))
-                    checked += 1
+        checked, feasible = assert_evaluate_equals_log(self, DESIGN, {})
         self.assertGreater(checked, 100)
         # Both kinds of point were compared.
-        self.assertTrue(result.feasible.any() and not result.feasible.all(), result.feasible)
+        self.assertTrue(feasible.any() and not feasible.all(), feasible)
+
+
+# Every shipped study that evaluates designs, each with a short search (the numbers of a
+# design do not depend on the budget that asked for it). screen_spectral is a spectral
+# study: its rows are the linear model's, seed-free.
+SHORT_SEARCH = {"optimize.searches": 1, "optimize.max_evaluations": 3, "optimize.local_evaluations": 2}
+
+
+class ShippedStudies(unittest.TestCase):
+    def check(self, name):
+        checked, _ = assert_evaluate_equals_log(self, source("studies", name + ".toml"), SHORT_SEARCH)
+        self.assertGreater(checked, 0)
+
+    def test_tune_gains(self):
+        self.check("tune_gains")
+
+    def test_size_orifices(self):
+        self.check("size_orifices")
+
+    def test_precharge(self):
+        self.check("precharge")
+
+    def test_screen_spectral(self):
+        self.check("screen_spectral")
+        # Seed-free: every member of a set of roads has one answer.
+        study = hydroride.Study(source("studies", "screen_spectral.toml"))
+        result = study.evaluate(np.array([[v.start for v in study.variables]]))
+        heave = result.metric("rms_heave_acc_mps2")[0]
+        loaded = [s for s, name in enumerate(result.scenario_names) if name.startswith("class_c_50kmh/seed=")]
+        self.assertGreater(len(loaded), 1)
+        self.assertTrue(all(same_bits(heave[s], heave[loaded[0]]) for s in loaded), heave)
+
+    def test_full_design(self):
+        self.check("full_design")
+
+
+def assert_evaluate_equals_log(test, study_path, sets):
+    """Runs `hydroride optimize` on the study and evaluates every design it logged through
+    Study.evaluate: metrics, status, objective, constraints and feasibility bit for bit.
+    Returns the number of metric cells compared and the feasibility of the rows."""
+    out = scratch("optimize_" + os.path.basename(study_path))
+    cli("optimize", study_path, "--out", out, *set_args(sets))
+    with open(os.path.join(out, "evaluations.csv")) as f:
+        rows = [r for r in csv.DictReader(f)]
+    designs = [r for r in rows if r["phase"] not in ("reference", "passive")]
+    test.assertGreaterEqual(len(designs), 3, study_path)
+    study = hydroride.Study(study_path, sets=sets)
+    X = np.array([[float(r[name]) for name in study.variable_names] for r in designs])
+    result = study.evaluate(X)
+    constraint_names = result.constraint_names
+    test.assertEqual(constraint_names, study.constraint_names)
+    checked = 0
+    for k, r in enumerate(designs):
+        test.assertTrue(same_bits(result.objective[k], float(r["objective"])), "objective of row %d" % k)
+        test.assertEqual(bool(result.feasible[k]), r["feasible"] in ("1", "true", "yes"),
+                         "feasible of row %d: %r" % (k, r["feasible"]))
+        for c, name in enumerate(constraint_names):
+            test.assertTrue(same_bits(result.constraints[k, c], float(r["constraint." + name])))
+        test.assertEqual(all(result.status[k] == "ok"), r["status"] == "ok")
+        for s, scenario in enumerate(result.scenario_names):
+            for m, metric in enumerate(result.metric_names):
+                logged = r["%s.%s" % (scenario, metric)]
+                value = float(logged) if logged not in ("", "nan") else math.nan
+                test.assertTrue(same_bits(result.metrics[k, s, m], value),
+                                "%s row %d %s %s: %r != %r" % (study_path, k, scenario, metric,
+                                                               result.metrics[k, s, m], value))
+                checked += 1
+    return checked, result.feasible
 
 
 if __name__ == "__main__":

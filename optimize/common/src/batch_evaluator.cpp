@@ -20,12 +20,12 @@ std::vector<PointResult> SimulatorEvaluator::run(const std::vector<Candidate>& c
   std::vector<int> runnable;
   for (int c = 0; c < count; ++c) {
     results[c].metrics.assign(scenario_count, std::vector<double>(metric_names.size(), nan));
+    results[c].start_cells(scenarios.size());
     const std::string problem = static_infeasibility(candidates[c]);
     if (problem.empty()) {
       runnable.push_back(c);
     } else {
-      results[c].status = RunStatus::infeasible;
-      results[c].reason = problem;
+      results[c].fail_all(RunStatus::infeasible, problem);
     }
   }
 
@@ -35,29 +35,21 @@ std::vector<PointResult> SimulatorEvaluator::run(const std::vector<Candidate>& c
   batch.reserve(runnable.size());
   for (const int c : runnable) batch.push_back(candidates[c]);
   const cluster::RunGrid grid = executor_.run(scenarios, batch, threads_);
-  std::vector<RunStatus> status(static_cast<std::size_t>(count) * scenario_count, RunStatus::ok);
-  std::vector<std::string> reason(status.size());
-  for (int s = 0; s < scenario_count; ++s) {
-    for (std::size_t m = 0; m < runnable.size(); ++m) {
+  // Scenario by scenario for each candidate, so that its first failure is its first
+  // failing scenario.
+  for (std::size_t m = 0; m < runnable.size(); ++m) {
+    PointResult& result = results[runnable[m]];
+    for (int s = 0; s < scenario_count; ++s) {
       const RunResult& run = grid[s][m];
-      const int c = runnable[m];
-      const std::size_t at = static_cast<std::size_t>(c) * scenario_count + s;
-      status[at] = run.status;
-      reason[at] = run.reason;
-      if (run.status != RunStatus::ok) continue;
+      if (run.status != RunStatus::ok) {
+        result.fail_cell(s, scenario_names[s], run.status, run.reason);
+        continue;
+      }
       for (std::size_t i = 0; i < metric_names.size(); ++i) {
         for (const auto& [name, value] : run.metrics) {
-          if (name == metric_names[i]) results[c].metrics[s][i] = value;
+          if (name == metric_names[i]) result.metrics[s][i] = value;
         }
       }
-    }
-  }
-  for (const int c : runnable) {
-    for (int s = 0; s < scenario_count; ++s) {
-      const std::size_t at = static_cast<std::size_t>(c) * scenario_count + s;
-      if (status[at] == RunStatus::ok || results[c].status != RunStatus::ok) continue;
-      results[c].status = status[at];
-      results[c].reason = "scenario " + scenario_names[s] + ": " + reason[at];
     }
   }
   return results;

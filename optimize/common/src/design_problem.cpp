@@ -11,6 +11,28 @@
 
 namespace hydroride::optimize {
 
+void PointResult::start_cells(std::size_t scenarios) {
+  scenario_status.assign(scenarios, RunStatus::ok);
+  scenario_reason.assign(scenarios, "");
+}
+
+void PointResult::fail_all(RunStatus why, const std::string& problem) {
+  status = why;
+  reason = problem;
+  scenario_status.assign(scenario_status.size(), why);
+  scenario_reason.assign(scenario_reason.size(), problem);
+}
+
+void PointResult::fail_cell(std::size_t scenario, const std::string& scenario_name, RunStatus why,
+                            const std::string& problem) {
+  if (scenario_status.empty()) start_cells(metrics.size());
+  scenario_status[scenario] = why;
+  scenario_reason[scenario] = problem;
+  if (status != RunStatus::ok) return;
+  status = why;
+  reason = "scenario " + scenario_name + ": " + problem;
+}
+
 DesignProblem::DesignProblem(const studies::Study& study, const OptimizeSpec& spec)
     : study_(&study), base_(base_candidate(study, spec)), space_(spec.variables, base_) {
   for (const int s : spec.scenarios) {

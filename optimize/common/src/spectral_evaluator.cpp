@@ -79,12 +79,10 @@ std::vector<PointResult> SpectralEvaluator::run(const std::vector<Candidate>& ca
   std::vector<PointResult> results(candidates.size());
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     results[c].metrics.assign(problem_.scenarios().size(), std::vector<double>(problem_.metric_names().size(), nan));
+    results[c].start_cells(problem_.scenarios().size());
     // The simulator's check and words, so a spectral and a simulated log agree on it.
     const std::string problem = static_infeasibility(candidates[c]);
-    if (!problem.empty()) {
-      results[c].status = RunStatus::infeasible;
-      results[c].reason = problem;
-    }
+    if (!problem.empty()) results[c].fail_all(RunStatus::infeasible, problem);
   }
   fill(candidates, results);
   return results;
@@ -126,9 +124,9 @@ void SpectralEvaluator::fill(const std::vector<Candidate>& candidates, std::vect
     PointResult& result = results[c];
     const Cell& cell = cells[k];
     if (cell.status != RunStatus::ok) {
-      if (result.status == RunStatus::ok) {
-        result.status = cell.status;
-        result.reason = "scenario " + problem_.scenario_names()[s] + ": " + cell.reason;
+      // The answer of a seed-free twin is its twins' too.
+      for (std::size_t t = 0; t < scenarios.size(); ++t) {
+        if (twin[t] == s) result.fail_cell(t, problem_.scenario_names()[t], cell.status, cell.reason);
       }
       continue;
     }

@@ -29,6 +29,19 @@ struct PointResult {
   RunStatus status = RunStatus::ok;          // ok only when every scenario ran ok
   std::string reason;                        // the first failure, naming its scenario or load case
   std::vector<std::vector<double>> metrics;  // [scenario][metric]; NaN where a scenario failed
+  // Per scenario, how its cell ended and why (the reason without the scenario's name).
+  // The evaluators fill them; a row read back from evaluations.csv, which keeps only
+  // the first failure, leaves them empty.
+  std::vector<RunStatus> scenario_status;
+  std::vector<std::string> scenario_reason;
+
+  // Sizes the per-scenario record for `scenarios` cells, every one ok.
+  void start_cells(std::size_t scenarios);
+  // Marks every cell failed for one reason that is not a scenario's (a static check).
+  void fail_all(RunStatus why, const std::string& problem);
+  // Marks the cell of `scenario` (named `scenario_name`) failed; the point takes the
+  // first failure as its own.
+  void fail_cell(std::size_t scenario, const std::string& scenario_name, RunStatus why, const std::string& problem);
 };
 
 class DesignProblem {
