@@ -7,7 +7,10 @@
 #   --binary B     the hydroride to check (default build/app/hydroride)
 #   --against OLD  compare with OLD's outputs of the same commands, not with results/
 #   default set:   paper, fit, modes, tune_gains, size_orifices, precharge, screen_spectral (minutes)
-#   --all:         also full_design (about 8 min on 2 cores) and the two Pareto fronts
+#   --all:         also full_design (about 8 min on 2 cores), the two Pareto fronts, the
+#                  sensitivity study (about 4 min), the uncertainty study, the road-length
+#                  trade-off and the Python tuning example: every committed result but
+#                  results/bench, whose figures are this machine's speed, not the model's
 set -euo pipefail
 cd "$(dirname "$0")/.."
 HYDRORIDE=build/app/hydroride
@@ -31,6 +34,12 @@ status=0
 produce() {
   local binary=$1 dir=$2 study
   run() { echo "+ $binary $*" >&2; "$binary" "$@" > "$dir.log" 2>&1 || { cat "$dir.log" >&2; status=1; }; }
+  # A shipped Python script, on the Python module built beside <binary>.
+  run_python() {
+    local module; module=$(cd "$(dirname "$1")/../python" && pwd); shift
+    echo "+ python3 $*" >&2
+    PYTHONPATH="$module" /usr/bin/python3 "$@" > "$dir.log" 2>&1 || { cat "$dir.log" >&2; status=1; }
+  }
   run simulate studies/paper.toml --out "$dir/paper" --timeseries --record-every 5
   run fit studies/bench/front_bench.csv --axle front --model full --loss huber:2000 --out "$dir/fit"
   run modes studies/modes.toml --out "$dir/modes" --compare-seeds 32
@@ -39,6 +48,12 @@ produce() {
   if $all; then
     run optimize studies/full_design.toml --out "$dir/optimize/full_design"
     for study in pareto_ride_attitude pareto_ride_frame; do run pareto "studies/$study.toml" --out "$dir/pareto/$study"; done
+    run sensitivity studies/sensitivity_full_design.toml --out "$dir/sensitivity/full_design"
+    run uncertainty studies/uncertainty_full_design.toml --design results/optimize/full_design/best.json \
+      --baseline study --out "$dir/uncertainty/full_design"
+    mkdir -p "$dir/robust"
+    run_python "$binary" scripts/road_length_tradeoff.py --binary "$binary" --out "$dir/robust/road_length_tradeoff.json"
+    run_python "$binary" scripts/examples/tune_skyhook_scipy.py --out "$dir/examples/tune_skyhook"
   fi
 }
 
@@ -67,7 +82,8 @@ else
     compare "results/$dir" "$WORK/new/$dir"
   done
   if $all; then
-    for dir in optimize/full_design pareto/pareto_ride_attitude pareto/pareto_ride_frame; do
+    for dir in optimize/full_design pareto/pareto_ride_attitude pareto/pareto_ride_frame sensitivity/full_design \
+               uncertainty/full_design robust examples/tune_skyhook; do
       compare "results/$dir" "$WORK/new/$dir"
     done
   fi

@@ -27,6 +27,8 @@ without_times() {
         -e 's/CPU time of the last session [0-9.]+ s/<cpu time>/' \
         -e 's/(replayed from evaluations\.csv\), )[0-9.]+ s\./\1<time>./' \
         -e 's/^(Speed of this session:).*/\1 <speed>/' "$file" ;;
+    *road_length_tradeoff.json)
+      grep -v '"wall_s":' "$file" ;;
     *)
       cat "$file" ;;
   esac
