@@ -17,5 +17,7 @@ elif [ "${1:-}" = "--mpi" ]; then
   flags=(-DCMAKE_BUILD_TYPE=Release -DHYDRORIDE_MPI=ON -DHYDRORIDE_BUILD_TESTS=OFF)
   targets=(--target hydroride)
 fi
+# A compiler cache, where the machine has one, makes a rebuild of unchanged sources cheap.
+command -v ccache >/dev/null && flags+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$build_dir" "${flags[@]}" >/dev/null
 cmake --build "$build_dir" --parallel "$(nproc)" "${targets[@]}"
