@@ -18,6 +18,7 @@
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/version.hpp"
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
 
@@ -29,7 +30,7 @@ struct BenchOptions {
   int threads = 0;
   int candidates = 256;
   int repeats = 3;
-  std::string out = "results/bench";
+  std::string out = "runs/bench/bench";
   bool frame_cost = false;  // time the frame metrics' cost instead (bench_frame_metrics.json)
 };
 
@@ -208,6 +209,7 @@ void run_bench(const BenchOptions& options) {
       {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()}}},
   };
   const auto file = std::filesystem::path(options.out) / "bench.json";
+  studies::stamp_version(result);
   studies::write_file_atomically(file, result.dump(2) + "\n");
   std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
 }
@@ -297,6 +299,7 @@ void run_frame_cost(const BenchOptions& options) {
                    {"load_average_1min_before", load_before}, {"load_average_1min_after", load_average()}}},
   };
   const auto file = std::filesystem::path(options.out) / "bench_frame_metrics.json";
+  studies::stamp_version(result);
   studies::write_file_atomically(file, result.dump(2) + "\n");
   std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
 }
@@ -309,7 +312,8 @@ void register_bench_command(CLI::App& app, cluster::CellExecutor& /*executor: ev
 The scenario: class C, 50 km/h, 40 s at dt 1 ms, loaded reference truck, compensated
 skyhook, every metric. It reports evaluations per second on one and on all threads, a
 lone candidate's time, the parallel efficiency, and the cost at three run lengths and
-three batch sizes. Writes DIR/bench.json (whole or not at all) and holds
+three batch sizes. Writes DIR/bench.json (DIR is --out, by default runs/bench/bench;
+scripts/bench.sh gives results/bench), whole or not at all, and holds
 DIR/hydroride.lock while it runs, so a second command on DIR stops at once (exit code 2).)");
   cmd->add_option("--threads", options->threads, "Threads for the parallel runs (0: all cores)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();

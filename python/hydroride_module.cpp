@@ -11,10 +11,12 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/road_request.hpp"
+#include "hydroride/studies/version.hpp"
 #include "hydroride/studies/strut_curves.hpp"
 #include "study_facade.hpp"
 
@@ -237,10 +239,16 @@ py::dict simulate(const StudyFacade& study, const py::object& design, const py::
 
 // The Python spelling of a command line option ("length-m" -> "length_m").
 std::string python_option(std::string_view option) {
-  if (option == "class") return "road_class";
-  if (option == "n-min") return "n_min_cycles_per_m";
-  if (option == "n-max") return "n_max_cycles_per_m";
-  if (option == "velocity-max") return "velocity_max_mps";
+  // The command line's names (those of the study file's scenario keys) where the Python
+  // keyword keeps its older, shorter one.
+  static const std::pair<std::string_view, const char*> kRenamed[] = {
+      {"road", "profile"},          {"road-level", "level"},       {"road-method", "method"},
+      {"road-dx-m", "dx_m"},        {"road-track-m", "track_m"},   {"tyre-envelope-m", "envelope_m"},
+      {"bump-height-m", "height_m"}, {"bump-length-m", "wavelength_m"}, {"bump-start-m", "start_m"},
+      {"velocity-max", "velocity_max_mps"}};
+  for (const auto& [cli, python] : kRenamed) {
+    if (option == cli) return python;
+  }
   std::string name(option);
   for (char& c : name) c = c == '-' ? '_' : c;
   return name;
@@ -280,19 +288,19 @@ py::dict road(std::optional<std::string> profile, std::optional<std::string> roa
   take(wavelength_m, r.wavelength_m);
   take(start_m, r.start_m);
   const auto given = [&](std::string_view option) {
-    if (option == "class") return road_class.has_value();
-    if (option == "level") return level.has_value();
-    if (option == "method") return method.has_value();
+    if (option == "road-class") return road_class.has_value();
+    if (option == "road-level") return level.has_value();
+    if (option == "road-method") return method.has_value();
     if (option == "seed") return seed.has_value();
-    if (option == "track-m") return track_m.has_value();
+    if (option == "road-track-m") return track_m.has_value();
     if (option == "coherence-k") return coherence_k.has_value();
-    if (option == "n-min") return n_min_cycles_per_m.has_value();
-    if (option == "n-max") return n_max_cycles_per_m.has_value();
+    if (option == "n-min-cycles-per-m") return n_min_cycles_per_m.has_value();
+    if (option == "n-max-cycles-per-m") return n_max_cycles_per_m.has_value();
     if (option == "harmonics") return harmonics.has_value();
     if (option == "track-correlation") return track_correlation.has_value();
-    if (option == "height-m") return height_m.has_value();
-    if (option == "wavelength-m") return wavelength_m.has_value();
-    if (option == "start-m") return start_m.has_value();
+    if (option == "bump-height-m") return height_m.has_value();
+    if (option == "bump-length-m") return wavelength_m.has_value();
+    if (option == "bump-start-m") return start_m.has_value();
     return false;
   };
   hydroride::RoadProfile p;
@@ -371,6 +379,9 @@ std::string variable_repr(const VariableInfo& v) {
 }  // namespace
 
 PYBIND11_MODULE(hydroride, m) {
+  // The version and commit of the build, as `hydroride --version` prints them.
+  m.attr("__version__") = hydroride::studies::project_version();
+  m.attr("build_commit") = hydroride::studies::build_commit();
   m.doc() = R"doc(hydroride: the semi-active hydro-pneumatic suspension of a mining truck, from Python.
 
 The engine of the `hydroride` command (C++), batch-first: load a study, evaluate a
@@ -567,7 +578,8 @@ not ok warns (RuntimeWarning) and its series stops where it did. The GIL is rele
         py::arg("wavelength_m") = py::none(), py::arg("start_m") = py::none(),
         R"doc(A road profile: the data of `hydroride road`, as a dict of float64 arrays
 x_m, z_left_m, z_right_m (heights in m, up +). Keyword arguments (None: the command
-line's default; each is that command's option of the same name):
+line's default; each is one of that command's options, named there as in study
+files: --road, --road-class, --bump-height-m, ..., see docs/commands.md):
 
     profile='iso8608'       or 'long-slope' (the bump of MODEL.md 4.2)
     road_class='C'          ISO 8608 class A..H          (iso8608)

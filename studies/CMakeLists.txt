@@ -15,3 +15,6 @@ target_include_directories(hydroride_studies PUBLIC
 target_link_libraries(hydroride_studies PUBLIC hydroride_core tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json)
 target_link_libraries(hydroride_studies PRIVATE Boost::headers)
+# The generated version header (cmake/build_version.cmake), for studies/src/version.cpp.
+include(${PROJECT_SOURCE_DIR}/cmake/build_version.cmake)
+target_include_directories(hydroride_studies PRIVATE ${PROJECT_BINARY_DIR}/generated)

@@ -10,6 +10,7 @@
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/version.hpp"
 
 namespace hydroride::optimize::detail {
 
@@ -23,6 +24,7 @@ std::uint64_t fnv1a(const std::string& text) {
 
 void write_run_json(const std::filesystem::path& file, const std::string& fingerprint, const std::string& study) {
   nlohmann::ordered_json run = {{"study", study}, {"fingerprint", fingerprint}};
+  studies::stamp_version(run);
   studies::write_file_atomically(file, run.dump(2) + "\n");
 }
 

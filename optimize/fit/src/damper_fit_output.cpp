@@ -15,6 +15,7 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/parameter_tables.hpp"
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/version.hpp"
 
 namespace hydroride::optimize {
 
@@ -130,6 +131,7 @@ void write_fit_json(const std::filesystem::path& file, const DamperFit& fit, con
                      {"opening", number_or_null(bench.opening)},
                      {"temperature_K", number_or_null(bench.temperature_K)}});
   root["bench_files"] = files;
+  studies::stamp_version(root);
   studies::write_file_atomically(file, root.dump(2) + "\n");
 }
 

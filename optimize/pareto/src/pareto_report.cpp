@@ -13,6 +13,7 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/common/validation.hpp"
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/version.hpp"
 #include "hydroride/optimize/common/spec_reading.hpp"
 #include "hydroride/optimize/common/report_writing.hpp"
 
@@ -326,6 +327,7 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
     peer.update(quality_json(run.peer.front));
     json["peer"] = peer;
   }
+  studies::stamp_version(json);
   write_file_atomically(file, json.dump(2) + "\n");
 }
 

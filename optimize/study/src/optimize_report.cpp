@@ -15,6 +15,7 @@
 #include "hydroride/optimize/common/score.hpp"
 #include "hydroride/optimize/common/validation.hpp"
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/version.hpp"
 #include "hydroride/studies/report.hpp"
 #include "hydroride/optimize/common/report_writing.hpp"
 
@@ -435,6 +436,7 @@ void write_best_json(const std::filesystem::path& file, const studies::Study& st
     validation["baseline_metrics"] = metrics_json(vnames, vbase);
     root["validation"] = std::move(validation);
   }
+  studies::stamp_version(root);
   write_file_atomically(file, root.dump(2) + "\n");
 }
 

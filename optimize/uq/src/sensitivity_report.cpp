@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/version.hpp"
 
 namespace hydroride::optimize::uq {
 
@@ -157,7 +158,9 @@ std::string summary_markdown(const SensitivityRun& run) {
 }  // namespace
 
 void write_sensitivity_outputs(const std::filesystem::path& dir, const SensitivityRun& run) {
-  studies::write_file_atomically(dir / "sensitivity.json", to_json(run).dump(2) + "\n");
+  json root = to_json(run);
+  studies::stamp_version(root);
+  studies::write_file_atomically(dir / "sensitivity.json", root.dump(2) + "\n");
   studies::write_file_atomically(dir / "summary.md", summary_markdown(run));
   if (run.sobol) {
     studies::AtomicFile file(dir / "sobol_indices.csv");

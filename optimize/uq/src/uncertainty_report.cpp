@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/version.hpp"
 
 namespace hydroride::optimize::uq {
 
@@ -147,7 +148,9 @@ std::string summary_markdown(const UncertaintyRun& run) {
 }  // namespace
 
 void write_uncertainty_outputs(const std::filesystem::path& dir, const UncertaintyRun& run) {
-  studies::write_file_atomically(dir / "uncertainty.json", to_json(run).dump(2) + "\n");
+  json root = to_json(run);
+  studies::stamp_version(root);
+  studies::write_file_atomically(dir / "uncertainty.json", root.dump(2) + "\n");
   studies::write_file_atomically(dir / "summary.md", summary_markdown(run));
   studies::AtomicFile file(dir / "samples.csv");
   auto& out = file.stream();

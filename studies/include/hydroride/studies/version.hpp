@@ -1,0 +1,19 @@
+// Which hydroride wrote a result: the project's version and the git commit it was built
+// from ("unknown" outside a git checkout). `hydroride --version` prints both, and every
+// JSON result that describes a run carries them as "version" and "commit".
+#pragma once
+
+namespace hydroride::studies {
+
+const char* project_version();
+const char* build_commit();
+
+// Sets root["version"] and root["commit"] of a JSON object (nlohmann's json or
+// ordered_json): the one place the two fields are named.
+template <typename Json>
+void stamp_version(Json& root) {
+  root["version"] = project_version();
+  root["commit"] = build_commit();
+}
+
+}  // namespace hydroride::studies
