@@ -1,5 +1,6 @@
 // hydroride: design the semi-active hydro-pneumatic suspension of a mining truck.
-// Every error a user can cause ends here as one line on stderr and a non-zero exit.
+// Every error a user can cause ends here as one line on stderr and exit code 2; a fault
+// of the program's own is exit code 3; help and --version exit 0 (docs/commands.md).
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -12,6 +13,7 @@
 #include "commands.hpp"
 #include "hydroride/cluster/launch.hpp"
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/version.hpp"
 
 namespace {
 
@@ -37,7 +39,7 @@ const Command kCommands[] = {
      hydroride::app::register_bench_data_command},
     {"modes", "Modes, frequency responses and spectral RMS of the linearised truck",
      hydroride::app::register_modes_command},
-    {"bench", "Time the batched evaluator; writes its figures to results/bench", hydroride::app::register_bench_command},
+    {"bench", "Time the batched evaluator; writes its figures to DIR/bench.json", hydroride::app::register_bench_command},
     {"rainflow", "Rainflow-count one column of a CSV (ASTM E1049), e.g. the frame twist",
      hydroride::app::register_rainflow_command},
     {"sensitivity", "Which parameters matter: Morris and Sobol indices (OpenTURNS), resumable",
@@ -64,6 +66,20 @@ class CommandListFormatter final : public CLI::Formatter {
   }
 };
 
+// CLI11's message as one line: its own codes (105, 106, ...) stay inside, and the user
+// is pointed at the help of the command that was being parsed.
+int usage_error(const CLI::App& app, const CLI::ParseError& error, int argc, char** argv) {
+  std::string message = error.what();
+  // `hydroride simulat ...`: CLI11 would only say that a subcommand is required.
+  if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-')
+    message = std::string(argv[1]) + ": no such command";
+  for (char& c : message) c = c == '\n' ? ' ' : c;
+  std::string help = "hydroride --help";
+  for (const CLI::App* command : app.get_subcommands()) help = "hydroride " + command->get_name() + " --help";
+  std::cerr << "hydroride: error: " << message << " (see `" << help << "`)\n";
+  return 2;
+}
+
 int run_command_line(int argc, char** argv, hydroride::cluster::CellExecutor& executor) {
   CLI::App app{
       "hydroride: simulate, tune and fit the semi-active hydro-pneumatic suspension of a\n"
@@ -71,17 +87,29 @@ int run_command_line(int argc, char** argv, hydroride::cluster::CellExecutor& ex
       "SI units throughout; pressures are absolute. `hydroride <command> --help` explains\n"
       "each command; `hydroride params` lists every parameter a truck or study file sets."};
   app.require_subcommand(1);
+  app.set_version_flag("-V,--version", std::string("hydroride ") + hydroride::studies::project_version() + " (" +
+                                           hydroride::studies::build_commit() + ")");
   app.formatter(std::make_shared<CommandListFormatter>());
   for (const Command& command : kCommands) command.add(app, executor);
+  // `hydroride` alone asks what there is: the help, and success.
+  if (argc <= 1) {
+    std::cout << app.help();
+    return 0;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    // Help and --version are "errors" with code 0 in CLI11: printed on stdout.
+    if (error.get_exit_code() == 0) return app.exit(error);
+    return usage_error(app, error, argc, argv);
   } catch (const hydroride::InputError& error) {
     std::cerr << "hydroride: error: " << error.what() << "\n";
     return 2;
   } catch (const std::exception& error) {
     std::cerr << "hydroride: internal error: " << error.what() << "\n";
+    return 3;
+  } catch (...) {
+    std::cerr << "hydroride: internal error: an exception of unknown type\n";
     return 3;
   }
   return 0;
