@@ -3,11 +3,13 @@
 // input `hydroride fit` reads, for tests and demos.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/fit/bench_data.hpp"
@@ -73,9 +75,12 @@ void run_bench_data(const BenchDataOptions& options) {
   const auto truth = optimize::coefficients_of(params);
   for (std::size_t k = 0; k < optimize::kCoefficients; ++k)
     comment.push_back("  " + std::string(optimize::coefficient_info(k).key) + " = " + format("%.10g", truth[k]));
-  optimize::write_bench_csv(options.out, data, comment, convention);
+  const std::filesystem::path out = output_directory(options.out, "bench-data", "bench-data");
+  std::filesystem::create_directories(out);
+  optimize::write_bench_csv(out / "bench.csv", data, comment, convention);
   std::cout << "Wrote " << data.size() << " bench samples (" << options.sweep.openings.size()
-            << " openings) of strut." << axle_name(axle) << " of " << source.name << " to " << options.out << " ("
+            << " openings) of strut." << axle_name(axle) << " of " << source.name << " to "
+            << (out / "bench.csv").string() << " ("
             << options.convention << ")\n";
 }
 
@@ -89,12 +94,14 @@ opening the velocity sweeps -v..v evenly; the force is the strut's damper force 
 Gaussian noise; then a share of the samples, drawn at random, gets a gross error of
 either sign, 10-30% of the largest force. The strut's coefficients head the file as comments.
 --convention rebound-positive writes v > 0 and F > 0 in rebound (both columns negated)
-with a `# convention = rebound-positive` line that `fit` reads. The file is written
-whole or not at all (a temporary file renamed over the old one).)");
-  command->add_option("--strut", options->strut_file,
-                      "Truck or strut file (TOML, layered over the embedded reference truck); "
-                      "default: the reference truck")
-      ->check(CLI::ExistingFile);
+with a `# convention = rebound-positive` line that `fit` reads. The file is
+DIR/bench.csv (DIR is --out, by default runs/bench-data/bench-data), written whole or
+not at all (a temporary file renamed over the old one).)");
+  command->add_option("--truck", options->strut_file,
+                      "Truck or strut file (TOML, layered over the embedded reference truck), as "
+                      "strut --truck; default: the reference truck")
+      ->check(existing_file());
+  add_deprecated_option(command, "--strut", "--truck", options->strut_file)->check(existing_file());
   command->add_option("--set", options->overrides,
                       "Override a strut value, e.g. strut.front.orifice_discharge_coeff=0.68 (repeatable)");
   command->add_option("--axle", options->axle, "Which axle's strut: front or rear")
@@ -113,7 +120,8 @@ whole or not at all (a temporary file renamed over the old one).)");
   command->add_option("--seed", options->sweep.seed, "Random seed")->capture_default_str();
   command->add_option("--convention", options->convention, "compression-positive or rebound-positive")
       ->capture_default_str();
-  command->add_option("--out", options->out, "CSV file to write")->required();
+  command->add_option("--out", options->out,
+                      "Output directory: DIR/bench.csv (default: runs/bench-data/bench-data)");
   command->callback([options] { run_bench_data(*options); });
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/fit/bench_data.hpp"
@@ -31,12 +32,13 @@ struct FitCommandOptions {
   std::vector<std::string> free, fix;
   std::string loss = "none";
   bool skip_bad_rows = false;
-  std::vector<double> openings{0.5};
+  std::vector<double> openings{0.5};  // of a file without a valve_opening column
   std::vector<double> temperatures_K;
   std::string convention;
   bool single_start = false;
+  bool opening_given = false;  // --opening on the command line
   int max_iterations = 200;
-  std::string out = "results/fit";
+  std::string out;  // empty: runs/fit/<first bench file's stem>
 };
 
 std::string format(const char* pattern, double value) {
@@ -107,7 +109,13 @@ optimize::BenchData read_bench_files(const FitCommandOptions& options, optimize:
     optimize::FitProvenance::BenchFile file;
     file.file = options.benches[k];
     file.samples = parts[k].size();
-    if (!parts[k].opening_measured) file.opening = read.opening_when_absent;
+    if (!parts[k].opening_measured) {
+      file.opening = read.opening_when_absent;
+      // An assumption the fit rests on: said where it cannot pass unread.
+      std::cerr << "hydroride: note: " << options.benches[k] << " has no valve_opening column: its samples are "
+                << "taken at the opening " << format("%g", read.opening_when_absent)
+                << (options.opening_given ? " (--opening)" : " (the default; say otherwise with --opening)") << "\n";
+    }
     if (read.temperature_when_absent_K && parts[k].temperature_K.size() == parts[k].size())
       file.temperature_K = *read.temperature_when_absent_K;
     from.bench_files.push_back(file);
@@ -133,7 +141,8 @@ void run_fit(const FitCommandOptions& options) {
   optimize::FitProvenance from{"", {}, source.name, axle_name(axle)};
   const optimize::BenchData data = read_bench_files(options, from);
 
-  const std::filesystem::path out(options.out);
+  const std::filesystem::path out =
+      output_directory(options.out, "fit", std::filesystem::path(options.benches.front()).stem().string());
   const studies::RunDirectoryLock lock(out, "fit");
   optimize::DamperFit fit = optimize::fit_damper(source.truck.strut(axle), data, fit_options);
   optimize::check_sign_convention(source.truck.strut(axle), data, fit_options, fit);
@@ -175,8 +184,9 @@ F > 0 in rebound, as many dynamometers record); such data are negated on reading
 The fit is repeated on the mirrored data, and when that fits markedly better a warning
 (and fit.json's "mirrored") asks whether the table is in the other convention.
 Several bench files (openings or temperatures measured apart) are fitted together;
---opening and --temperature-K take one value for all or one per file.
-The geometry comes from the strut file; the model says which
+--opening and --temperature-K take one value for all or one per file. A file without
+a valve_opening column is taken at --opening (default 0.5), said on stderr.
+The geometry comes from the --truck file; the model says which
 coefficients are free: orifice = orifice_discharge_coeff, check_discharge_coeff,
 valve_discharge_coeff; full = those and flow_exponent, laminar_damping_Nspm,
 friction_force_N, relief_pressure_Pa. Writes DIR/fit.json (value, std_error and ci95
@@ -189,11 +199,12 @@ whole or not at all (a temporary file renamed over the old one), and DIR/hydrori
 is held while the fit runs: a second command on DIR stops at once (exit code 2).)");
   command->add_option("bench", options->benches, "Bench CSV files, fitted together")
       ->required()
-      ->check(CLI::ExistingFile);
-  command->add_option("--strut", options->strut_file,
-                      "Truck or strut file (TOML, layered over the embedded reference truck); "
-                      "default: the reference truck")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
+  command->add_option("--truck", options->strut_file,
+                      "Truck or strut file (TOML, layered over the embedded reference truck), as "
+                      "strut --truck; default: the reference truck")
+      ->check(existing_file());
+  add_deprecated_option(command, "--strut", "--truck", options->strut_file)->check(existing_file());
   command->add_option("--set", options->overrides,
                       "Override a value of the strut file, e.g. strut.front.orifice_diameter_m=0.0042 "
                       "(repeatable)");
@@ -228,8 +239,11 @@ is held while the fit runs: a second command on DIR stops at once (exit code 2).
                     "One start from the strut file's values instead of several");
   command->add_option("--max-iterations", options->max_iterations, "Solver iterations per start")
       ->capture_default_str();
-  command->add_option("--out", options->out, "Output directory")->capture_default_str();
-  command->callback([options] { run_fit(*options); });
+  command->add_option("--out", options->out, "Output directory (default: runs/fit/<first bench file's stem>)");
+  command->callback([command, options] {
+    options->opening_given = command->count("--opening") > 0;
+    run_fit(*options);
+  });
 }
 
 }  // namespace hydroride::app

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "design_file.hpp"
 #include "hydroride/input_error.hpp"
@@ -23,7 +24,7 @@ namespace {
 
 struct ModesOptions {
   std::string study;
-  std::string out = "results/modes";
+  std::string out;  // empty: runs/modes/<study name>
   std::vector<std::string> overrides;
   std::string design;
   std::vector<std::string> scenarios;
@@ -116,7 +117,8 @@ void run_modes(const ModesOptions& options) {
   }
   if (points.empty()) throw InputError(options.study + ": no controller with a linear form to analyse");
 
-  const std::filesystem::path out(options.out);
+  const std::filesystem::path out = output_directory(
+      options.out, "modes", study.name.empty() ? std::filesystem::path(options.study).stem().string() : study.name);
   write_modes_json(out / "modes.json", study.name, points);
   const std::string md = modes_markdown(study.name, points);
   {
@@ -150,14 +152,14 @@ mode's frequency, damping ratio and energy shares), DIR/frequency_response.csv
 (per metre of road: in phase, left/right anti-phase and the front left wheel alone;
 the rear wheels L/u behind on a road) and DIR/spectral.json (the RMS metrics from
 the road's two-track spectrum). Plot with scripts/plot_modes.py DIR.)");
-  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
+  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(existing_file());
+  cmd->add_option("--out", options->out, "Output directory (default: runs/modes/<study name>)");
   cmd->add_option("--set", options->overrides,
                   "Override a study value, e.g. --set strut.front.precharge_Pa=3.1e6 (repeatable)");
   cmd->add_option("--design", options->design,
                   "A design file (optimize's best.json) for its controller, applied before the --set overrides, "
                   "as simulate applies it (and <controller>_failsafe when it changes hardware)")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   cmd->add_option("--scenario", options->scenarios,
                   "Analyse only this scenario (repeatable; it must be an ISO 8608 road). Default: "
                   "every ISO 8608 scenario of the study");

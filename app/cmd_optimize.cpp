@@ -18,7 +18,7 @@ namespace hydroride::app {
 namespace {
 
 void run_optimize(const StudyRunOptions& options, cluster::CellExecutor& executor) {
-  const OpenedStudyRun opened = open_study_run(options, "results/optimize", "optimize");
+  const OpenedStudyRun opened = open_study_run(options, "runs/optimize", "optimize");
   const optimize::OptimizeSpec spec = optimize::read_optimize_spec(opened.document, opened.study);
   const optimize::OptimizeRun run =
       optimize::run_optimization(opened.document, opened.study, spec, driver_options(opened, options), executor);
@@ -54,7 +54,7 @@ Over a scenario set ([scenario_set.<name>]) a term or constraint takes an aggreg
 [validation] seeds = "101..116" holds out roads the search never sees: the best
 design runs on them at the end, reported beside training with 95% intervals and a
 warning where it falls short (overfitting).)");
-  add_study_run_options(cmd, *options, "results/optimize", "optimize.max_evaluations=50");
+  add_study_run_options(cmd, *options, "runs/optimize", "optimize.max_evaluations=50");
   cmd->callback([options, &executor] { run_optimize(*options, executor); });
 }
 

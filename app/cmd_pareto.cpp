@@ -19,7 +19,7 @@ namespace hydroride::app {
 namespace {
 
 void run_pareto_command(const StudyRunOptions& options, cluster::CellExecutor& executor) {
-  const OpenedStudyRun opened = open_study_run(options, "results/pareto", "pareto");
+  const OpenedStudyRun opened = open_study_run(options, "runs/pareto", "pareto");
   const studies::Study& study = opened.study;
   const optimize::ParetoSpec spec = optimize::read_pareto_spec(opened.document, study);
   const optimize::ParetoRun run =
@@ -53,7 +53,7 @@ study, not on --threads.
 With [validation] (seeds = "101..116"), every front point runs at the end on roads the
 search never saw; front.json and summary.md give its objectives, constraints and paired
 improvements there, with a warning for points that break a constraint on them.)");
-  add_study_run_options(cmd, *options, "results/pareto", "pareto.screen.points=64");
+  add_study_run_options(cmd, *options, "runs/pareto", "pareto.screen.points=64");
   cmd->callback([options, &executor] { run_pareto_command(*options, executor); });
 }
 

@@ -1,39 +1,83 @@
 // `hydroride rainflow`: rainflow-count one column of a CSV (a `simulate --timeseries` run,
 // or a measured strut-pressure log) with the simulator's own counter (ASTM E1049-85 5.4.4,
 // core/include/hydroride/rainflow.hpp). Writes every cycle exactly, or, when bins are
-// asked for, the range-mean matrix; prints the DEL and the cycle count.
+// asked for, the range-mean matrix; prints the DEL and the cycle count. The DEL is the
+// one `simulate` reports (<channel>_del_N): the truck's Wöhler exponent of the column's
+// channel and N_ref = del_reference_cycles_per_hour over the counted window, from a
+// study's [truck.fatigue] (--study) or the reference truck's.
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "hydroride/frame_loads.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/rainflow.hpp"
 #include "hydroride/studies/csv_table.hpp"
+#include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
 
 namespace {
 
 struct RainflowOptions {
-  std::string csv, column = "twist_load_N", time_column = "time_s", out;
+  std::string csv, column = "twist_load_N", time_column = "time_s", out, study;
   double from_s = -std::numeric_limits<double>::infinity();
   int range_bins = 0, mean_bins = 0;
-  double exponent = 3.0, reference_cycles = 1.0e6;
+  // NaN: the study's (or the reference truck's) fatigue settings.
+  double exponent = std::numeric_limits<double>::quiet_NaN();
+  double reference_cycles_per_hour = std::numeric_limits<double>::quiet_NaN();
+  double reference_cycles = std::numeric_limits<double>::quiet_NaN();
 };
 
-void run_rainflow(const RainflowOptions& o) {
-  if (!(o.exponent > 0.0)) throw InputError("--exponent = " + std::to_string(o.exponent) + ": must be > 0");
-  if (!(o.reference_cycles > 0.0))
-    throw InputError("--reference-cycles = " + std::to_string(o.reference_cycles) + ": must be > 0");
+// The fatigue channel whose S-N settings a column takes: the twist for twist_load_N, a
+// corner's strut force for <corner>_strut_force_N, else the twist's.
+int channel_of(const std::string& column) {
+  for (int k = 0; k < kFatigueChannels; ++k) {
+    const std::string name = kFatigueChannelNames[k];  // strut_FL_force
+    if (name.rfind("strut_", 0) == 0 && column == name.substr(6, 2) + "_strut_force_N") return k;
+  }
+  return kTwistChannel;
+}
+
+// The unit of a column, from its name's last part (twist_load_N: N).
+std::string unit_of(const std::string& column) {
+  const auto at = column.rfind('_');
+  return at == std::string::npos ? "" : " " + column.substr(at + 1);
+}
+
+std::string number_text(double value) {
+  std::ostringstream text;
+  text << std::setprecision(6) << value;
+  return text.str();
+}
+
+void run_rainflow(RainflowOptions o) {
+  const FatigueParams fatigue = studies::load_study(o.study, {}).truck.fatigue;
+  const SnCurve& curve = fatigue.channels[channel_of(o.column)];
+  if (std::isnan(o.exponent)) o.exponent = curve.wohler_exponent;
+  if (std::isnan(o.reference_cycles_per_hour)) o.reference_cycles_per_hour = fatigue.del_reference_cycles_per_hour;
+  if (!(o.exponent > 0.0))
+    throw InputError("--wohler-exponent = " + number_text(o.exponent) + ": must be > 0");
+  if (!(o.reference_cycles_per_hour > 0.0))
+    throw InputError("--del-reference-cycles-per-hour = " + number_text(o.reference_cycles_per_hour) +
+                     ": must be > 0");
+  if (!std::isnan(o.reference_cycles) && !(o.reference_cycles > 0.0))
+    throw InputError("--del-reference-cycles = " + number_text(o.reference_cycles) + ": must be > 0");
   if ((o.range_bins > 0) != (o.mean_bins > 0))
     throw InputError("--range-bins and --mean-bins: give both (a matrix) or neither (every cycle)");
   studies::CsvOptions options;
   options.required_columns = {o.column};
-  if (std::isfinite(o.from_s)) options.required_columns.push_back(o.time_column);
+  // N_ref from the window needs its duration, from the time column.
+  const bool window_reference = std::isnan(o.reference_cycles);
+  if (std::isfinite(o.from_s) || window_reference) options.required_columns.push_back(o.time_column);
   options.parse_other_columns = false;
   const studies::CsvTable table = studies::read_csv_table(o.csv, options);
   const std::vector<double>& values = table.column(o.column);
@@ -42,9 +86,22 @@ void run_rainflow(const RainflowOptions& o) {
     if (!std::isfinite(o.from_s) || table.column(o.time_column)[r] >= o.from_s - 1e-12) signal.push_back(values[r]);
   }
   if (signal.empty()) throw InputError(o.csv + ": no row at or after --from-s = " + std::to_string(o.from_s));
+  if (window_reference) {
+    // As simulate: each counted row stands for one step of the window.
+    const std::vector<double>& time = table.column(o.time_column);
+    if (time.size() < 2 || !(time[1] > time[0]))
+      throw InputError(o.csv + ": " + o.time_column + " does not increase from its first row to its second, so "
+                       "the window's duration is unknown: give --del-reference-cycles");
+    const double window_s = static_cast<double>(signal.size()) * (time[1] - time[0]);
+    o.reference_cycles = o.reference_cycles_per_hour * window_s / 3600.0;
+  }
   const auto cycles = rainflow::count_cycles(signal);
-  std::ofstream out(o.out);
-  if (!out) throw InputError(o.out + ": cannot write");
+  const std::filesystem::path dir =
+      output_directory(o.out, "rainflow", std::filesystem::path(o.csv).stem().string());
+  const std::filesystem::path file = dir / (o.column + (o.range_bins > 0 ? "_matrix.csv" : "_cycles.csv"));
+  std::filesystem::create_directories(dir);
+  std::ofstream out(file);
+  if (!out) throw InputError(file.string() + ": cannot write");
   out << std::setprecision(17);
   double count = 0.0;
   for (const auto& c : cycles) count += c.count;
@@ -67,8 +124,8 @@ void run_rainflow(const RainflowOptions& o) {
   const double del = rainflow::damage_equivalent_load(rainflow::damage_sum(cycles, o.exponent), o.exponent,
                                                       o.reference_cycles);
   std::cout << o.column << ": " << signal.size() << " samples, " << count << " cycles (" << cycles.size()
-            << " ranges); DEL at m = " << o.exponent << ", N_ref = " << o.reference_cycles << ": " << del
-            << "\nWrote " << o.out << "\n";
+            << " ranges)\nDEL (m = " << number_text(o.exponent) << ", N_ref = " << number_text(o.reference_cycles)
+            << " cycles): " << number_text(del) << unit_of(o.column) << "\nWrote " << file.string() << "\n";
 }
 
 }  // namespace
@@ -79,8 +136,20 @@ void register_rainflow_command(CLI::App& app, cluster::CellExecutor& /*executor:
 The column is e.g. a `simulate --timeseries` run's twist_load_N. Writes every cycle
 (range, mean, count: 1 or 0.5) exactly, or with --range-bins/--mean-bins the range-mean
 matrix (one row per range bin, one column per mean bin, in the column's unit), and
-prints the DEL.)");
-  cmd->add_option("csv", o->csv, "The CSV file")->required();
+prints the damage-equivalent load with its unit and N_ref: the range that, N_ref times,
+does the counted damage, with the study's settings as `simulate` reports it
+(<channel>_del_N): the Wöhler exponent of the column's channel ([truck.fatigue.twist]
+for twist_load_N, strut_<corner>_force for <corner>_strut_force_N, the twist's for any
+other column) and N_ref = del_reference_cycles_per_hour x the counted window (rows x
+the time step) / 3600 s. --study takes them from a study file, else the reference
+truck's. For simulate's number give --from-s the scenario's warmup_s (and record the
+run with --record-every 1). The CSV is DIR/<column>_cycles.csv, or with the bins
+DIR/<column>_matrix.csv; DIR is --out, by default runs/rainflow/<CSV file's stem>.)");
+  cmd->add_option("csv", o->csv, "The CSV file")->required()->check(existing_file());
+  cmd->add_option("--study", o->study,
+                  "Study (or truck) file whose [truck.fatigue] gives the DEL's settings; default: the "
+                  "reference truck's")
+      ->check(existing_file());
   cmd->add_option("--column", o->column, "The column to count")->capture_default_str();
   cmd->add_option("--from-s", o->from_s, "Count only rows whose time is at or after this (s), e.g. the warm-up");
   cmd->add_option("--time-column", o->time_column, "The time column --from-s reads")->capture_default_str();
@@ -88,9 +157,16 @@ prints the DEL.)");
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--mean-bins", o->mean_bins, "Mean bins of the matrix over [min mean, max mean]")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--exponent", o->exponent, "Wöhler exponent m of the printed DEL")->capture_default_str();
-  cmd->add_option("--reference-cycles", o->reference_cycles, "N_ref of the printed DEL")->capture_default_str();
-  cmd->add_option("--out", o->out, "Output CSV")->required();
+  cmd->add_option("--wohler-exponent", o->exponent,
+                  "Wöhler exponent m of the DEL (default: the study's wohler_exponent of the column's channel)");
+  cmd->add_option("--del-reference-cycles-per-hour", o->reference_cycles_per_hour,
+                  "N_ref per hour of the counted window (default: the study's del_reference_cycles_per_hour)");
+  cmd->add_option("--del-reference-cycles", o->reference_cycles,
+                  "N_ref itself, in place of the rate over the window (no time column needed)");
+  add_deprecated_option(cmd, "--exponent", "--wohler-exponent", o->exponent);
+  add_deprecated_option(cmd, "--reference-cycles", "--del-reference-cycles", o->reference_cycles);
+  cmd->add_option("--out", o->out,
+                  "Output directory: DIR/<column>_cycles.csv or _matrix.csv (default: runs/rainflow/<CSV stem>)");
   cmd->callback([o] { run_rainflow(*o); });
 }
 

@@ -18,7 +18,7 @@ namespace hydroride::app {
 namespace {
 
 void run_sensitivity_command(const StudyRunOptions& options, cluster::CellExecutor& executor) {
-  const OpenedStudyRun opened = open_study_run(options, "results/sensitivity", "sensitivity");
+  const OpenedStudyRun opened = open_study_run(options, "runs/sensitivity", "sensitivity");
   const optimize::OptimizeSpec spec = optimize::read_optimize_spec(opened.document, opened.study);
   optimize::uq::SampleRunOptions run_options;
   static_cast<optimize::RunOptions&>(run_options) = driver_options(opened, options);
@@ -65,7 +65,7 @@ the truck stands). Writes DIR/evaluations.csv as it goes (--resume continues it)
 DIR/sensitivity.json, DIR/summary.md (inputs ranked per output), DIR/sobol_indices.csv,
 DIR/morris_effects.csv; plot with scripts/plot_uq.py DIR. The numbers depend only on
 the study and its seed, not on --threads or MPI ranks. See studies/sensitivity_full_design.toml.)");
-  add_study_run_options(cmd, *options, "results/sensitivity", "sensitivity.sobol_samples=200");
+  add_study_run_options(cmd, *options, "runs/sensitivity", "sensitivity.sobol_samples=200");
   cmd->callback([options, &executor] { run_sensitivity_command(*options, executor); });
 }
 

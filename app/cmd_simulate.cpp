@@ -15,16 +15,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "design_file.hpp"
 #include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/simulate.hpp"
 #include "hydroride/optimize/common/progress_line.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/report.hpp"
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/scenario_limits.hpp"
 #include "hydroride/studies/study.hpp"
+#include "hydroride/studies/version.hpp"
 
 namespace hydroride::app {
 
@@ -32,13 +35,34 @@ namespace {
 
 struct SimulateOptions {
   std::string study;
-  std::string out = "results/simulate";
+  std::string out;  // empty: runs/simulate/<study name>
   std::vector<std::string> overrides;
   std::string design;
+  std::vector<std::string> scenarios;  // empty: every scenario of the study
   bool timeseries = false;
+  bool quiet = false;
   int record_every = 1;
   int threads = 0;
 };
+
+// Keeps only the scenarios --scenario names (a scenario's own name, or a set's for all
+// its members), with the lists that run parallel to them.
+void keep_scenarios(studies::Study& study, const std::vector<std::string>& names) {
+  if (names.empty()) return;
+  const std::vector<int> chosen = studies::select_scenarios(names, study.scenarios, study.scenario_info, "--scenario");
+  studies::Study kept = study;
+  kept.scenarios.clear();
+  kept.scenario_descriptions.clear();
+  kept.scenario_info.clear();
+  kept.road_spectra.clear();
+  for (const int s : chosen) {
+    kept.scenarios.push_back(study.scenarios[s]);
+    kept.scenario_descriptions.push_back(study.scenario_descriptions[s]);
+    kept.scenario_info.push_back(study.scenario_info[s]);
+    kept.road_spectra.push_back(study.road_spectra[s]);
+  }
+  study = std::move(kept);
+}
 
 // A recorded run holds every step in memory until it is written (48 columns of doubles
 // and a row's own allocation), and each thread holds one run.
@@ -123,14 +147,29 @@ class SimulateProgress {
   std::thread ticker_;
 };
 
+// DIR/run.json: which study, scenarios and build made the results beside it.
+void write_run_json(const std::filesystem::path& file, const studies::Study& study, const SimulateOptions& options) {
+  nlohmann::ordered_json run = {{"command", "simulate"}, {"study", study.name}, {"study_file", options.study}};
+  nlohmann::ordered_json scenarios = nlohmann::ordered_json::array();
+  for (const auto& scenario : study.scenarios) scenarios.push_back(scenario.name);
+  run["scenarios"] = std::move(scenarios);
+  run["set"] = options.overrides;
+  run["design"] = options.design;
+  studies::stamp_version(run);
+  studies::write_file_atomically(file, run.dump(2) + "\n");
+}
+
 void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executor) {
   studies::Study study = studies::load_study(options.study, options.overrides);
   if (study.controllers.empty())
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
   if (study.scenarios.empty())
     throw InputError(options.study + ": the study defines no [scenario.<name>] table");
+  keep_scenarios(study, options.scenarios);
   for (const auto& warning : study.warnings) std::cerr << "hydroride: warning: " << warning << "\n";
-  const std::filesystem::path out(options.out);
+  const std::string name = study.name.empty() ? std::filesystem::path(options.study).stem().string() : study.name;
+  const std::filesystem::path out = options.out.empty() ? std::filesystem::path("runs/simulate") / name
+                                                        : std::filesystem::path(options.out);
   const studies::RunDirectoryLock lock(out, "simulate");
   studies::ResultGrid results(study.scenarios.size());
   const std::vector<Candidate> candidates = design_candidates(study, options.study, options.design, options.overrides);
@@ -175,9 +214,11 @@ void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executo
   studies::write_metrics_json(out / "metrics.json", study, results);
   studies::write_comparison_csv(out / "comparison.csv", study, results);
   studies::write_comparison_markdown(out / "comparison.md", study, results);
-  std::cout << studies::comparison_markdown(study, results);
-  std::cout << "Wrote " << (out / "metrics.json").string() << ", comparison.md and comparison.csv"
-            << (options.timeseries ? " and one time series per run" : "") << ".\n";
+  write_run_json(out / "run.json", study, options);
+  if (options.quiet) return;
+  std::cout << studies::comparison_summary(study, results);
+  std::cout << "Wrote " << (out / "metrics.json").string() << ", comparison.md (every metric), comparison.csv, "
+            << "run.json" << (options.timeseries ? " and one time series per run" : "") << ".\n";
 }
 
 }  // namespace
@@ -187,8 +228,12 @@ void register_simulate_command(CLI::App& app, cluster::CellExecutor& executor) {
   CLI::App* cmd = app.add_subcommand("simulate", R"(Run every controller of a study on every scenario and compare them.
 The study is layered over the embedded reference truck, so it needs to give only
 what differs (see studies/paper.toml). Writes DIR/metrics.json, DIR/comparison.md
-and DIR/comparison.csv (improvements over `passive` in percent, the paper's figures
-beside them) and, with --timeseries, DIR/<scenario>/<controller>.csv.
+and DIR/comparison.csv (every metric, improvements over `passive` in percent, the
+paper's figures beside them), DIR/run.json (study, scenarios, version and commit)
+and, with --timeseries, DIR/<scenario>/<controller>.csv. DIR is --out, by default
+runs/simulate/<study name>. stdout gets a short summary (RMS heave, pitch and roll
+accelerations per scenario and controller, improvements with their 95% intervals
+over a set); --quiet leaves it out.
 A scenario set ([scenario_set.<name>]) is reported as the mean over its members with
 its 95% interval, improvements paired road by road; metrics.json has every road.
 --design gives the designed controller (best.json's "controller") the design's
@@ -200,13 +245,17 @@ command on DIR stops at once with exit code 2 and the pid that holds it.
 A scenario beyond what a run can do (dt_s < 1e-6 s, over 1e9 steps, a road over 1e8
 samples) is an input error; a run estimated at over a minute says so before it starts,
 and on a terminal shows its progress.)");
-  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
+  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(existing_file());
+  cmd->add_option("--out", options->out, "Output directory (default: runs/simulate/<study name>)");
+  cmd->add_option("--scenario", options->scenarios,
+                  "Run only this scenario, or every member of this scenario set (repeatable). Default: "
+                  "every scenario of the study");
+  cmd->add_flag("--quiet", options->quiet, "Print nothing on stdout (the files are written as always)");
   cmd->add_option("--set", options->overrides,
                   "Override a study value, e.g. --set strut.front.precharge_Pa=3.1e6 (repeatable)");
   cmd->add_option("--design", options->design,
                   "A design file (optimize's best.json) for its controller, applied before the --set overrides")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   cmd->add_flag("--timeseries", options->timeseries,
                 "Also write the runs' time series (body states and accelerations, strut "
                 "strokes and forces, valve openings, tyre forces): every scenario's, and of a set "

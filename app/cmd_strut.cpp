@@ -2,12 +2,14 @@
 // valve opening, or the static gas spring over the stroke) as CSV, and each load case's
 // static state on stdout, so a strut design can be checked before any simulation.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/atomic_file.hpp"
@@ -17,7 +19,7 @@ namespace hydroride::app {
 
 namespace {
 
-// The request (studies/strut_curves.hpp) and the file to write its curve to.
+// The request (studies/strut_curves.hpp) and the directory to write its curve to.
 struct StrutOptions : studies::StrutRequest {
   std::string out;
 };
@@ -38,14 +40,23 @@ void write_curve(std::ostream& csv, const studies::StrutCurve& curve) {
   }
 }
 
+// DIR/strut_<axle>_<curve>.csv, e.g. strut_front_force_velocity.csv.
+std::filesystem::path curve_file(const StrutOptions& options) {
+  std::string name = "strut_" + options.axle + "_" + options.curve + ".csv";
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return output_directory(options.out, "strut", "strut") / name;
+}
+
 void run_strut(const StrutOptions& options) {
   const studies::StrutReport report = studies::strut_report(options, studies::command_line_option);
-  studies::AtomicFile csv(options.out);
+  const std::filesystem::path file = curve_file(options);
+  std::filesystem::create_directories(file.parent_path());
+  studies::AtomicFile csv(file);
   write_curve(csv.stream(), report.curve);
   csv.commit();
 
   std::cout << report.table << " of " << report.truck_name << ": " << options.curve << " curve ("
-            << options.load_case << ") written to " << options.out << "\n";
+            << options.load_case << ") written to " << file.string() << "\n";
   std::cout << "load case, static load [kN], static stroke [m], stroke use [-], "
                "spring rate at static [N/m], corner frequency on the strut alone [Hz], "
                "with the tyre in series [Hz]\n";
@@ -75,14 +86,16 @@ void register_strut_command(CLI::App& app, cluster::CellExecutor& /*executor: ev
 stdout lists, per load case, the strut's static load [kN], static stroke [m] and
 its share of the free stroke, the spring rate there [N/m] and the corner frequency
 sqrt(k/m)/(2 pi) [Hz] (m = static load / g), on the strut alone and with the tyre
-in series, or why the strut cannot sit inside its stroke. The CSV is always
+in series, or why the strut cannot sit inside its stroke. The CSV is
+DIR/strut_<axle>_<curve>.csv (e.g. strut_front_force_velocity.csv); DIR is --out, by
+default runs/strut/strut. The CSV is always
 written; the exit status is non-zero only when the strut is infeasible in every
 load case. The CSV is written whole or not at all (a temporary file renamed over the
 old one); a failed write names the file and the reason, exit code 2.)");
   command->add_option("--truck", options->truck_file,
                       "Truck file (TOML with [truck] and [strut.*]); default: the embedded "
                       "reference truck")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   command->add_option("--set", options->overrides,
                       "Override a value of the truck file, e.g. strut.front.precharge_Pa=3.2e6 "
                       "(repeatable)");
@@ -92,7 +105,8 @@ old one); a failed write names the file and the reason, exit code 2.)");
   command->add_option("--curve", options->curve, "force-velocity or force-stroke")
       ->required()
       ->check(CLI::IsMember({"force-velocity", "force-stroke"}));
-  command->add_option("--out", options->out, "CSV file to write")->required();
+  command->add_option("--out", options->out,
+                      "Output directory: DIR/strut_<axle>_<curve>.csv (default: runs/strut/strut)");
   command->add_option("--openings", options->openings,
                       "Valve openings x_e for force-velocity, comma separated, each within "
                       "[valve_min_opening, 1]")

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "design_file.hpp"
 #include "study_run_command.hpp"
@@ -41,7 +42,7 @@ void run_uncertainty_command(const UncertaintyOptions& options, cluster::CellExe
   // same study with other values) is only read.
   StudyRunOptions design_run = options.run;
   design_run.overrides = design_then_set(options, options.design);
-  const OpenedStudyRun opened = open_study_run(design_run, "results/uncertainty", "uncertainty");
+  const OpenedStudyRun opened = open_study_run(design_run, "runs/uncertainty", "uncertainty");
   const optimize::OptimizeSpec design_spec = optimize::read_optimize_spec(opened.document, opened.study);
   std::string design_label = options.design.empty() ? "study" : label_of(options.design, "design");
   std::vector<optimize::uq::DesignUnderStudy> designs{
@@ -103,9 +104,9 @@ the design better under uncertainty, and how sure is that. Writes DIR/evaluation
 as it goes (--resume continues it), then DIR/uncertainty.json, DIR/summary.md and
 DIR/samples.csv; plot with scripts/plot_uq.py DIR. The numbers depend only on the study
 and its seed, not on --threads or MPI ranks. See studies/uncertainty_full_design.toml.)");
-  add_study_run_options(cmd, options->run, "results/uncertainty", "uncertainty.samples=200");
+  add_study_run_options(cmd, options->run, "runs/uncertainty", "uncertainty.samples=200");
   cmd->add_option("--design", options->design, "Design file (optimize's best.json) to propagate")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   cmd->add_option("--baseline", options->baseline,
                   "Second design on the same samples: a design file, or 'study' for the study's own values");
   cmd->callback([options, &executor] { run_uncertainty_command(*options, executor); });

@@ -1,19 +1,20 @@
 // The command-line options and the opening of a resumable study run.
 #include "study_run_command.hpp"
 
+#include "cli_checks.hpp"
 #include "hydroride/optimize/common/progress_line.hpp"
 
 namespace hydroride::app {
 
-void add_study_run_options(CLI::App* cmd, StudyRunOptions& options, const std::string& results_folder,
+void add_study_run_options(CLI::App* cmd, StudyRunOptions& options, const std::string& runs_folder,
                            const std::string& set_example) {
   cmd->description(cmd->get_description() + R"(
 Every result file is written whole or not at all (to a temporary file, flushed, then
 renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second
 command on DIR stops at once with exit code 2 and the pid that holds it.
 evaluations.csv is append-only: a row torn by a kill is cut off by --resume.)");
-  cmd->add_option("study", options.study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", options.out, "Output directory (default: " + results_folder + "/<study name>)");
+  cmd->add_option("study", options.study, "Study file (TOML)")->required()->check(existing_file());
+  cmd->add_option("--out", options.out, "Output directory (default: " + runs_folder + "/<study name>)");
   cmd->add_flag("--resume", options.resume,
                 "Continue the run recorded in DIR/evaluations.csv: the evaluations are replayed from the "
                 "record, so none is redone or lost and the result is the uninterrupted run's");
@@ -30,10 +31,10 @@ LoadedStudy load_study_file(const std::string& path, const std::vector<std::stri
   return loaded;
 }
 
-OpenedStudyRun open_study_run(const StudyRunOptions& options, const std::string& results_folder,
+OpenedStudyRun open_study_run(const StudyRunOptions& options, const std::string& runs_folder,
                               const std::string& command) {
   LoadedStudy loaded = load_study_file(options.study, options.overrides);
-  const std::filesystem::path out = options.out.empty() ? std::filesystem::path(results_folder) / loaded.study.name
+  const std::filesystem::path out = options.out.empty() ? std::filesystem::path(runs_folder) / loaded.study.name
                                                         : std::filesystem::path(options.out);
   return OpenedStudyRun{std::move(loaded.document), std::move(loaded.study), out,
                         studies::RunDirectoryLock(out, command)};

@@ -18,7 +18,7 @@ namespace hydroride::app {
 
 struct StudyRunOptions {
   std::string study;
-  std::string out;  // empty: results/<command's folder>/<study name>
+  std::string out;  // empty: runs/<command>/<study name>
   std::vector<std::string> overrides;
   bool resume = false;
   int threads = 0;
@@ -26,8 +26,8 @@ struct StudyRunOptions {
 
 // Adds the study positional and --out, --resume, --set, --threads to `cmd`, and to its
 // description the paragraph on how a run keeps its files safe. The help names
-// `results_folder` as the default parent of DIR and `set_example` as an override.
-void add_study_run_options(CLI::App* cmd, StudyRunOptions& options, const std::string& results_folder,
+// `runs_folder` (runs/<command>) as the default parent of DIR and `set_example` as an override.
+void add_study_run_options(CLI::App* cmd, StudyRunOptions& options, const std::string& runs_folder,
                            const std::string& set_example);
 
 // A study file read with `overrides` (applied in order: a design file's values first, then
@@ -50,7 +50,7 @@ struct OpenedStudyRun {
 
 // Throws InputError (one line naming the file, key and value) for a bad study, and when
 // another command holds the output directory.
-OpenedStudyRun open_study_run(const StudyRunOptions& options, const std::string& results_folder,
+OpenedStudyRun open_study_run(const StudyRunOptions& options, const std::string& runs_folder,
                               const std::string& command);
 
 // The driver's options of an opened run: its directory, --resume, --threads, and a

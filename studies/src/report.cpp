@@ -252,6 +252,48 @@ void write_comparison_csv(const std::filesystem::path& file, const Study& study,
   file_out.commit();
 }
 
+std::string comparison_summary(const Study& study, const ResultGrid& results) {
+  static const char* const kHeadline[] = {"rms_heave_acc_mps2", "rms_pitch_acc_radps2", "rms_roll_acc_radps2"};
+  constexpr int kColumn = 30;  // "0.3512 +15.2% [+14.0, +16.3]" and two spaces
+  std::size_t name_width = 10;  // "controller"
+  for (const auto& c : study.controllers) name_width = std::max(name_width, c.name.size());
+  auto padded = [](std::string text, std::size_t width) {
+    if (text.size() < width) text.append(width - text.size(), ' ');
+    return text;
+  };
+  const int passive = passive_index(study);
+  std::ostringstream out;
+  for (const auto& group : groups_of(study)) {
+    const bool set = group.members.size() > 1;
+    out << group.name << " (" << (set ? std::to_string(group.members.size()) + " roads, their mean"
+                                      : study.scenario_descriptions[group.members.front()]);
+    if (passive >= 0) out << "; improvement over " << study.controllers[passive].name << (set ? " with its 95% interval" : "");
+    std::string header(2, ' ');
+    header += padded("controller", name_width + 2);
+    for (const char* key : kHeadline) header += padded(key, kColumn);
+    while (!header.empty() && header.back() == ' ') header.pop_back();
+    out << "):\n" << header << "\n";
+    for (std::size_t c = 0; c < study.controllers.size(); ++c) {
+      std::string line(2, ' ');
+      line += padded(study.controllers[c].name, name_width + 2);
+      for (const char* key : kHeadline) {
+        const SetFigure f = set_figure(study, results, group, static_cast<int>(c), passive, key);
+        std::ostringstream cell;
+        cell << (f.has_value ? number(f.value.mean, "%.4g") : "not run");
+        if (f.has_improvement) {
+          cell << " " << number(f.improvement.mean, "%+.1f") << "%";
+          if (f.improvement.defined)
+            cell << " [" << number(f.improvement.low, "%+.1f") << ", " << number(f.improvement.high, "%+.1f") << "]";
+        }
+        line += padded(cell.str(), kColumn);
+      }
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      out << line << "\n";
+    }
+  }
+  return out.str();
+}
+
 std::string comparison_markdown(const Study& study, const ResultGrid& results) {
   std::ostringstream md;
   const int passive = passive_index(study);

@@ -24,6 +24,8 @@ std::string number_text(double value, const char* format = "%g") {
   return buffer;
 }
 
+bool is_long_slope(const RoadRequest& o) { return o.profile == "long_slope" || o.profile == "long-slope"; }
+
 [[noreturn]] void reject(const std::string& option, const std::string& value, const std::string& expectation) {
   throw InputError(option + " = " + value + ": " + expectation);
 }
@@ -50,12 +52,12 @@ struct Checker {
   char road_class(const std::string& text) const {
     const char c = text.size() == 1 ? static_cast<char>(std::toupper(static_cast<unsigned char>(text[0]))) : '?';
     if (!is_iso8608_class(c))
-      reject(name("class"), "\"" + text + "\"", "must be one of A, B, C, D, E, F, G, H (ISO 8608)");
+      reject(name("road-class"), "\"" + text + "\"", "must be one of A, B, C, D, E, F, G, H (ISO 8608)");
     return c;
   }
   RoadLevel level(const std::string& text) const {
     if (const auto named = road_level_named(text)) return *named;
-    reject(name("level"), "\"" + text + "\"", "must be lower, mean or upper");
+    reject(name("road-level"), "\"" + text + "\"", "must be lower, mean or upper");
   }
 };
 
@@ -81,7 +83,7 @@ double rms_m(const std::vector<double>& z) {
 std::string mm(double metres) { return number_text(1e3 * metres, "%.2f") + " mm"; }
 
 RoadProfile generate(const RoadRequest& o, std::ostream& summary, const Checker& check) {
-  if (o.profile == "long-slope") {
+  if (is_long_slope(o)) {
     summary << "long slope: h = " << number_text(o.height_m) << " m, lambda = " << number_text(o.wavelength_m)
             << " m, from x = " << number_text(o.start_m) << " m: peak " << number_text(o.height_m)
             << " m at x = " << number_text(o.start_m + 0.5 * o.wavelength_m) << " m, both tracks\n";
@@ -115,55 +117,58 @@ std::string command_line_option(std::string_view option) { return "--" + std::st
 
 void validate_road_request(const RoadRequest& o, const OptionName& name) {
   const Checker check{name};
-  check.choice("profile", o.profile, {"iso8608", "long-slope"}, "iso8608 or long-slope");
-  check.choice("method", o.method, {"harmonic", "filtered-noise"}, "harmonic or filtered-noise");
+  // The old spellings with hyphens are still accepted (the command line warns of them).
+  check.choice("road", o.profile, {"iso8608", "long_slope", "long-slope"}, "iso8608 or long_slope");
+  check.choice("road-method", o.method, {"harmonic", "filtered_noise", "filtered-noise"},
+               "harmonic or filtered_noise");
   check.road_class(o.road_class);
   check.level(o.level);
   check.positive("length-m", o.length_m);
-  check.positive("dx-m", o.dx_m);
+  check.positive("road-dx-m", o.dx_m);
   check.finite("x-start-m", o.x_start_m);
   if (o.dx_m > o.length_m)
-    reject(name("dx-m"), number_text(o.dx_m), "must not exceed " + name("length-m") + " = " + number_text(o.length_m));
+    reject(name("road-dx-m"), number_text(o.dx_m),
+           "must not exceed " + name("length-m") + " = " + number_text(o.length_m));
   if (o.length_m / o.dx_m > kMaxSamples)
-    reject(name("length-m") + " / " + name("dx-m"), number_text(o.length_m / o.dx_m), "at most 1e7 samples");
-  check.non_negative("track-m", o.track_m);
+    reject(name("length-m") + " / " + name("road-dx-m"), number_text(o.length_m / o.dx_m), "at most 1e7 samples");
+  check.non_negative("road-track-m", o.track_m);
   check.non_negative("coherence-k", o.coherence_k);
-  check.positive("n-min", o.n_min_cycles_per_m);
+  check.positive("n-min-cycles-per-m", o.n_min_cycles_per_m);
   if (!(std::isfinite(o.n_max_cycles_per_m) && o.n_max_cycles_per_m > o.n_min_cycles_per_m))
-    reject(name("n-max"), number_text(o.n_max_cycles_per_m),
-           "must be > " + name("n-min") + " = " + number_text(o.n_min_cycles_per_m));
+    reject(name("n-max-cycles-per-m"), number_text(o.n_max_cycles_per_m),
+           "must be > " + name("n-min-cycles-per-m") + " = " + number_text(o.n_min_cycles_per_m));
   if (o.profile == "iso8608" && o.method == "harmonic" && !(2.0 * o.dx_m * o.n_max_cycles_per_m < 1.0))
-    reject(name("dx-m"), number_text(o.dx_m),
+    reject(name("road-dx-m"), number_text(o.dx_m),
            "must be < 1 / (2 n_max) = " + number_text(0.5 / o.n_max_cycles_per_m, "%.4g") +
                " m, so the band's shortest wavelength is resolved");
   if (o.harmonics < 0 || o.harmonics > 1000000)
     reject(name("harmonics"), std::to_string(o.harmonics), "must be in [0, 1000000] (0: automatic)");
   if (!(o.track_correlation >= 0.0 && o.track_correlation <= 1.0))
     reject(name("track-correlation"), number_text(o.track_correlation), "must be in [0, 1]");
-  check.non_negative("envelope-m", o.envelope_m);
+  check.non_negative("tyre-envelope-m", o.envelope_m);
   check.non_negative("blend-m", o.blend_m);
-  check.finite("height-m", o.height_m);
-  check.positive("wavelength-m", o.wavelength_m);
-  check.finite("start-m", o.start_m);
+  check.finite("bump-height-m", o.height_m);
+  check.positive("bump-length-m", o.wavelength_m);
+  check.finite("bump-start-m", o.start_m);
 }
 
 void reject_unused_road_options(const RoadRequest& o, const std::function<bool(std::string_view)>& given,
                                 const OptionName& name) {
   const bool iso = o.profile == "iso8608";
   const bool harmonic = iso && o.method == "harmonic";
-  const bool noise = iso && o.method == "filtered-noise";
+  const bool noise = iso && !harmonic;
   const std::vector<std::pair<const char*, bool>> applies = {
-      {"class", iso},          {"level", iso},
-      {"method", iso},         {"seed", iso},
-      {"track-m", harmonic},   {"coherence-k", harmonic},
-      {"n-min", harmonic},     {"n-max", harmonic},
-      {"harmonics", harmonic}, {"track-correlation", noise},
-      {"height-m", !iso},      {"wavelength-m", !iso},
-      {"start-m", !iso}};
+      {"road-class", iso},           {"road-level", iso},
+      {"road-method", iso},          {"seed", iso},
+      {"road-track-m", harmonic},    {"coherence-k", harmonic},
+      {"n-min-cycles-per-m", harmonic}, {"n-max-cycles-per-m", harmonic},
+      {"harmonics", harmonic},       {"track-correlation", noise},
+      {"bump-height-m", !iso},       {"bump-length-m", !iso},
+      {"bump-start-m", !iso}};
   for (const auto& [option, used] : applies) {
     if (given(option) && !used)
-      throw InputError(name(option) + " does not apply to " + name("profile") + " " + o.profile +
-                       (iso ? " " + name("method") + " " + o.method : std::string()));
+      throw InputError(name(option) + " does not apply to " + name("road") + " " + o.profile +
+                       (iso ? " " + name("road-method") + " " + o.method : std::string()));
   }
 }
 

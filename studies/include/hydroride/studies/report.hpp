@@ -29,6 +29,10 @@ void write_comparison_markdown(const std::filesystem::path& file, const Study& s
                                const ResultGrid& results);
 // The Markdown comparison as text (also printed by `simulate`).
 std::string comparison_markdown(const Study& study, const ResultGrid& results);
+// The terminal's short form of it: per group and controller the RMS heave, pitch and roll
+// accelerations (a set's mean) and their improvements over `passive` (a set's with its
+// 95% interval), one line each.
+std::string comparison_summary(const Study& study, const ResultGrid& results);
 // One row per recorded sample; `every` keeps every n-th row.
 void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& series, int every);
 

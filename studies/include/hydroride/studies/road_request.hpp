@@ -18,8 +18,8 @@ namespace hydroride::studies {
 struct RoadRequest {
   std::string road_class = "C";
   std::string level = "mean";
-  std::string method = "harmonic";   // or "filtered-noise"
-  std::string profile = "iso8608";   // or "long-slope"
+  std::string method = "harmonic";   // or "filtered_noise" (the old "filtered-noise" too)
+  std::string profile = "iso8608";   // or "long_slope" (the old "long-slope" too)
   double length_m = 1000.0;
   double dx_m = 0.05;
   double x_start_m = 0.0;
@@ -38,7 +38,8 @@ struct RoadRequest {
 };
 
 // The front end's name of an option, given the command line's long name without its
-// dashes ("class", "length-m", "n-min", ...).
+// dashes ("road-class", "length-m", "n-min-cycles-per-m", ...: the study file's keys of a
+// scenario's road with "-" for "_", where a scenario has the same setting).
 using OptionName = std::function<std::string(std::string_view option)>;
 // "--" + option: the command line's spelling.
 std::string command_line_option(std::string_view option);
