@@ -71,8 +71,9 @@ class CommandListFormatter final : public CLI::Formatter {
 int usage_error(const CLI::App& app, const CLI::ParseError& error, int argc, char** argv) {
   std::string message = error.what();
   // `hydroride simulat ...`: CLI11 would only say that a subcommand is required.
-  if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-')
-    message = std::string(argv[1]) + ": no such command";
+  if (app.get_subcommands().empty() && argc > 1)
+    message = std::string(argv[1]) + (argv[1][0] == '-' ? ": no such option of hydroride itself (a command comes first)"
+                                                        : ": no such command");
   for (char& c : message) c = c == '\n' ? ' ' : c;
   std::string help = "hydroride --help";
   for (const CLI::App* command : app.get_subcommands()) help = "hydroride " + command->get_name() + " --help";

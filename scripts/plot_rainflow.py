@@ -39,9 +39,9 @@ def main():
     out = args.out or os.path.splitext(args.csv)[0] + "_rainflow_" + args.column + ".png"
 
     with tempfile.TemporaryDirectory() as tmp:
-        matrix_csv = os.path.join(tmp, "matrix.csv")
+        matrix_csv = os.path.join(tmp, args.column + "_matrix.csv")  # rainflow writes DIR/<column>_matrix.csv
         command = [args.hydroride, "rainflow", args.csv, "--column", args.column, "--range-bins",
-                   str(args.bins[0]), "--mean-bins", str(args.bins[1]), "--out", matrix_csv]
+                   str(args.bins[0]), "--mean-bins", str(args.bins[1]), "--out", tmp]
         if args.from_s is not None:
             command += ["--from-s", str(args.from_s)]
         run = subprocess.run(command, capture_output=True, text=True)

@@ -58,11 +58,11 @@ cp par_done/front.csv front_before.csv
 expect pareto_resume "par_done/front\.csv" pareto "$study" --out par_done --threads 1 --resume
 cmp -s par_done/front.csv front_before.csv || { echo "FAIL pareto_resume: front.csv changed"; failures=$((failures + 1)); }
 
-expect bench_data "bench\.csv" bench-data --axle front --out bench.csv
-"$binary" bench-data --axle front --out bench_ok.csv >/dev/null || { echo "FAIL bench-data set-up"; exit 1; }
-expect fit "fit/fit\.json" fit bench_ok.csv --axle front --out fit
-expect strut "strut\.csv" strut --axle rear --curve force-velocity --out strut.csv
-expect road "road\.csv" road --class C --length-m 100 --dx-m 0.05 --seed 1 --out road.csv
+expect bench_data "bench_data/bench\.csv" bench-data --axle front --out bench_data
+"$binary" bench-data --axle front --out bench_ok >/dev/null || { echo "FAIL bench-data set-up"; exit 1; }
+expect fit "fit/fit\.json" fit bench_ok/bench.csv --axle front --out fit
+expect strut "strut/strut_rear_force_velocity\.csv" strut --axle rear --curve force-velocity --out strut
+expect road "road/road\.csv" road --road-class C --length-m 100 --road-dx-m 0.05 --seed 1 --out road
 expect bench "bench/bench\.json" bench --candidates 1 --repeats 1 --threads 1 --out bench
 
 leftovers=$(find . -name '.*.hydroride-tmp.*' | wc -l)

@@ -68,8 +68,9 @@ const std::filesystem::path& fitted_dir() {
   static const std::filesystem::path dir = [] {
     const std::string bench = (kDir / "bench.csv").string();
     std::filesystem::create_directories(kDir);
+    // bench-data writes DIR/bench.csv.
     const Run made = run_hydroride("bench-data --axle front" + kTruth +
-                               " --noise-N 500 --outliers 0.05 --seed 1 --out " + bench);
+                               " --noise-N 500 --outliers 0.05 --seed 1 --out " + kDir.string());
     INFO(made.output);
     REQUIRE(made.code == 0);
     const Run fit = run_hydroride("fit " + bench + " --axle front --model full --loss huber:2000 --out " +
@@ -110,12 +111,12 @@ TEST_CASE("fit writes fit.json with every coefficient's value, standard error an
 }
 
 TEST_CASE("the fitted strut file, run through `strut`, reproduces the bench curve") {
-  const std::string clean = (kDir / "clean.csv").string();
-  REQUIRE(run_hydroride("bench-data --axle front" + kTruth + " --out " + clean).code == 0);
-  const std::string curve = (kDir / "fitted_curve.csv").string();
+  const std::string clean = (kDir / "clean" / "bench.csv").string();
+  REQUIRE(run_hydroride("bench-data --axle front" + kTruth + " --out " + (kDir / "clean").string()).code == 0);
+  const std::string curve = (kDir / "fitted_curve" / "strut_front_force_velocity.csv").string();
   const Run run = run_hydroride("strut --truck " + (fitted_dir() / "fitted_strut.toml").string() +
                             " --axle front --curve force-velocity --openings 0.05,0.25,0.5,0.75,1"
-                            " --velocity-max 1 --points 41 --out " + curve);
+                            " --velocity-max 1 --points 41 --out " + (kDir / "fitted_curve").string());
   INFO(run.output);
   REQUIRE(run.code == 0);
   const auto bench = read_csv(clean);  // rows: v, x_e, F; five openings of 41 velocities
@@ -145,7 +146,7 @@ TEST_CASE("a study that includes the fitted strut file simulates") {
   const auto metrics = read_json(kDir / "simulate" / "metrics.json");
   CHECK(metrics.at("short").at("passive").at("status") == "ok");
   // And `fit` takes it as its strut file too.
-  const Run again = run_hydroride("fit " + (kDir / "bench.csv").string() + " --strut " +
+  const Run again = run_hydroride("fit " + (kDir / "bench.csv").string() + " --truck " +
                               (fitted_dir() / "fitted_strut.toml").string() + " --axle front --out " +
                               (kDir / "again").string());
   INFO(again.output);
@@ -153,8 +154,10 @@ TEST_CASE("a study that includes the fitted strut file simulates") {
 }
 
 TEST_CASE("fit names the coefficients a single valve opening cannot separate") {
-  const std::string bench = (kDir / "one_opening.csv").string();
-  REQUIRE(run_hydroride("bench-data --axle front --openings 0.5 --noise-N 500 --out " + bench).code == 0);
+  const std::string bench = (kDir / "one_opening" / "bench.csv").string();
+  REQUIRE(run_hydroride("bench-data --axle front --openings 0.5 --noise-N 500 --out " +
+                        (kDir / "one_opening").string())
+              .code == 0);
   const Run run = run_hydroride("fit " + bench + " --axle front --out " + (kDir / "one").string());
   INFO(run.output);
   CHECK(run.code == 0);
@@ -220,7 +223,7 @@ TEST_CASE("bad bench input: one line naming the row or column, exit code 2") {
   const Run fix = run_hydroride("fit " + good + " --axle front --fix orifice_coeff --out " + (kDir / "bad").string());
   CHECK(fix.code == 2);
   CHECK_THAT(fix.output, Contains("--fix orifice_coeff: not a fit coefficient"));
-  const Run outliers = run_hydroride("bench-data --axle front --outliers 1.5 --out " + (kDir / "x.csv").string());
+  const Run outliers = run_hydroride("bench-data --axle front --outliers 1.5 --out " + (kDir / "x").string());
   CHECK(outliers.code == 2);
   CHECK_THAT(outliers.output, Contains("--outliers 1.5: must be within [0, 1)"));
 }

@@ -37,9 +37,10 @@ struct Row {
 const std::vector<Row>& curve() {
   static const std::vector<Row> rows = [] {
     fs::create_directories(kDir);
-    const std::string file = (kDir / "generated.csv").string();
-    fixtures::run_expecting(
-        "bench-data --axle front --set strut.front.check_discharge_coeff=0.5 --noise-N 300 --seed 4 --out " + file, 0);
+    const std::string file = (kDir / "generated" / "bench.csv").string();
+    fixtures::run_expecting("bench-data --axle front --set strut.front.check_discharge_coeff=0.5 --noise-N 300 "
+                            "--seed 4 --out " + (kDir / "generated").string(),
+                            0);
     std::vector<Row> read;
     std::ifstream in(file);
     std::string line;

@@ -47,10 +47,10 @@ long line_count(const std::string& text) { return std::count(text.begin(), text.
 
 TEST_CASE("rainflow counts the ASTM E1049-85 example history as the standard's cycle table") {
   const std::string csv = write_history(kAstmHistory);
-  const auto out = kDir / "cycles.csv";
+  const auto out = kDir / "cycles";
   int code = -1;
   const std::string output = fixtures::run_command(
-      "rainflow " + csv + " --column load_kN --exponent 3 --reference-cycles 1 --out " + out.string(), code);
+      "rainflow " + csv + " --column load_kN --wohler-exponent 3 --del-reference-cycles 1 --out " + out.string(), code);
   INFO(output);
   REQUIRE(code == 0);
   // The standard's counting (5.4.4, fig. 6c): A-B (3) and B-C (4) leave as half cycles
@@ -60,14 +60,16 @@ TEST_CASE("rainflow counts the ASTM E1049-85 example history as the standard's c
   // standard's table: 9: 0.5, 8: 1.0, 6: 0.5, 4: 1.5, 3: 0.5.
   const std::vector<std::string> expected = {
       "range,mean,count", "3,-0.5,0.5", "4,-1,0.5", "4,1,1", "8,1,0.5", "9,0.5,0.5", "8,0,0.5", "6,1,0.5"};
-  CHECK(lines_of(out) == expected);
+  CHECK(lines_of(out / "load_kN_cycles.csv") == expected);
   // The printed DEL at m = 3, N_ref = 1: (sum n S^3)^(1/3), the sum worked by hand:
   // 0.5 (27 + 64 + 512 + 729 + 512 + 216) + 64 = 1094.
   CHECK_THAT(output, Catch::Contains("9 samples, 4 cycles (7 ranges)"));  // 6 halves and 1 whole
-  const auto at = output.find("N_ref = 1: ");
+  const std::string printed = "DEL (m = 3, N_ref = 1 cycles): ";
+  const auto at = output.find(printed);
   REQUIRE(at != std::string::npos);
-  const double del = std::stod(output.substr(at + 11));
+  const double del = std::stod(output.substr(at + printed.size()));
   CHECK(del == Approx(std::cbrt(1094.0)).epsilon(1e-5));
+  CHECK_THAT(output, Catch::Contains(" kN\n"));  // the column's unit
 }
 
 TEST_CASE("rainflow counts only the rows from --from-s, and bins the matrix when asked") {
@@ -76,21 +78,21 @@ TEST_CASE("rainflow counts only the rows from --from-s, and bins the matrix when
   history.insert(history.end(), kAstmHistory.begin(), kAstmHistory.end());
   const std::string csv = write_history(history);
   int code = -1;
-  const auto cycles = kDir / "from.csv";
+  const auto cycles = kDir / "from";
   const std::string output =
       fixtures::run_command("rainflow " + csv + " --column load_kN --from-s 1.0 --out " + cycles.string(), code);
   INFO(output);
   REQUIRE(code == 0);
-  CHECK(lines_of(cycles).size() == 8);  // the header and the example's 7 ranges
+  CHECK(lines_of(cycles / "load_kN_cycles.csv").size() == 8);  // the header and the example's 7 ranges
   CHECK_THAT(output, Catch::Contains("9 samples, 4 cycles"));
   // 9 range bins over [0, 9] and 1 mean bin: bin r holds the ranges in [r, r + 1), the
   // top edge 9 in the last; the counts are the standard's table.
-  const auto matrix = kDir / "matrix.csv";
+  const auto matrix = kDir / "matrix";
   fixtures::run_command("rainflow " + csv + " --column load_kN --from-s 1.0 --range-bins 9 --mean-bins 1 --out " +
                             matrix.string(),
                         code);
   REQUIRE(code == 0);
-  const auto rows = lines_of(matrix);
+  const auto rows = lines_of(matrix / "load_kN_matrix.csv");
   REQUIRE(rows.size() == 10);
   std::vector<double> counts;
   for (std::size_t r = 1; r < rows.size(); ++r) counts.push_back(std::stod(rows[r].substr(rows[r].rfind(',') + 1)));
@@ -99,13 +101,14 @@ TEST_CASE("rainflow counts only the rows from --from-s, and bins the matrix when
 
 TEST_CASE("rainflow's bad options are one line naming the option, exit code 2") {
   const std::string csv = write_history(kAstmHistory);
-  const std::string out = (kDir / "bad.csv").string();
+  const std::string out = (kDir / "bad").string();
   struct Case {
     std::string arguments, named;
   };
-  for (const Case& c : {Case{"--column load_kN --exponent 0", "--exponent"},
-                        Case{"--column load_kN --exponent -3", "--exponent"},
-                        Case{"--column load_kN --reference-cycles 0", "--reference-cycles"},
+  for (const Case& c : {Case{"--column load_kN --wohler-exponent 0", "--wohler-exponent"},
+                        Case{"--column load_kN --wohler-exponent -3", "--wohler-exponent"},
+                        Case{"--column load_kN --del-reference-cycles 0", "--del-reference-cycles"},
+                        Case{"--column load_kN --del-reference-cycles-per-hour -1", "--del-reference-cycles-per-hour"},
                         Case{"--column no_such_column", "no_such_column"}}) {
     int code = -1;
     const std::string output = fixtures::run_command("rainflow " + csv + " " + c.arguments + " --out " + out, code);

@@ -523,9 +523,9 @@ TEST_CASE("hydroride road writes the profile and rejects bad options with one li
   const std::string bin = std::string("\"") + HYDRORIDE_BINARY + "\" road";
   const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
   const std::string redirect = " > \"" + out + "\" 2> \"" + err + "\"";
-  const std::string csv = (dir / "r.csv").string();
+  const std::string road_dir = (dir / "r").string(), csv = (dir / "r" / "road.csv").string();
 
-  REQUIRE(run(bin + " --class B --length-m 200 --dx-m 0.05 --seed 3 --out \"" + csv + "\"" +
+  REQUIRE(run(bin + " --road-class B --length-m 200 --road-dx-m 0.05 --seed 3 --out \"" + road_dir + "\"" +
               redirect) == 0);
   const std::string summary = read_text(out);
   CHECK_THAT(summary, Contains("class B") && Contains("6.4e-05") && Contains("expected RMS"));
@@ -538,11 +538,12 @@ TEST_CASE("hydroride road writes the profile and rejects bad options with one li
     std::string args, expected;
   };
   for (const Bad& bad :
-       {Bad{"--class Z", "--class"}, Bad{"--dx-m 0", "--dx-m"}, Bad{"--dx-m -0.1", "--dx-m"},
-        Bad{"--length-m 0", "--length-m"}, Bad{"--level middle", "--level"},
-        Bad{"--dx-m 0.5", "1 / (2 n_max)"}, Bad{"--profile long-slope --seed 2", "--seed"}}) {
+       {Bad{"--road-class Z", "--road-class"}, Bad{"--road-dx-m 0", "--road-dx-m"},
+        Bad{"--road-dx-m -0.1", "--road-dx-m"}, Bad{"--length-m 0", "--length-m"},
+        Bad{"--road-level middle", "--road-level"}, Bad{"--road-dx-m 0.5", "1 / (2 n_max)"},
+        Bad{"--road long_slope --seed 2", "--seed"}, Bad{"--road flat", "--road"}}) {
     INFO(bad.args);
-    CHECK(run(bin + " " + bad.args + " --out \"" + csv + "\"" + redirect) == 2);
+    CHECK(run(bin + " " + bad.args + " --out \"" + road_dir + "\"" + redirect) == 2);
     const std::string message = read_text(err);
     CHECK_THAT(message, Contains("error") && Contains(bad.expected));
     CHECK(std::count(message.begin(), message.end(), '\n') == 1);

@@ -487,8 +487,10 @@ TEST_CASE("a linear strut reads k, c and the stroke, and rejects gas keys") {
 // ---------------------------------------------------------------- the command
 
 TEST_CASE("hydroride strut writes both curves and the static state of each load case") {
-  const auto csv = temp_dir() / "fs.csv";
-  Run run = run_hydroride("strut --axle rear --curve force-stroke --out \"" + csv.string() + "\" --points 101");
+  // DIR/strut_<axle>_<curve>.csv
+  const auto csv = temp_dir() / "fs" / "strut_rear_force_stroke.csv";
+  Run run = run_hydroride("strut --axle rear --curve force-stroke --out \"" + (temp_dir() / "fs").string() +
+                          "\" --points 101");
   REQUIRE(run.status == 0);
   CHECK(run.err.empty());
   CHECK_THAT(run.out, Contains("loaded, 1080.8, 0.25") && Contains(", 0.834,") && Contains("empty, 288.5, 0.02"));
@@ -496,8 +498,9 @@ TEST_CASE("hydroride strut writes both curves and the static state of each load 
   CHECK(table.rfind("stroke_m,gas_force_N,gas_pressure_Pa,spring_rate_Npm,stop_force_N\n", 0) == 0);
   CHECK(line_count(table) == 102);
 
-  const auto fv = temp_dir() / "fv.csv";
-  run = run_hydroride("strut --axle front --curve force-velocity --openings 0.05,0.5,1 --out \"" + fv.string() + "\"");
+  const auto fv = temp_dir() / "fv" / "strut_front_force_velocity.csv";
+  run = run_hydroride("strut --axle front --curve force-velocity --openings 0.05,0.5,1 --out \"" +
+                      (temp_dir() / "fv").string() + "\"");
   REQUIRE(run.status == 0);
   const std::string damper = read_text(fv);
   CHECK(damper.rfind("velocity_m_per_s,force_N_opening_0.05,force_N_opening_0.5,force_N_opening_1\n", 0) == 0);
@@ -506,7 +509,7 @@ TEST_CASE("hydroride strut writes both curves and the static state of each load 
 }
 
 TEST_CASE("hydroride strut: bad truck files give a one-line error naming file and key") {
-  const auto csv = (temp_dir() / "bad.csv").string();
+  const auto csv = (temp_dir() / "bad").string();
   struct Case {
     const char* file;
     std::string text;
@@ -530,7 +533,7 @@ TEST_CASE("hydroride strut: bad truck files give a one-line error naming file an
 }
 
 TEST_CASE("hydroride strut reports an infeasible load case and fails only when every case is") {
-  const auto csv = (temp_dir() / "infeasible.csv").string();
+  const auto csv = (temp_dir() / "infeasible").string();
   // 1.2 MPa: the loaded front strut bottoms (0.308 m), the empty one sits at 0.257 m.
   const auto some = write_temp("low_precharge.toml", edit_front_strut("precharge_Pa", "precharge_Pa = 1.2e6"));
   Run run = run_hydroride("strut --truck \"" + some.string() + "\" --axle front --curve force-stroke --out \"" + csv + "\"");

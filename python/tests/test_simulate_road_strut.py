@@ -54,9 +54,9 @@ class Simulate(unittest.TestCase):
 
 class Road(unittest.TestCase):
     def test_road_equals_the_command(self):
-        path = os.path.join(scratch("road"), "road.csv")
-        cli("road", "--class", "B", "--length-m", "200", "--dx-m", "0.05", "--seed", "3",
-            "--envelope-m", "0.3", "--out", path)
+        path = os.path.join(scratch("road"), "road.csv")  # road writes DIR/road.csv
+        cli("road", "--road-class", "B", "--length-m", "200", "--road-dx-m", "0.05", "--seed", "3",
+            "--tyre-envelope-m", "0.3", "--out", scratch("road"))
         header, rows = read_columns(path)
         road = hydroride.road(road_class="B", length_m=200, dx_m=0.05, seed=3, envelope_m=0.3)
         self.assertEqual(list(road.keys()), header)
@@ -86,9 +86,10 @@ class Road(unittest.TestCase):
 class Strut(unittest.TestCase):
     def test_curves_equal_the_command(self):
         for axle, curve in (("rear", "force-velocity"), ("front", "force-stroke")):
-            path = os.path.join(scratch("strut"), "%s_%s.csv" % (axle, curve))
+            # strut writes DIR/strut_<axle>_<curve>.csv
+            path = os.path.join(scratch("strut"), "strut_%s_%s.csv" % (axle, curve.replace("-", "_")))
             cli("strut", "--axle", axle, "--curve", curve, "--points", "41", "--set",
-                "strut.%s.precharge_Pa=3.2e6" % axle, "--out", path)
+                "strut.%s.precharge_Pa=3.2e6" % axle, "--out", scratch("strut"))
             header, rows = read_columns(path)
             data = hydroride.strut_curve(axle, curve, points=41, sets={"strut.%s.precharge_Pa" % axle: 3.2e6})
             self.assertEqual(list(data["columns"].keys()), header)

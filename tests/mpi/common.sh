@@ -16,6 +16,8 @@ fail() {
 # any two runs, MPI or not. evaluations.csv: its last column, time_s. summary.md: the
 # "... s in all (last session ... s)" phrase, the CPU time, and the sensitivity summary's
 # "(... replayed from evaluations.csv), ... s." session time. Every other byte must be identical.
+# A JSON result's "version" and "commit" (which build wrote it) go too, so results stay
+# comparable across builds and with the committed results/, which predate the fields.
 # (A new command whose files hold times adds its rule here.)
 without_times() {
   local file=$1
@@ -27,6 +29,13 @@ without_times() {
         -e 's/CPU time of the last session [0-9.]+ s/<cpu time>/' \
         -e 's/(replayed from evaluations\.csv\), )[0-9.]+ s\./\1<time>./' \
         -e 's/^(Speed of this session:).*/\1 <speed>/' "$file" ;;
+    *.json)
+      /usr/bin/python3 -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+if isinstance(d, dict):
+    d.pop("version", None)
+    d.pop("commit", None)
+print(json.dumps(d, indent=1))' "$file" ;;
     *)
       cat "$file" ;;
   esac
