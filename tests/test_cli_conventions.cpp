@@ -210,8 +210,10 @@ TEST_CASE("simulate prints a short summary, --quiet nothing; rainflow's DEL is s
                             " --from-s 5 --out rf_" + controller);
     INFO(counted.out << counted.err);
     REQUIRE(counted.code == 0);
-    // N_ref = 3600 cycles per hour over the 10 s window.
-    const double del = number_after(counted.out, "DEL (m = 3, N_ref = 10 cycles): ");
+    // m = 3 and N_ref = 3600 cycles per hour over the 10 s window.
+    CHECK(number_after(counted.out, "DEL (m = ") == 3.0);
+    CHECK(number_after(counted.out, "N_ref = ") == Approx(10.0).epsilon(1e-12));
+    const double del = number_after(counted.out, " cycles): ");
     CHECK(del == Approx(simulated).epsilon(1e-5));
     CHECK_THAT(counted.out, Catch::Contains(" N\nWrote "));
   }
