@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/optimize/common/evaluation_log.hpp"
+#include "hydroride/studies/version.hpp"
 #include "cli_fixtures.hpp"
 #include "study_parts.hpp"
 #include "scratch_dir.hpp"
@@ -147,6 +148,9 @@ TEST_CASE("a run killed twice and resumed ends as the uninterrupted run, without
   fixtures::run_expecting(
       "simulate " + study + " --design " + (killed / "best.json").string() + " --out " + (kDir / "sim").string(), 0);
   const auto best = read_json(killed / "best.json");
+  // Which build wrote it.
+  CHECK(best.at("version").get<std::string>() == hydroride::studies::project_version());
+  CHECK(best.at("commit").get<std::string>() == hydroride::studies::build_commit());
   const auto metrics = read_json(kDir / "sim" / "metrics.json");
   for (const auto& [scenario, values] : best.at("metrics").items()) {
     for (const auto& [metric, value] : values.items()) {

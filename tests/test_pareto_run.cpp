@@ -13,6 +13,7 @@
 #include "hydroride/optimize/pareto/pareto_report.hpp"
 #include "hydroride/optimize/pareto/pareto_run.hpp"
 #include "hydroride/optimize/pareto/pareto_spec.hpp"
+#include "hydroride/studies/version.hpp"
 #include "cli_fixtures.hpp"
 #include "study_parts.hpp"
 #include "scratch_dir.hpp"
@@ -128,6 +129,9 @@ TEST_CASE("The same front at 1 and 2 threads") {
   run_into(l, kDir / "two", 2);
   CHECK(read_text(kDir / "one" / "front.csv") == read_text(kDir / "two" / "front.csv"));
   CHECK(read_text(kDir / "one" / "front.json") == read_text(kDir / "two" / "front.json"));
+  const auto front = fixtures::read_json(kDir / "one" / "front.json");
+  CHECK(front.at("version").get<std::string>() == hydroride::studies::project_version());
+  CHECK(front.at("commit").get<std::string>() == hydroride::studies::build_commit());
 }
 
 TEST_CASE("A run cut short and resumed ends with the uninterrupted run's front") {

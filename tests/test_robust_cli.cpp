@@ -59,7 +59,10 @@ TEST_CASE("simulate over a set reports each road, and the set's mean with its in
     CHECK(std::stod(cells[9]) > std::stod(cells[4]));
   }
   CHECK(found);
-  CHECK_THAT(output, Catch::Contains("### roads") && Catch::Contains(" ± "));
+  // The full table in comparison.md, the terminal's summary with the paired intervals.
+  CHECK_THAT(fixtures::read_text(kDir / "set" / "comparison.md"), Catch::Contains("### roads") && Catch::Contains(" ± "));
+  CHECK_THAT(output, Catch::Contains("roads (4 roads, their mean; improvement over passive with its 95% interval)") &&
+                         Catch::Contains("% ["));
 }
 
 TEST_CASE("simulate --design gives the designed controller the design and leaves passive bit for bit") {

@@ -1,8 +1,11 @@
-// The optimize library's version string, so the library always has a translation unit.
+// The optimize library's version string: the project's (studies/version.hpp), so there
+// is one number; the file also gives the library a translation unit of its own.
 #include "hydroride/optimize/common/version.hpp"
+
+#include "hydroride/studies/version.hpp"
 
 namespace hydroride::optimize {
 
-const char* version() { return "0.1.0"; }
+const char* version() { return studies::project_version(); }
 
 }  // namespace hydroride::optimize
