@@ -121,7 +121,7 @@ TEST_CASE("every command: an unknown option, a missing file and a bad value exit
   for (const Case& c : cases) check_refused(c.arguments, c.expected);
 }
 
-TEST_CASE("hydroride --version and -V print the version and commit, exit 0; no command prints the help") {
+TEST_CASE("hydroride --version and -V print the version and commit and exit 0, and no command prints the help") {
   for (const char* flag : {"--version", "-V"}) {
     const Run r = run(flag);
     INFO(r.out << r.err);
@@ -169,7 +169,7 @@ TEST_CASE("the old spellings still work, give the same file and warn once each")
   CHECK(bench.err == "hydroride: warning: --strut is deprecated, use --truck\n");
 }
 
-TEST_CASE("--out is a directory, and left out it is runs/<command>/<name>") {
+TEST_CASE("the output is a directory (--out), and left out it is runs/<command>/<name>") {
   REQUIRE(run("road --length-m 50").code == 0);
   CHECK(std::filesystem::exists(kDir / "runs" / "road" / "road" / "road.csv"));
   REQUIRE(run("strut --axle front --curve force-stroke").code == 0);
@@ -180,7 +180,7 @@ TEST_CASE("--out is a directory, and left out it is runs/<command>/<name>") {
   CHECK(std::filesystem::exists(kDir / "runs" / "rainflow" / "history" / "load_kN_cycles.csv"));
 }
 
-TEST_CASE("simulate prints a short summary, --quiet nothing; rainflow's DEL is simulate's twist_del_N") {
+TEST_CASE("simulate prints a short summary (nothing with --quiet), and rainflow's DEL is simulate's twist_del_N") {
   // One road of the paper's set, 15 s with a 5 s warm-up, recorded at every step.
   const std::string args = "simulate " + kPaper + " --scenario class_c_50kmh/seed=1 --scenario long_slope_30kmh "
                            "--set scenario.class_c_50kmh.duration_s=15 --set scenario.long_slope_30kmh.duration_s=4 "
