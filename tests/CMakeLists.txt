@@ -18,6 +18,8 @@ endforeach()
 # Every writing command under a file-size limit: one line naming the file, exit code 2.
 add_test(NAME full_disk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:hydroride> ${PROJECT_SOURCE_DIR})
 set_tests_properties(full_disk PROPERTIES TIMEOUT 600)
+# docs/commands.md's reference is the binary's own help (scripts/commands_doc.sh).
+add_test(NAME commands_reference COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/commands_doc.sh --check $<TARGET_FILE:hydroride>)
 # The sensitivity and uncertainty tests need the UQ library (OpenTURNS), and so does the
 # test of enum names, for the Sobol estimators'.
 foreach(name test_uq_indices test_uq_statistics test_uq_model test_uq_cli test_enum_names)
