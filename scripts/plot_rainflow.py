@@ -24,16 +24,6 @@ import matplotlib.colors as colors
 import plot_style as ps
 
 
-def matrix_file(out):
-    """The matrix hydroride wrote: the --out file, or the one CSV in the --out directory."""
-    if out.is_file():
-        return out
-    found = sorted(out.glob("*.csv")) if out.is_dir() else []
-    if len(found) != 1:
-        raise ps.InputError(f"hydroride rainflow wrote no matrix CSV at {out}")
-    return found[0]
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("csv", type=pathlib.Path, help="a time series CSV of `hydroride simulate --timeseries`")
@@ -51,9 +41,9 @@ def main():
     out = args.out or args.csv.with_name(f"{args.csv.stem}_rainflow_{args.column}.png")
 
     with tempfile.TemporaryDirectory() as tmp:
-        target = pathlib.Path(tmp) / "matrix.csv"
+        matrix_csv = pathlib.Path(tmp) / f"{args.column}_matrix.csv"  # rainflow writes DIR/<column>_matrix.csv
         command = [binary, "rainflow", str(args.csv), "--column", args.column, "--range-bins",
-                   str(args.bins[0]), "--mean-bins", str(args.bins[1]), "--out", str(target)]
+                   str(args.bins[0]), "--mean-bins", str(args.bins[1]), "--out", tmp]
         if args.from_s is not None:
             command += ["--from-s", str(args.from_s)]
         run = subprocess.run(command, capture_output=True, text=True)
@@ -62,7 +52,9 @@ def main():
             raise ps.InputError(lines[0])
         printed = run.stdout.splitlines()
         summary = next((line for line in printed if "DEL" in line), printed[0] if printed else "")
-        header, body = ps.read_csv(matrix_file(target))
+        if not matrix_csv.is_file():
+            raise ps.InputError(f"hydroride rainflow wrote no matrix CSV at {matrix_csv}")
+        header, body = ps.read_csv(matrix_csv)
         body = [[row[name] for name in header] for row in body]
     if len(header) < 3 or not body:
         raise ps.InputError(f"hydroride rainflow: an empty matrix for {args.column}")
