@@ -22,6 +22,7 @@ void register_bench_data_command(CLI::App& app, cluster::CellExecutor& executor)
 void register_modes_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_rainflow_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_params_command(CLI::App& app, cluster::CellExecutor& executor);
+void register_metrics_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_sensitivity_command(CLI::App& app, cluster::CellExecutor& executor);
 void register_uncertainty_command(CLI::App& app, cluster::CellExecutor& executor);
 

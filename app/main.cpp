@@ -46,6 +46,7 @@ const Command kCommands[] = {
      hydroride::app::register_uncertainty_command},
     {"params", "Every parameter a truck or study file sets: unit, default, bounds, meaning",
      hydroride::app::register_params_command},
+    {"metrics", "Every metric a run reports: key, unit, meaning", hydroride::app::register_metrics_command},
 };
 
 class CommandListFormatter final : public CLI::Formatter {

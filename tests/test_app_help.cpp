@@ -33,7 +33,7 @@ TEST_CASE("hydroride --help gives every command one line") {
   INFO(help);
   const auto lines = command_lines(help);
   const std::vector<std::string> commands = {"strut", "road", "simulate", "optimize", "pareto",
-                                             "fit", "bench-data", "modes", "bench", "rainflow", "params",
+                                             "fit", "bench-data", "modes", "bench", "rainflow", "params", "metrics",
                                              "sensitivity", "uncertainty"};
   REQUIRE(lines.size() >= commands.size());
   for (const auto& command : commands) {

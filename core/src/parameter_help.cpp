@@ -1,6 +1,7 @@
-// `hydroride params`: the parameter tables as a reference, one line per key with its
+// `hydroride params`: the parameter tables as a reference, one row per key with its
 // unit, default (the struct's default member initialiser), bounds, the strut kinds it
-// applies to, whether a file must give it, and its meaning.
+// applies to, whether a file must give it, and its meaning; as rows (for the Markdown
+// reference) and as the plain text the command prints by default.
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -37,42 +38,56 @@ std::string need_text(const Param<S>& p, bool has_kinds) {
 }
 
 template <class S>
-void append_table(std::string& out, const char* heading, std::span<const Param<S>> table, bool has_kinds) {
-  out += heading;
-  out += "\n";
+ParameterTableRows table_rows(const char* heading, std::span<const Param<S>> table, bool has_kinds) {
+  ParameterTableRows out{heading, has_kinds, {}};
   const S defaults{};
-  std::size_t width = 0;
-  for (const auto& p : table) width = std::max(width, p.key.size());
   for (const auto& p : table) {
-    std::string line = "  " + std::string(p.key) + std::string(width + 2 - p.key.size(), ' ');
-    line += "[" + std::string(p.unit) + "] ";
+    ParameterRow row;
+    row.key = std::string(p.key);
+    row.unit = std::string(p.unit);
     if (p.type == ParamType::preset) {
-      line += "default " + std::string(p.choices.front());
-    } else if (p.sentinel_default) {
-      line += "default " + value_text(p, defaults) + " (derived)";
+      row.default_value = std::string(p.choices.front());
     } else {
-      line += "default " + value_text(p, defaults);
+      row.default_value = value_text(p, defaults) + (p.sentinel_default ? " (derived)" : "");
     }
-    line += "; " + bounds_text(p) + "; " + need_text(p, has_kinds);
-    if (has_kinds) line += "; " + kinds_text(p.kinds);
-    line += "\n      " + std::string(p.meaning) + "\n";
-    out += line;
+    row.bounds = bounds_text(p);
+    row.need = need_text(p, has_kinds);
+    if (has_kinds) row.kinds = kinds_text(p.kinds);
+    row.meaning = std::string(p.meaning);
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+void append_table(std::string& out, const ParameterTableRows& table) {
+  out += table.heading + "\n";
+  std::size_t width = 0;
+  for (const auto& row : table.rows) width = std::max(width, row.key.size());
+  for (const auto& row : table.rows) {
+    out += "  " + row.key + std::string(width + 2 - row.key.size(), ' ');
+    out += "[" + row.unit + "] default " + row.default_value + "; " + row.bounds + "; " + row.need;
+    if (table.has_kinds) out += "; " + row.kinds;
+    out += "\n      " + row.meaning + "\n";
   }
   out += "\n";
 }
 
 }  // namespace
 
+std::vector<ParameterTableRows> parameter_reference_rows() {
+  return {table_rows("[strut.front], [strut.rear]", strut_parameters(), true),
+          table_rows("[truck]", truck_parameters(), false),
+          table_rows("[truck.front], [truck.rear] (per corner)", axle_parameters(), false),
+          table_rows("[truck.load_case.<name>]", load_case_parameters(), false),
+          table_rows("[controller.<name>]", controller_parameters(), false)};
+}
+
 std::string parameter_reference() {
   std::string out =
       "Parameters of a truck or study file, by table: key [unit] default; bounds; whether a file must\n"
       "give it; for struts, the kinds it applies to (gas: type = \"hydropneumatic\"). Every real key is\n"
       "also a design key and a --set key (strut.front.precharge_Pa, controller.<name>.c_sky_front_Nspm).\n\n";
-  append_table(out, "[strut.front], [strut.rear]", strut_parameters(), true);
-  append_table(out, "[truck]", truck_parameters(), false);
-  append_table(out, "[truck.front], [truck.rear] (per corner)", axle_parameters(), false);
-  append_table(out, "[truck.load_case.<name>]", load_case_parameters(), false);
-  append_table(out, "[controller.<name>]", controller_parameters(), false);
+  for (const auto& table : parameter_reference_rows()) append_table(out, table);
   return out;
 }
 

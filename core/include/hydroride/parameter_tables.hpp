@@ -11,6 +11,7 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "hydroride/controller.hpp"
 #include "hydroride/parameter_table.hpp"
@@ -47,6 +48,19 @@ ParamProblem strut_parameter_problem(const StrutParams& p);
 // Every table as text, for `hydroride params`: each key with its unit, default, bounds,
 // kinds, whether files must give it, and its meaning.
 std::string parameter_reference();
+
+// The same reference as rows of fields, one table per file table, for the other formats
+// of `hydroride params` (the Markdown of docs/reference/params.md).
+struct ParameterRow {
+  std::string key, unit, default_value, bounds, need, kinds;  // kinds empty for tables without
+  std::string meaning;
+};
+struct ParameterTableRows {
+  std::string heading;  // "[strut.front], [strut.rear]"
+  bool has_kinds = false;
+  std::vector<ParameterRow> rows;
+};
+std::vector<ParameterTableRows> parameter_reference_rows();
 
 // The table's bounds only (these structs have no rules between their parameters).
 template <class S>
