@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libceres-dev catch2 libcli11-dev
           libtomlplusplus-dev nlohmann-json3-dev libpagmo-dev python3-matplotlib python3-numpy
-          libboost-dev pybind11-dev python3-dev python3-scipy libopenturns-dev)
+          libboost-dev pybind11-dev python3-dev python3-scipy libopenturns-dev mkdocs)
 [ "${1:-}" = "--mpi" ] && packages+=(libopenmpi-dev openmpi-bin)
 
 missing=()

@@ -23,3 +23,11 @@ set_tests_properties(full_disk PROPERTIES TIMEOUT 600)
 foreach(name test_uq_indices test_uq_statistics test_uq_model test_uq_cli test_enum_names)
   target_link_libraries(${name} PRIVATE hydroride_uq)
 endforeach()
+# The manual (docs/): the generated references equal what the binary prints, the site
+# builds strictly with every internal link and anchor resolved, and no tracked file
+# cites anything outside the repository.
+add_test(NAME docs_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_reference.sh $<TARGET_FILE:hydroride>
+                                     ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_site COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/docs.sh ${CMAKE_BINARY_DIR}/docs-test/site)
+add_test(NAME no_outside_citations COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_outside_citations.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_site PROPERTIES TIMEOUT 300)
