@@ -22,9 +22,9 @@ nav:
       - Study files: study-files.md
       - Parameter reference: reference/params.md
       - Metric reference: reference/metrics.md
-  - The model: model.md
+  - Model: model.md
   - Results: results.md
   - Performance: performance.md
-  - Installing: install.md
-  - Input limits: limits.md
+  - Install: install.md
+  - Limits: limits.md
   - Architecture: architecture.md
