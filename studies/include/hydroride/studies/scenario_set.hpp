@@ -2,24 +2,8 @@
 // level of the study file, into one scenario table per member, which is then read and
 // checked like any hand-written [scenario.<name>] table.
 //
-//   [scenario_set.class_c_roads]
-//   template = "class_c_50kmh"        a [scenario.<name>] table, or a list of them (a grid axis)
-//   weight = 1.0                      optional: multiplies every member's weight
-//   [scenario_set.class_c_roads.grid] the template crossed with every list (the product)
-//   seed = "1..16"                    integers a..b inclusive,
-//   load_case = ["loaded", "empty"]   a list of values,
-//   speed_kmh = { from = 30.0, to = 50.0, step = 10.0 }   or a range of numbers
-//   [scenario_set.class_c_roads.weights]   optional: each grid value's share of operating
-//   load_case = [0.7, 0.3]            time (a member's weight is the product of its values')
-//   [scenario_set.class_c_roads.sample]    optional: N members drawn with a seed of their own
-//   count = 32                        (crossed with the grid when both are given)
-//   sample_seed = 7                   the draws' own seed (seed is the road's)
-//   payload_fraction = { distribution = "truncated_normal", mean = 1.0, std = 0.07,
-//                        lower = 0.8, upper = 1.2 }
-//   gas_temperature_K = { distribution = "uniform", lower = 263.0, upper = 313.0 }
-//   load_case = { distribution = "discrete", values = ["loaded", "empty"], weights = [0.6, 0.4] }
-//   seed = { distribution = "sequence", values = "101..132" }   the i-th member takes the i-th
-//   (distributions: uniform, normal, truncated_normal, discrete, sequence)
+// The keys of [scenario_set.<name>] (template, weight, grid, weights, sample and its
+// distributions), with an example, are documented in docs/study-files.md.
 //
 // Member names are stable and say what varies: "class_c_50kmh/seed=7/load_case=empty",
 // and, for sampled members, "class_c_50kmh/sample=3/payload_fraction=1.052".

@@ -8,6 +8,8 @@
 //                         random road again on these seeds; deterministic roads as they
 //                         are), or scenarios = ["<set or scenario>", ...]
 //   [[paper_result]]      a published improvement to print beside ours
+//
+// Every key of these tables, with its default, bounds and an example: docs/study-files.md.
 #pragma once
 
 #include <filesystem>

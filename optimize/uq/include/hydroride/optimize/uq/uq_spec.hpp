@@ -4,43 +4,8 @@
 // also needs the optimiser's sections (optimize_spec.hpp): [optimize] names the designed
 // controller and the evaluated scenarios, [design.<name>] the design variables.
 //
-//   [uncertain.<name>]              one uncertain parameter; <name> is [A-Za-z0-9_]+
-//   key = "strut.front.precharge_Pa"     a numeric key of the candidate (as [design] keys), or
-//   keys = ["strut.front.precharge_Pa", "strut.rear.precharge_Pa"]   several, tied, or
-//   key = "scenario.payload_fraction"    the payload (0 empty, 1 rated; MODEL.md 11), or
-//   key = "scenario.gas_temperature_K"   the gas temperature of every strut
-//   factor = true                   the value multiplies the key's nominal value (a
-//                                   tolerance); default false: the value is set
-//   distribution = "normal"         and its parameters:
-//     "uniform": lower, upper        "normal": mean, std        "lognormal": mean_log, std_log
-//     "triangular": lower, mode, upper      "truncated_normal": mean, std, lower, upper
-//
-//   [sensitivity]
-//   methods = ["morris", "sobol"]   either or both (default both)
-//   design = true                   include the [design.*] variables, uniform over their
-//                                   bounds in their scale (log: uniform in log value)
-//   metrics = ["rms_heave_acc_mps2", ...]   outputs: each metric aggregated over the
-//   aggregate = "mean"              evaluated scenarios ("mean", "worst", "quantile", "cvar",
-//                                   "mean_plus_k_std"; q, k as in [objective])
-//   seed = 1
-//   sobol_samples = 1000            N base samples: N (d + 2) runs per scenario (>= 16)
-//   estimator = "saltelli"          or "jansen", "martinez"
-//   bootstrap = 200                 resamples for the 95% intervals (>= 20)
-//   sampling = "monte_carlo"        or "lhs": the Sobol base samples
-//   morris_trajectories = 20        r (>= 2): r (d + 1) runs per scenario
-//   morris_levels = 4               p (even, >= 2)
-//   batch = 4096                    samples per call of the batch evaluator (and per
-//                                   flush of the log): memory, not results
-//
-//   [uncertainty]
-//   samples = 1000                  N (>= 20)
-//   sampling = "lhs"                or "monte_carlo"
-//   seed = 1
-//   metrics = [...], aggregate = "mean"   as [sensitivity]
-//   events = [ { metric = "bumpstop_hits", event = "> 0", aggregate = "worst" } ]
-//                                   P(event) per sample: the metric aggregated over the
-//                                   scenarios (default worst: on any of them), then <op> value
-//   batch = 4096
+// Every key of [uncertain.<name>], [sensitivity] and [uncertainty], with its default,
+// bounds and an example, is documented in docs/study-files.md.
 //
 // How uncertain scenario keys reach the batched evaluator: the executor runs every
 // candidate on every scenario, so a sample's payload and gas temperature are carried by
