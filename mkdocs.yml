@@ -10,6 +10,8 @@ theme:
   name: mkdocs
   # highlight.js would load from a CDN: the site stays whole offline without it.
   highlightjs: false
+extra_css:
+  - css/tables.css
 markdown_extensions:
   - toc:
       permalink: true
