@@ -11,7 +11,7 @@ theme:
   # highlight.js would load from a CDN: the site stays whole offline without it.
   highlightjs: false
 extra_css:
-  - css/tables.css
+  - css/site.css
 markdown_extensions:
   - toc:
       permalink: true
