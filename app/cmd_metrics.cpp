@@ -5,6 +5,7 @@
 // internal fault, so a new metric cannot go unlisted. `--format markdown` prints
 // docs/reference/metrics.md, which a test holds equal to this output.
 #include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -162,7 +163,9 @@ std::string metrics_markdown() {
       "\"spectral\" marks a key the linear model also gives (`fidelity = \"spectral\"`, or the column "
       "`spectral_<key>` of a time-domain study). See [Study files](../study-files.md) for where each is used.\n\n";
   for (const auto& g : metric_groups()) {
-    out += "## " + g.heading + "\n\n" + markdown_cell(g.remark) + ".\n\n";
+    std::string remark = markdown_cell(g.remark);
+    remark.front() = static_cast<char>(std::toupper(static_cast<unsigned char>(remark.front())));  // a sentence here
+    out += "## " + g.heading + "\n\n" + remark + ".\n\n";
     out += "| key | unit | spectral | meaning |\n|---|---|---|---|\n";
     for (const auto& row : g.rows) {
       out += "| `" + row.key + "` | " + markdown_cell(row.unit) + " | " + (row.spectral ? "yes" : "") + " | " +
