@@ -2,7 +2,7 @@
 // study file), recorded as it goes in DIR/evaluations.csv and summarised at the end in
 // DIR/best.json, DIR/summary.md and DIR/convergence.svg. Killed, it continues with
 // --resume. The study-file sections it reads are described in
-// optimize/common/include/hydroride/optimize/common/optimize_spec.hpp.
+// docs/study-files.md.
 #include <cstdio>
 #include <iostream>
 

@@ -3,7 +3,7 @@
 // it goes in DIR/evaluations.csv and summarised in DIR/front.csv, DIR/front.json and
 // DIR/summary.md; scripts/plot_front.py draws DIR/front.png from them. Killed, it
 // continues with --resume. The [pareto] section is described in
-// optimize/pareto/include/hydroride/optimize/pareto/pareto_spec.hpp.
+// docs/study-files.md.
 #include <cstdio>
 #include <iostream>
 

@@ -3,7 +3,7 @@
 // variables and uncertain parameters, on the real model; recorded in DIR/evaluations.csv
 // as it goes (--resume continues a killed run), summarised in DIR/sensitivity.json,
 // DIR/summary.md and CSV tables. The sections it reads are described in
-// optimize/uq/include/hydroride/optimize/uq/uq_spec.hpp.
+// docs/study-files.md.
 #include <cstdio>
 
 #include "commands.hpp"

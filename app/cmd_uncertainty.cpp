@@ -2,7 +2,7 @@
 // The study's [uncertain.*] laws propagated (Monte Carlo or LHS) through a design, or two
 // on the same samples; recorded in DIR/evaluations.csv as it goes (--resume continues a
 // killed run), summarised in DIR/uncertainty.json, DIR/summary.md and DIR/samples.csv.
-// The sections it reads are described in optimize/uq/include/hydroride/optimize/uq/uq_spec.hpp.
+// The sections it reads are described in docs/study-files.md.
 #include <cstdio>
 #include <optional>
 
