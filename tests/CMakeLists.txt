@@ -31,3 +31,11 @@ add_test(NAME plot_scripts COMMAND /usr/bin/python3 -m unittest -v test_plot_scr
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plots)
 set_tests_properties(plot_scripts PROPERTIES
   ENVIRONMENT "HYDRORIDE=$<TARGET_FILE:hydroride>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
+# The manual (docs/): the generated references equal what the binary prints, the site
+# builds strictly with every internal link and anchor resolved, and no tracked file
+# cites anything outside the repository.
+add_test(NAME docs_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_reference.sh $<TARGET_FILE:hydroride>
+                                     ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_site COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/docs.sh ${CMAKE_BINARY_DIR}/docs-test/site)
+add_test(NAME no_outside_citations COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_outside_citations.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_site PROPERTIES TIMEOUT 300)
