@@ -24,6 +24,7 @@ nav:
       - Study files: study-files.md
       - Parameter reference: reference/params.md
       - Metric reference: reference/metrics.md
+      - The reference truck: reference-truck.md
   - Model: model.md
   - Results: results.md
   - Performance: performance.md

@@ -214,7 +214,7 @@ void run_bench(const BenchOptions& options) {
   std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
 }
 
-// The frame metrics' cost (MODEL.md 12: twist, rainflow, DEL): the same batch with them
+// The frame metrics' cost (docs/model.md 12: twist, rainflow, DEL): the same batch with them
 // and without them (truck.fatigue.enabled = false), the two taking turns (which goes first
 // alternates) so both see the same spells of the host.
 nlohmann::ordered_json time_with_and_without(const Scenario& scenario, const std::vector<Candidate>& with,

@@ -175,7 +175,7 @@ void run_fit(const FitCommandOptions& options) {
 
 void register_fit_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<FitCommandOptions>();
-  CLI::App* command = app.add_subcommand("fit", R"(Fit one axle's damper coefficients (MODEL.md 3.2, 8) to bench data with Ceres.
+  CLI::App* command = app.add_subcommand("fit", R"(Fit one axle's damper coefficients (docs/model.md 3.2, 8) to bench data with Ceres.
 The bench CSV has a header with velocity_m_per_s (or velocity_mm_per_s), force_N (or
 force_kN) and optionally valve_opening (x_e, 0..1), stroke_m, temperature_K.
 Signs: compression-positive (v > 0 and F > 0 in compression, hydroride's) unless the

@@ -68,7 +68,7 @@ void run_road(const CLI::App& command, RoadOptions o) {
 void register_road_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto options = std::make_shared<RoadOptions>();
   CLI::App* road = app.add_subcommand("road", R"(Generate a road profile: an ISO 8608 random road or the long-slope bump.
-The profile (MODEL.md 4.1, 4.2) is written as DIR/road.csv, columns x_m, z_left_m,
+The profile (docs/model.md 4.1, 4.2) is written as DIR/road.csv, columns x_m, z_left_m,
 z_right_m (heights in m, up +), whole or not at all (a temporary file renamed over the
 old one); DIR is --out, by default runs/road/road. The options that a study's scenario
 also has are named as its keys (--road-class for road_class).

@@ -117,7 +117,7 @@ void write_modes_json(const std::filesystem::path& file, const std::string& stud
 std::string modes_markdown(const std::string& study, const std::vector<OperatingPoint>& points) {
   std::ostringstream md;
   md << "# Modes of " << study << "\n\n"
-     << "Linearised about static equilibrium (MODEL.md 13). Share: the mode's kinetic energy in\n"
+     << "Linearised about static equilibrium (docs/model.md 13). Share: the mode's kinetic energy in\n"
      << "each coordinate, in percent. Real eigenvalues (no oscillation) show zeta = 1.\n";
   for (const auto& p : points) {
     md << "\n## " << p.scenario << " / " << p.controller << " (" << p.truck.load_case << ", "

@@ -581,7 +581,7 @@ x_m, z_left_m, z_right_m (heights in m, up +). Keyword arguments (None: the comm
 line's default; each is one of that command's options, named there as in study
 files: --road, --road-class, --bump-height-m, ..., see docs/commands.md):
 
-    profile='iso8608'       or 'long-slope' (the bump of MODEL.md 4.2)
+    profile='iso8608'       or 'long-slope' (the bump of docs/model.md 4.2)
     road_class='C'          ISO 8608 class A..H          (iso8608)
     level='mean'            'lower' | 'mean' | 'upper'   (iso8608)
     method='harmonic'       or 'filtered-noise'          (iso8608)

@@ -1,5 +1,5 @@
 // Trucks of linear struts that reduce the 7-DOF model to cases with closed forms: four
-// independent quarter cars (MODEL.md 10), and a symmetric half car whose bounce and
+// independent quarter cars (docs/model.md 10), and a symmetric half car whose bounce and
 // pitch couple.
 #pragma once
 
@@ -8,7 +8,7 @@
 
 namespace fixtures {
 
-// MODEL.md 10's worked example.
+// docs/model.md 10's worked example.
 constexpr double kQcSprung_kg = 250.0, kQcUnsprung_kg = 35.0, kQcSpring_Npm = 16.0e3,
                  kQcDamper_Nspm = 1000.0, kQcTyre_Npm = 160.0e3, kQcSpeed_mps = 20.0;
 

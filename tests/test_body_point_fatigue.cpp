@@ -1,4 +1,4 @@
-// The body points' vertical-acceleration DEL (MODEL.md 12, `<point>_vertical_acc_del_mps2`):
+// The body points' vertical-acceleration DEL (docs/model.md 12, `<point>_vertical_acc_del_mps2`):
 // a sinusoidal body motion of whole periods against its closed form, the batched kernel
 // against the reference loop, the keys' place in the metrics table, and the setting's
 // validation ([truck.fatigue.body_points] wohler_exponent).

@@ -1,4 +1,4 @@
-// The damper fit (MODEL.md 8): the templated force against StrutModel, recovery of known
+// The damper fit (docs/model.md 8): the templated force against StrutModel, recovery of known
 // coefficients from synthetic bench data (noise-free, noisy, with gross outliers), the
 // standard errors against the spread over many seeds, rank-deficiency warnings, the fitted
 // strut file read back, and bench CSV errors that name the row and column.

@@ -1,4 +1,4 @@
-// Frame loads and fatigue metrics (MODEL.md 12): the twist load on symmetric and twisted
+// Frame loads and fatigue metrics (docs/model.md 12): the twist load on symmetric and twisted
 // roads against the strut and tyre stiffnesses, the metrics against an offline rainflow
 // count of the run's own time series, and the S-N settings' validation.
 #include <catch2/catch.hpp>

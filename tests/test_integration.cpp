@@ -1,5 +1,5 @@
 // Fixed-step RK4 at the default step: halving dt changes the reported RMS metrics by
-// less than 0.5% (MODEL.md 6), for the passive and the semi-active laws.
+// less than 0.5% (docs/model.md 6), for the passive and the semi-active laws.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -33,7 +33,7 @@ NetMoments sample_net_moments() {
 
 }  // namespace
 
-TEST_CASE("the compensation's unbalanced moments are MODEL.md 5's, in both arithmetics") {
+TEST_CASE("the compensation's unbalanced moments are docs/model.md 5's, in both arithmetics") {
   // M_net,y = -m_s h_p a_x + m_s g h_p theta - sum x_i dFs_i = 8 + 20 - 210
   // M_net,x =  m_s h_r a_y + m_s g h_r phi   + sum y_i dFs_i = 5 + 12.5 + 60
   for (const NetMoments m : {sample_net_moments<false>(), sample_net_moments<true>()}) {
@@ -42,7 +42,7 @@ TEST_CASE("the compensation's unbalanced moments are MODEL.md 5's, in both arith
   }
 }
 
-TEST_CASE("the body's accelerations are MODEL.md 2's, in both arithmetics") {
+TEST_CASE("the body's accelerations are docs/model.md 2's, in both arithmetics") {
   // m_s = 1/0.5, I_y = 1/0.25, I_x = 1/0.125; the moments as above but with the strut
   // forces: -210 - 4 (-2) + 40 (0.5) = -182 and 60 + 5 + 12.5 = 77.5.
   for (const BodyAccelerations a :
@@ -105,7 +105,7 @@ TEST_CASE("the isothermal gas law is K / (V - n b) - a n^2 / V^2 in both arithme
   CHECK_FALSE(strut_law::gas_locked(0.005, 0.0049));
 }
 
-TEST_CASE("the metric sums add one sample as MODEL.md 7 reads, in both arithmetics") {
+TEST_CASE("the metric sums add one sample as docs/model.md 7 reads, in both arithmetics") {
   auto corner = [](auto fused) {
     constexpr bool kFused = decltype(fused)::value;
     double travel2 = 1.0, tyre2 = 2.0, max_use = 0.25, min_use = 0.75, energy = 10.0;
@@ -143,7 +143,7 @@ TEST_CASE("the metric sums add one sample as MODEL.md 7 reads, in both arithmeti
 
 TEST_CASE("the Wk filter's fused step matches its plain one and the standard's gain") {
   // A 4 Hz sine through the filter at 1 ms: both arithmetics settle to |Wk(4 Hz)| = 0.967
-  // (MODEL.md 7) and stay within round-off of each other.
+  // (docs/model.md 7) and stay within round-off of each other.
   const WkFilter wk(1e-3);
   WkFilter::State plain{}, fused{};
   double peak_plain = 0, peak_fused = 0, worst = 0;

@@ -1,6 +1,6 @@
 // The linearised truck (linear_model.hpp) against closed forms: the quarter car's
 // eigenvalues, a half car's hand-derived pitch-bounce eigenproblem, the gas spring's
-// rate from the van der Waals law (MODEL.md 13), and the orifice damper's statistical
+// rate from the van der Waals law (docs/model.md 13), and the orifice damper's statistical
 // linearisation sqrt(2/pi) (k_c + k_r) sigma.
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // The 7-DOF code path reduced to quarter cars against the closed-form (Lyapunov) RMS
-// responses to white-noise road velocity (MODEL.md 10, STYLE.md 7).
+// responses to white-noise road velocity (docs/model.md 10, STYLE.md 7).
 //
 // Reduction (the truck of linear_fixtures.hpp): a = b = L/2, I_yy = m_s a b, pitch and
 // roll centres at the CG height and the same road on both tracks. Then the front and rear
@@ -37,7 +37,7 @@ TEST_CASE("a quarter car on a white-velocity road matches the Lyapunov RMS respo
                                 (cs * cs * kt * m * m + ks * ks * m * m * m -
                                  2 * ks * kt * ms * mu * m + kt * kt * ms * ms * mu) /
                                 (2 * cs * kt * kt * ms * ms));
-  REQUIRE(body_acc == Approx(1.372).epsilon(2e-3));  // MODEL.md's worked example
+  REQUIRE(body_acc == Approx(1.372).epsilon(2e-3));  // docs/model.md's worked example
   REQUIRE(travel == Approx(12.00e-3).epsilon(2e-3));
   REQUIRE(tyre == Approx(4.431e-3).epsilon(2e-3));
 

@@ -1,4 +1,4 @@
-// Road model (MODEL.md section 4): ISO 8608 classes and spectra, the harmonic and the
+// Road model (docs/model.md section 4): ISO 8608 classes and spectra, the harmonic and the
 // filtered-noise generators checked statistically against their closed forms, the
 // long slope, the grid operations, road CSV files, `hydroride road` and the plot script.
 //

@@ -179,7 +179,7 @@ TEST_CASE("payload fractions 0 and 1 are the truck's empty and loaded cases exac
   const TruckParams truck = fixtures::reference_truck();
   CHECK(same_load(payload_body(truck, 0.0, 0.0).load, truck.load_case("empty")));
   CHECK(same_load(payload_body(truck, 1.0, 0.0).load, truck.load_case("loaded")));
-  // The formula itself (not the exact cases) reaches both ends: MODEL.md 11.
+  // The formula itself (not the exact cases) reaches both ends: docs/model.md 11.
   for (const double p : {1e-12, 1.0 - 1e-12}) {
     const LoadCase near = payload_body(truck, p, 0.0).load;
     const LoadCase& end = truck.load_case(p < 0.5 ? "empty" : "loaded");
@@ -219,7 +219,7 @@ TEST_CASE("an off-centre payload loads the left struts more and keeps the body b
   const double m_p = 329000.0 - 111000.0, m = 111000.0 + p * m_p;
   const double y = p * m_p * offset / m;
   CHECK(body.cg_lateral_m == Approx(y).epsilon(1e-12));
-  // The offset adds its parallel-axis terms to the roll inertia (MODEL.md 11).
+  // The offset adds its parallel-axis terms to the roll inertia (docs/model.md 11).
   const PayloadBody centred = payload_body(truck, p, 0.0);
   CHECK(body.load.roll_inertia_kgm2 - centred.load.roll_inertia_kgm2 ==
         Approx(111000.0 * y * y + p * m_p * (offset - y) * (offset - y)).epsilon(1e-9));

@@ -1,4 +1,4 @@
-// The spectral path (spectral.hpp) against closed forms: MODEL.md 10's quarter car on a
+// The spectral path (spectral.hpp) against closed forms: docs/model.md 10's quarter car on a
 // white-velocity road (RMS body acceleration 1.372 m/s^2, travel 12.00 mm, tyre
 // deflection 4.431 mm; 1.365, 11.84, 4.424 with the n00 filter) to 0.5%, the quarter
 // car's transmissibility, the wheelbase delay, and the damper iteration's fixed point.
@@ -35,7 +35,7 @@ QuarterCarRms quarter_car_spectral(const RoadSpectrum& road) {
 
 }  // namespace
 
-TEST_CASE("spectral RMS of the quarter car matches MODEL.md 10's closed forms to 0.5%") {
+TEST_CASE("spectral RMS of the quarter car matches docs/model.md 10's closed forms to 0.5%") {
   RoadSpectrum road;
   road.params.road_class = 'C';
   road.params.coherence_k = 0.0;  // the same profile on both tracks

@@ -3,7 +3,7 @@
 // a candidate that cannot stand is infeasible in the simulator's words; spectral terms
 // beside simulated ones fill their own columns, and a study of spectral terms alone
 // simulates nothing; and a spectral design study of a
-// linear-damper quarter car finds the damping the closed form of MODEL.md 10 and a dense
+// linear-damper quarter car finds the damping the closed form of docs/model.md 10 and a dense
 // scan of the spectral function put at its optimum.
 #include <catch2/catch.hpp>
 
@@ -221,7 +221,7 @@ TEST_CASE("a simulated study whose every term is spectral is a spectral study: n
 
 namespace {
 
-// MODEL.md 10's quarter car on each corner (the fixture of linear_fixtures.hpp as a
+// docs/model.md 10's quarter car on each corner (the fixture of linear_fixtures.hpp as a
 // study): a = b, I_yy = m a b and pitch and roll centres at the CG, so the corners move
 // independently, and the body point above the front left strut rides that corner's
 // quarter car. One variable: the damping of all four struts.
@@ -318,7 +318,7 @@ TEST_CASE("a spectral study of a linear quarter car finds the damping that minim
   REQUIRE(run.best >= 0);
   const double found = run.evaluations[run.best].values[0];
 
-  // MODEL.md 10 under white road velocity: E[zs''^2] ~ k_t c + k_s^2 (m_s + m_u) / c,
+  // docs/model.md 10 under white road velocity: E[zs''^2] ~ k_t c + k_s^2 (m_s + m_u) / c,
   // least at c* = k_s sqrt((m_s + m_u) / k_t); the ISO road's band limits move it a little.
   const double closed_form = 16.0e3 * std::sqrt((250.0 + 35.0) / 160.0e3);
   CHECK(found == Approx(closed_form).epsilon(0.02));  // 667.6 against 675.3

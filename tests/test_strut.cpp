@@ -1,4 +1,4 @@
-// The strut model (MODEL.md section 3), its loader and `hydroride strut`, against closed
+// The strut model (docs/model.md section 3), its loader and `hydroride strut`, against closed
 // forms and hand computations, with tolerances that a wrong factor 2 or sqrt(2) fails.
 #include <catch2/catch.hpp>
 
@@ -83,7 +83,7 @@ Run run_hydroride(const std::string& arguments) {
 
 using fixtures::line_count;
 
-// Damper flow area of MODEL.md 3.2, written out again from the parameters.
+// Damper flow area of docs/model.md 3.2, written out again from the parameters.
 double hand_flow_area_m2(const StrutParams& p, double v, double x, double check_area_m2) {
   return p.orifice_count * p.orifice_discharge_coeff * kPi * p.orifice_diameter_m * p.orifice_diameter_m / 4.0 +
          (v > 0.0 ? p.check_valve_count * p.check_discharge_coeff * check_area_m2 : 0.0) +

@@ -1,5 +1,5 @@
 // Uncertainty propagation against closed forms: the quarter car's RMS body acceleration
-// (MODEL.md 10) with a normal spring stiffness, whose mean and variance the delta method
+// (docs/model.md 10) with a normal spring stiffness, whose mean and variance the delta method
 // gives; and the coverage of the event probabilities' Wilson intervals.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -11,7 +11,7 @@ using namespace hydroride::optimize::uq;
 
 namespace {
 
-// MODEL.md 10: E[zs''^2] = q (k_t c^2 + k^2 (m_s + m_u)) / (2 c m_s^2), the worked example's
+// docs/model.md 10: E[zs''^2] = q (k_t c^2 + k^2 (m_s + m_u)) / (2 c m_s^2), the worked example's
 // quarter car on the class C road at 20 m/s (q = 1.0106e-3 m^2/s).
 constexpr double kQ = 1.0106e-3, kSprung = 250.0, kUnsprung = 35.0, kDamper = 1000.0, kTyre = 160.0e3;
 double rms_body_acc(double k) {
@@ -23,7 +23,7 @@ double rms_body_acc(double k) {
 
 TEST_CASE("The quarter car's RMS acceleration under a normal stiffness: delta method inside the Monte Carlo intervals",
           "[uq]") {
-  REQUIRE(rms_body_acc(16.0e3) == Approx(1.372).epsilon(1e-3));  // MODEL.md's worked example
+  REQUIRE(rms_body_acc(16.0e3) == Approx(1.372).epsilon(1e-3));  // docs/model.md's worked example
   const double mu = 16.0e3, sigma = 1.6e3;  // 10% scatter of the spring
   // f = sqrt(A + B k^2): f' = B k / f, f'' = A B / f^3. Delta method (second order in the
   // mean): E f = f(mu) + f''(mu) sigma^2 / 2, Var f = f'(mu)^2 sigma^2 + f''(mu)^2 sigma^4 / 2.

@@ -3,7 +3,7 @@
 // loop over the lanes is plain arithmetic the compiler vectorises. This file holds the
 // RK4 stages, the control pass and the run loop; the metric sums are block_metrics.hpp's.
 //
-// What it computes: MODEL.md 2, 5 and 6, the same model as the reference loop
+// What it computes: docs/model.md 2, 5 and 6, the same model as the reference loop
 // (reference_simulator.cpp) through the same per-lane formulas (lane_maths.hpp,
 // strut_law.hpp, metric_sums.hpp), but not with the same arithmetic: the kernel fuses the
 // products that feed a sum (std::fma) and in places sums in another order (each formula

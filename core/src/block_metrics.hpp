@@ -1,4 +1,4 @@
-// The batched kernel's metric bookkeeping (MODEL.md 7, 12), apart from its fused stages:
+// The batched kernel's metric bookkeeping (docs/model.md 7, 12), apart from its fused stages:
 // the sums of every lane of a block, fed once per step from the first stage's rates and
 // forces (the per-sample formulas of metric_sums.hpp, fused), the frame loads with the
 // turning-point test of each fatigue channel run over the lanes in vectors, and the hand-
@@ -47,7 +47,7 @@ struct alignas(kLaneAlignment) BlockMetrics {
   }
 };
 
-// The frame loads of a block (MODEL.md 12), lane by lane: the twist sums, and each fatigue
+// The frame loads of a block (docs/model.md 12), lane by lane: the twist sums, and each fatigue
 // channel's turning-point detection (rainflow::passes_turn over the lanes in vectors). Only
 // a lane whose channel turned hands the point to its rainflow counter, one by one: the
 // counting is branchy, its turns rare (a force turns every few tens of steps).

@@ -1,4 +1,4 @@
-// The control laws (MODEL.md 5): a candidate's law reduced to per-corner gains, and the
+// The control laws (docs/model.md 5): a candidate's law reduced to per-corner gains, and the
 // valve commands of one control sample through StrutModel's inverse valve map.
 #include "control_law.hpp"
 

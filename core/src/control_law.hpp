@@ -1,4 +1,4 @@
-// The control laws (MODEL.md 5) for one lane: each law reduced once to per-corner gains
+// The control laws (docs/model.md 5) for one lane: each law reduced once to per-corner gains
 // (ControlGains), and the valve commands of one control sample through StrutModel (struts
 // of any kind). The reference loop and the batched kernel's general-strut blocks call
 // control(); the kernel's blocks of common struts run the same formulas (lane_maths.hpp)

@@ -1,5 +1,5 @@
 // The orifice damper's statistical linearisation and the fixed point of the dampers with
-// the velocities they produce (spectral.hpp, MODEL.md 13).
+// the velocities they produce (spectral.hpp, docs/model.md 13).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>

@@ -26,7 +26,7 @@ struct PointGeometry {  // from the CG: x forward, y left, h up
   double x_m, y_m, h_m;
 };
 
-// A control law reduced to per-corner gains (MODEL.md 5): every continuous law asks for
+// A control law reduced to per-corner gains (docs/model.md 5): every continuous law asks for
 // the wanted force of lane_maths.hpp (wanted_force_N()), realised through the inverse
 // valve map; passive holds a fixed opening and on/off switches between the valve's ends.
 struct ControlGains {
@@ -97,7 +97,7 @@ struct Accumulator {
     rainflow::Counter vertical_counter;
   };
   std::vector<Point> points;
-  // Frame loads over the window (MODEL.md 12): twist and road twist sums, and one rainflow
+  // Frame loads over the window (docs/model.md 12): twist and road twist sums, and one rainflow
   // counter per fatigue channel (its own Wöhler exponent), fed sample by sample.
   struct Frame {
     double sum_twist2 = 0, peak_twist = 0, sum_moment2 = 0, peak_moment = 0;
@@ -122,7 +122,7 @@ struct Lane {
 
 Lane prepare_lane(const Scenario& scenario, const Candidate& candidate);
 
-// Ends a lane's run as diverged (MODEL.md 6): the strut at `corner` locked (its gas at
+// Ends a lane's run as diverged (docs/model.md 6): the strut at `corner` locked (its gas at
 // the co-volume) at time t, or the state became non-finite at t.
 void end_locked(Lane& lane, int corner, double t);
 void end_nonfinite(Lane& lane, double t);

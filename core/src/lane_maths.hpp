@@ -1,7 +1,7 @@
 // The per-lane formulas both simulation paths evaluate, each written once: the body's
-// velocity at a corner, its accelerations from the strut forces (MODEL.md 2), the
-// compensation's unbalanced moments and the wanted force of the control laws (MODEL.md 5),
-// the valve's lag and the RK4 step (MODEL.md 6).
+// velocity at a corner, its accelerations from the strut forces (docs/model.md 2), the
+// compensation's unbalanced moments and the wanted force of the control laws (docs/model.md 5),
+// the valve's lag and the RK4 step (docs/model.md 6).
 // The batched kernel (batch_kernel.hpp, block_metrics.hpp) and the reference loop
 // (reference_simulator.cpp, control_law.cpp) both call these. The other per-lane formulas
 // live with their model: the strut's forces and its lock test in strut_law.hpp, the Wk
@@ -52,7 +52,7 @@ template <bool kFused>
   return at_corner<kFused>(y_m, roll, at_axle<kFused>(x_m, heave, pitch));
 }
 
-// The tyre's force (MODEL.md 2): k (h - zu) + c (h' - zu') + F_static, and it cannot
+// The tyre's force (docs/model.md 2): k (h - zu) + c (h' - zu') + F_static, and it cannot
 // pull (>= 0), as the absolute force and its deviation from F_static. The kernel fuses the
 // damping product into the deviation and floors that at -F_static (`neg_static_N`, which
 // the kernel negates in place, exactly); the reference adds F_static first, floors the
@@ -76,12 +76,12 @@ template <bool kFused>
 }
 
 // A wheel's acceleration from its tyre's and strut's force deviations: (dF_tyre - dF_strut) / m_u,
-// the static forces balancing (MODEL.md 2).
+// the static forces balancing (docs/model.md 2).
 [[gnu::always_inline]] inline double wheel_acceleration(double tyre_dev_N, double strut_dev_N, double inv_unsprung) {
   return (tyre_dev_N - strut_dev_N) * inv_unsprung;
 }
 
-// The body's accelerations (MODEL.md 2) from the four strut force deviations dF_i:
+// The body's accelerations (docs/model.md 2) from the four strut force deviations dF_i:
 //   m_s z''        = sum dF_i
 //   I_y theta''    = -sum x_i dF_i - m_s h_p a_x + m_s g h_p theta
 //   I_x phi''      =  sum y_i dF_i + m_s h_r a_y + m_s g h_r phi
@@ -120,11 +120,11 @@ template <bool kFused>
   }
 }
 
-// The torque compensation's unbalanced body moments (MODEL.md 5):
+// The torque compensation's unbalanced body moments (docs/model.md 5):
 //   M_net,y = -m_s h_p a_x + m_s g h_p theta - sum x_i dFs_i
 //   M_net,x =  m_s h_r a_y + m_s g h_r phi   + sum y_i dFs_i
 // from the spring (gas + stop) force deviations dFs_i at the control sample; the damper
-// forces stay out (MODEL.md 5 [fix]). Both paths keep sum y_i dFs_i unfused (left and right
+// forces stay out (docs/model.md 5 [fix]). Both paths keep sum y_i dFs_i unfused (left and right
 // cancel exactly); the kernel fuses the pitch sum and adds the terms in the order
 // gravity(manoeuvre(springs)), the reference left to right as written above.
 struct NetMoments {
@@ -151,7 +151,7 @@ template <bool kFused>
   }
 }
 
-// The wanted force of a corner (MODEL.md 5) from its gains (ControlGains):
+// The wanted force of a corner (docs/model.md 5) from its gains (ControlGains):
 //   F*_i = k_body zs'_i + k_wheel zu'_i + k_heave z' + k_pitch theta' + k_roll phi'
 //          + k_net_pitch M_net,y + k_net_roll M_net,x
 // summed in this order by both paths (the kernel fuses each product into the sum).
@@ -172,13 +172,13 @@ template <bool kFused>
   return multiply_add<kFused>(k.net_roll, net.roll_Nm, force);
 }
 
-// The valve's first-order lag (MODEL.md 3.2, 6): x_e' = (x_cmd - x_e) / tau, with 1 / tau
+// The valve's first-order lag (docs/model.md 3.2, 6): x_e' = (x_cmd - x_e) / tau, with 1 / tau
 // premultiplied. The same arithmetic in both paths.
 [[gnu::always_inline]] inline double valve_rate(double command, double opening, double inv_tau) {
   return (command - opening) * inv_tau;
 }
 
-// Classical RK4 (MODEL.md 6), element by element: a stage's state base + h k, the running
+// Classical RK4 (docs/model.md 6), element by element: a stage's state base + h k, the running
 // sum k1 + 2 k2 (+ 2 k3), and the step's end base + dt/6 (sum + k4). Both paths add in this
 // order; the kernel fuses each product.
 template <bool kFused>

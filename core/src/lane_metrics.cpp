@@ -1,4 +1,4 @@
-// A lane's metrics in the reference loop (MODEL.md 7, 12): the sums of each sample over
+// A lane's metrics in the reference loop (docs/model.md 7, 12): the sums of each sample over
 // the window, and the metrics of the result from any lane's sums (finish_metrics()).
 #include "lane_metrics.hpp"
 

@@ -1,4 +1,4 @@
-// A lane's metrics (MODEL.md 7 and 12) as the reference loop accumulates them sample by
+// A lane's metrics (docs/model.md 7 and 12) as the reference loop accumulates them sample by
 // sample, and the turning of any lane's accumulators into its result's metrics. (The
 // batched kernel keeps the same sums per block, block_metrics.hpp, hands them to the
 // lane's Accumulator at the end and calls finish_metrics() too.)

@@ -127,7 +127,7 @@ LinearSystem assemble_linear_system(const LinearTruck& truck,
   s.stiffness(1, 1) -= truck.gravity_pitch_Nm_per_rad;
   s.stiffness(2, 2) -= truck.gravity_roll_Nm_per_rad;
 
-  // The unbalanced moments the torque compensation reads (MODEL.md 5): the tilted weight
+  // The unbalanced moments the torque compensation reads (docs/model.md 5): the tilted weight
   // and the spring forces' moments, linear in q.
   Vector7 net_pitch = Vector7::Zero(), net_roll = Vector7::Zero();
   net_pitch[1] = truck.gravity_pitch_Nm_per_rad;

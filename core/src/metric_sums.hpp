@@ -1,4 +1,4 @@
-// The per-sample sums of the metrics (MODEL.md 7, 12), each written once: what one
+// The per-sample sums of the metrics (docs/model.md 7, 12), each written once: what one
 // in-window sample adds to a lane's sums of squares, peaks, stroke use, damper energy and
 // stop entries. The reference loop (lane_metrics.cpp, kFused = false: each product
 // rounded) and the batched kernel (block_metrics.hpp, kFused = true: the products fused

@@ -1,4 +1,4 @@
-// ISO 8608 roads as filtered white noise (MODEL.md 4.1, the paper's eq. 12 in space):
+// ISO 8608 roads as filtered white noise (docs/model.md 4.1, the paper's eq. 12 in space):
 //   dz/dx = -2 pi n00 z + 2 pi n0 sqrt(G_d(n0)) w(x),   w of one-sided PSD 1,
 // an Ornstein-Uhlenbeck process of stationary variance pi n0^2 G_d(n0) / (2 n00). It is
 // sampled exactly, z_{j+1} = e^{-a dx} z_j + sigma sqrt(1 - e^{-2 a dx}) N_j with

@@ -1,4 +1,4 @@
-// ISO 8608 random roads by harmonic superposition (MODEL.md 4.1): the class spectrum, the
+// ISO 8608 random roads by harmonic superposition (docs/model.md 4.1): the class spectrum, the
 // harmonic grid and phases, and the synthesis of both tracks.
 //
 // The default grid (p.harmonics = 0) puts dn at 1 / (M dx) for an FFT size M, so the

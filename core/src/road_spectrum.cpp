@@ -1,4 +1,4 @@
-// The spectrum of an ISO 8608 road as the spectral analysis sees it (MODEL.md 4.1, 13):
+// The spectrum of an ISO 8608 road as the spectral analysis sees it (docs/model.md 4.1, 13):
 // the class PSD of the generator that sampled the profile, its band and the coherence
 // of the two tracks.
 #include <cmath>

@@ -1,4 +1,4 @@
-// The inputs every lane shares at a step (MODEL.md 6): the drive (front-axle road
+// The inputs every lane shares at a step (docs/model.md 6): the drive (front-axle road
 // position, speed, manoeuvre accelerations) at the four RK4 stages and the road under the
 // corners there. They depend on the scenario and the wheelbase alone, so one sample serves
 // a whole block (its lanes share their wheelbase, see simulate_batch), and the reference

@@ -1,4 +1,4 @@
-// The strut model's set-up (MODEL.md section 3): areas from the geometry, the gas amount
+// The strut model's set-up (docs/model.md section 3): areas from the geometry, the gas amount
 // of the precharge, the bracketed static-stroke solve with its feasibility verdict, and
 // the coefficients the inline force functions of strut.hpp use.
 #include "hydroride/strut.hpp"

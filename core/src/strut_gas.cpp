@@ -1,4 +1,4 @@
-// The precharge's gas (MODEL.md 3.1): the amount a precharge holds, solved from the van
+// The precharge's gas (docs/model.md 3.1): the amount a precharge holds, solved from the van
 // der Waals law (strut_law::VdwResidual), and the pressure of an amount in a volume
 // (strut_law::gas_pressure_Pa, isothermal).
 #include <cmath>

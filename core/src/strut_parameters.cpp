@@ -3,9 +3,9 @@
 // the linear strut's, then the keys both share.
 //
 // Bounds, where the file reader and the model used to disagree, are settled here:
-//  - precharge_Pa > P_atm: pressures are absolute and F_gas = (P - P_atm) A1 (MODEL.md
+//  - precharge_Pa > P_atm: pressures are absolute and F_gas = (P - P_atm) A1 (docs/model.md
 //    3.1), so a charge at or below the atmosphere cannot push the strut out;
-//  - discharge coefficients in (0, 2]: MODEL.md 3.2 keeps the paper's 1.75 selectable;
+//  - discharge coefficients in (0, 2]: docs/model.md 3.2 keeps the paper's 1.75 selectable;
 //  - flow_exponent in [1, 3], polytropic_exponent in [1, 2] (isothermal to well past the
 //    adiabatic 1.4 of nitrogen), a linear strut's spring_stiffness_Npm > 0;
 //  - the check-valve and orifice geometry is checked whatever the count (a file that

@@ -22,7 +22,7 @@ namespace hydroride::studies {
 namespace {
 
 // Every profile starts this far behind the rear axle and is blended in over it, so a
-// run starts at equilibrium (MODEL.md 6).
+// run starts at equilibrium (docs/model.md 6).
 constexpr double kLeadIn_m = 10.0;
 
 ControllerParams read_controller(TableReader table, const std::string& name) {
@@ -83,7 +83,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   bool known_load = false;
   for (const auto& load : truck.load_cases) known_load = known_load || load.name == s.load_case;
   if (!known_load) table.fail("load_case", "the truck defines no such load case");
-  // The payload as a variable replaces the load case (MODEL.md 11).
+  // The payload as a variable replaces the load case (docs/model.md 11).
   if (table.has("payload_fraction")) {
     s.payload_fraction = table.in_range("payload_fraction", 0.0, 2.0);
     try {

@@ -1,4 +1,4 @@
-// Semi-active control laws (MODEL.md section 5). Each sets a valve command per strut
+// Semi-active control laws (docs/model.md section 5). Each sets a valve command per strut
 // once per control step; every law acts only through the valve opening (and its lag),
 // so a controller can never make a damper push.
 #pragma once

@@ -1,4 +1,4 @@
-// Frame loads (MODEL.md 12): the twist (warp) the four strut forces put into the frame,
+// Frame loads (docs/model.md 12): the twist (warp) the four strut forces put into the frame,
 // the road's own twist, and the S-N settings of the fatigue metrics counted on them.
 //
 // Corners in the order of vehicle.hpp: front_left, front_right, rear_left, rear_right.

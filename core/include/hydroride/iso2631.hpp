@@ -1,4 +1,4 @@
-// ISO 2631-1 frequency weighting Wk (vertical whole-body vibration), MODEL.md section 7:
+// ISO 2631-1 frequency weighting Wk (vertical whole-body vibration), docs/model.md section 7:
 // W = Hh Hl Ht Hs with band limits f1 = 0.4 Hz, f2 = 100 Hz (Q = 1/sqrt 2), the
 // acceleration-velocity transition f3 = f4 = 12.5 Hz (Q4 = 0.63) and the upward step
 // f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91, gain 1.

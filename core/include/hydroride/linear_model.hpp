@@ -1,4 +1,4 @@
-// The 7-DOF truck linearised about its static equilibrium (MODEL.md 2 and 13), and its
+// The 7-DOF truck linearised about its static equilibrium (docs/model.md 2 and 13), and its
 // modes.
 //
 //   M q'' + C q' + K q = K_r w + C_r w'

@@ -1,4 +1,4 @@
-// The result of one candidate on one scenario: a status, and the metrics of MODEL.md
+// The result of one candidate on one scenario: a status, and the metrics of docs/model.md
 // section 7 over the window after warm-up, under exactly these keys.
 #pragma once
 
@@ -38,7 +38,7 @@ inline constexpr std::array<const char*, 4> kPointMetricSuffixes = {
     "rms_longitudinal_acc_mps2", // from pitch acceleration at the point's height
 };
 
-// Frame loads and fatigue (MODEL.md 12, frame_loads.hpp), after the point keys, when the
+// Frame loads and fatigue (docs/model.md 12, frame_loads.hpp), after the point keys, when the
 // truck's fatigue metrics are enabled. Twist W and its moment are deviations from static;
 // the fatigue keys rainflow-count each channel over the window (its own S-N curve): DEL at
 // the truck's del_reference_cycles_per_hour, Miner damage per hour and per 1000 km of the

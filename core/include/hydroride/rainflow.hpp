@@ -1,5 +1,5 @@
 // Rainflow cycle counting (ASTM E1049-85, section 5.4.4: the rainflow method, the residue
-// counted as half cycles) and the fatigue sums built on it (MODEL.md 12). Pure: no files,
+// counted as half cycles) and the fatigue sums built on it (docs/model.md 12). Pure: no files,
 // no truck; a signal in, cycles or damage sums out.
 //
 // Turning points are the signal's sample-level extrema (no hysteresis filter); the first

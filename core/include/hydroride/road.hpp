@@ -1,4 +1,4 @@
-// Road excitation (MODEL.md section 4): spatial profiles of the left and right wheel
+// Road excitation (docs/model.md section 4): spatial profiles of the left and right wheel
 // tracks, sampled once per scenario on a uniform grid and shared by every candidate.
 //
 // x is the distance along the road (m); heights z are up positive (m).
@@ -76,7 +76,7 @@ const char* road_level_name(RoadLevel level);  // "lower", "mean", "upper"
 std::optional<RoadLevel> road_level_named(std::string_view name);  // nothing for another name
 
 inline constexpr double kIso8608N0_cycles_per_m = 0.1;       // reference spatial frequency n0
-inline constexpr double kFilteredNoiseN00_cycles_per_m = 0.011;  // n00 of MODEL.md 4.1
+inline constexpr double kFilteredNoiseN00_cycles_per_m = 0.011;  // n00 of docs/model.md 4.1
 
 // True for the ISO 8608 classes 'A'..'H' (upper case).
 bool is_iso8608_class(char road_class);
@@ -127,7 +127,7 @@ struct Iso8608Harmonics {
 Iso8608Harmonics iso8608_harmonics(const Iso8608Params& p, double length_m, double dx_m,
                                    std::uint64_t seed);
 
-// Harmonic superposition with exact left/right coherence (MODEL.md 4.1), from
+// Harmonic superposition with exact left/right coherence (docs/model.md 4.1), from
 // iso8608_harmonics(p, length, dx, seed). Needs n_max < 1 / (2 dx) (no aliasing).
 RoadProfile iso8608_harmonic(const Iso8608Params& p, double x_start_m, double length_m,
                              double dx_m, std::uint64_t seed);

@@ -11,7 +11,7 @@
 namespace hydroride {
 
 // A body acceleration input: ramped in from `start_s` over `ramp_s`, held for `hold_s`,
-// ramped out over `ramp_s` (MODEL.md 6). Zero by default.
+// ramped out over `ramp_s` (docs/model.md 6). Zero by default.
 struct Manoeuvre {
   double value_mps2 = 0.0;
   double start_s = 0.0;
@@ -36,7 +36,7 @@ struct Scenario {
   double dt_s = 1e-3;
   double warmup_s = 5.0;                    // metrics cover [warmup, duration)
   std::string load_case = "loaded";
-  // The payload as a variable (MODEL.md 11): a fraction >= 0 of the rated payload
+  // The payload as a variable (docs/model.md 11): a fraction >= 0 of the rated payload
   // replaces load_case with a body between the truck's "empty" (0) and "loaded" (1)
   // cases; negative: use load_case. The offset moves the payload's CG left (+).
   double payload_fraction = -1.0;

@@ -1,4 +1,4 @@
-// The simulator (MODEL.md sections 2, 5, 6, 7): a candidate design driven through a
+// The simulator (docs/model.md sections 2, 5, 6, 7): a candidate design driven through a
 // scenario by fixed-step RK4 with zero-order-hold control, reduced to metrics as it
 // runs. A batch of candidates advances in lockstep, in blocks spread over threads;
 // each candidate's numbers are the same whatever batch, block or thread it runs in.

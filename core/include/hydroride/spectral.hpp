@@ -1,5 +1,5 @@
 // Frequency responses of the linear truck (linear_model.hpp), the RMS responses to a
-// two-track ISO 8608 road from its spectrum alone (MODEL.md 13: no time simulation, no
+// two-track ISO 8608 road from its spectrum alone (docs/model.md 13: no time simulation, no
 // seed), and the statistical linearisation of the orifice damper iterated with them.
 //
 // Road to wheels: both axles run in the same two tracks; the rear wheels see what the
@@ -7,7 +7,7 @@
 // height at each wheel, the tracks' combined responses are H_left = H_FL + H_RL e^(-i w L/u)
 // and H_right = H_FR + H_RR e^(-i w L/u), and at f = u n
 //   S_y(f) = G_d(n) / u * (|H_left|^2 + |H_right|^2 + 2 gamma(n) Re(H_left conj(H_right))),
-// the one-sided PSD, which is MODEL.md 13's double sum written per track.
+// the one-sided PSD, which is docs/model.md 13's double sum written per track.
 // RMS^2 = integral of S_y over f, by the trapezoid rule in log f over the road's band.
 #pragma once
 
@@ -100,7 +100,7 @@ std::vector<std::string> spectral_metric_names(const Candidate& candidate);
 // c_eq = E[F(v) v] / E[v^2] for v ~ N(0, sigma^2), by quadrature of the strut's own force
 // law (orifices, check valves, relief cap, laminar and friction terms). For the pure
 // square law F = k_c v|v| (compression), k_r v|v| (rebound) it is
-// sqrt(2/pi) (k_c + k_r) sigma (MODEL.md 13).
+// sqrt(2/pi) (k_c + k_r) sigma (docs/model.md 13).
 double statistical_damping_Nspm(const StrutModel& strut, double opening, double sigma_v_mps);
 
 // The linear system whose statistical dampers agree with the velocities they produce.

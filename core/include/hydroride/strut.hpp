@@ -1,4 +1,4 @@
-// The hydro-pneumatic strut (MODEL.md section 3): a van der Waals nitrogen spring, an
+// The hydro-pneumatic strut (docs/model.md section 3): a van der Waals nitrogen spring, an
 // orifice damper with check valves and a proportional solenoid valve, and bump stops.
 // A "linear" strut (spring k, damper c) exists for checking against closed forms.
 //
@@ -78,7 +78,7 @@ struct StrutParams {
 // Areas derived from the geometry (m^2).
 double gas_piston_area_m2(const StrutParams& p);
 double annulus_area_m2(const StrutParams& p);
-// Flow area of one ball check valve, corrected MODEL.md 3.2 form:
+// Flow area of one ball check valve, corrected docs/model.md 3.2 form:
 // R = sqrt(r^2 + 2 delta sqrt(r^2 - D^2/4) + delta^2), S_c = pi D (R^2 - r^2) / (2 R).
 double check_valve_area_m2(double ball_radius_m, double port_diameter_m, double lift_m);
 
@@ -109,7 +109,7 @@ struct StrutCoefficients {
 class StrutModel {
  public:
   // Static load is the strut's share of the sprung weight (N); the static stroke is
-  // found isothermally at operating_temperature_K (MODEL.md 3.1). If it lies outside
+  // found isothermally at operating_temperature_K (docs/model.md 3.1). If it lies outside
   // (0, s_max), or the gas locks, `feasible()` is false and `reason()` says why.
   StrutModel(const StrutParams& params, double static_load_N, double operating_temperature_K);
 
@@ -135,7 +135,7 @@ class StrutModel {
   double gas_moles() const { return moles_; }
   double co_volume_m3() const { return co_volume_m3_; }
   double piston_area_m2() const { return piston_area_m2_; }
-  // Effective flow area C(v, x_e) of MODEL.md 3.2 (m^2): fixed orifices, the check valves
+  // Effective flow area C(v, x_e) of docs/model.md 3.2 (m^2): fixed orifices, the check valves
   // when v > 0, and the proportional valve at opening x_e (clamped to [x_min, 1]).
   double flow_area_m2(double velocity_mps, double opening) const;
 
@@ -149,7 +149,7 @@ class StrutModel {
   // opening outside is clamped to it): orifices capped by the relief, plus the laminar
   // and seal-friction terms.
   double damper_force_N(double velocity_mps, double opening) const;
-  // Inverse valve map: the opening that gives `wanted_force_N` at v (MODEL.md 3.2),
+  // Inverse valve map: the opening that gives `wanted_force_N` at v (docs/model.md 3.2),
   // clamped to [x_min, 1]; fully open when the force is not dissipative; `hold` when
   // |v| < hold_velocity.
   double opening_for_force(double wanted_force_N, double velocity_mps, double hold) const;

@@ -1,4 +1,4 @@
-// The strut's force laws (MODEL.md 3) as plain functions of their coefficients, so the
+// The strut's force laws (docs/model.md 3) as plain functions of their coefficients, so the
 // one-strut model (StrutModel) and the simulator's batched kernel, which keeps the same
 // coefficients lane by lane, compute each force from one written formula.
 //
@@ -15,7 +15,7 @@
 
 namespace hydroride::strut_law {
 
-// ---- Gas spring (MODEL.md 3.1): the van der Waals law (P + a n^2/V^2)(V - n b)^gamma = K,
+// ---- Gas spring (docs/model.md 3.1): the van der Waals law (P + a n^2/V^2)(V - n b)^gamma = K,
 // with gamma = 1 and K = n R T isothermal. Written here once, in its three uses: the
 // amount of gas of a precharge (vdw_residual), the pressure at a volume (gas_pressure_Pa,
 // isothermal_gas_law), the lock test (gas_locked).
@@ -41,7 +41,7 @@ inline double gas_volume_m3(double volume0_m3, double piston_area_m2, double str
     return volume0_m3 - piston_area_m2 * stroke_m;
   }
 }
-// The strut has locked when its gas is at or below the co-volume n b (MODEL.md 6: the run
+// The strut has locked when its gas is at or below the co-volume n b (docs/model.md 6: the run
 // ends diverged).
 inline bool gas_locked(double volume_m3, double co_volume_m3) { return volume_m3 <= co_volume_m3; }
 
@@ -82,7 +82,7 @@ inline double gas_pressure_Pa(double volume_m3, double co_volume_m3, double min_
   }
 }
 
-// ---- Damper and stops (MODEL.md 3.2, 3.3).
+// ---- Damper and stops (docs/model.md 3.2, 3.3).
 
 // The elastomer stops cannot pull: beyond s_max the force only pushes the strut out
 // (>= 0), below 0 it only pulls it in (<= 0), even when a fast rebound would make
@@ -133,7 +133,7 @@ inline double seal_friction_N(double velocity_mps, double friction_N, double fri
   return friction_N * std::tanh(velocity_mps / friction_velocity_mps);
 }
 
-// Inverse valve map (MODEL.md 3.2): the opening that gives the wanted damper force at
+// Inverse valve map (docs/model.md 3.2): the opening that gives the wanted damper force at
 // compression velocity v. `other_force_N` is the laminar and friction force at v, which the
 // orifice does not make. Near v = 0 the command holds (that rule comes first); a force that
 // is not dissipative opens the valve fully; otherwise the opening is clamped to [x_min, 1].

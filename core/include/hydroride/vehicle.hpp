@@ -1,4 +1,4 @@
-// The truck (MODEL.md section 2): a rigid body in heave, pitch and roll on four struts,
+// The truck (docs/model.md section 2): a rigid body in heave, pitch and roll on four struts,
 // each above an unsprung wheel mass on a tyre. Topology here, numbers in data files.
 //
 // Frame (ISO 8855): x forward, y left, z up; pitch theta nose down +, roll phi left side
@@ -73,7 +73,7 @@ double cg_to_rear_axle_m(const TruckParams& truck, const LoadCase& load);
 // Static load on one strut of the axle: front m_s g b / (2L), rear m_s g a / (2L).
 double static_strut_load_N(const LoadCase& load, Axle axle);
 
-// The sprung body with the payload as a variable (MODEL.md 11): the truck's "empty" and
+// The sprung body with the payload as a variable (docs/model.md 11): the truck's "empty" and
 // "loaded" load cases define the payload as a second body; `fraction` scales it (0 =
 // empty, 1 = rated, above 1 overload) and `offset_m` moves its CG left (+) of the
 // centreline. The body's CG then sits `cg_lateral_m` left of the centreline.

@@ -516,7 +516,7 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
   md << "\n## Scenarios (training)\n\nImprovements are 100 (1 - value / " << base_name
      << "); positive is better. A set's figures are means over its members with the half-width of their 95% "
         "interval (Student's t); its improvements are paired, road by road, with their 95% interval in brackets. "
-        "The paper's figures are for its own truck (MODEL.md 9).";
+        "The paper's figures are for its own truck (docs/model.md 9).";
   const bool spectral = spec.fidelity == Fidelity::spectral;
   if (spectral)
     md << " The figures here are spectral, so seed-free: the members of a set that differ only in their road seed "

@@ -36,7 +36,7 @@ std::string comparison_summary(const Study& study, const ResultGrid& results);
 // One row per recorded sample; `every` keeps every n-th row.
 void write_timeseries_csv(const std::filesystem::path& file, const TimeSeries& series, int every);
 
-// 100 (1 - value / reference), the improvement of MODEL.md 7.
+// 100 (1 - value / reference), the improvement of docs/model.md 7.
 double improvement_pct(double value, double reference);
 
 }  // namespace hydroride::studies

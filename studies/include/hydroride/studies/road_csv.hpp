@@ -1,4 +1,4 @@
-// Measured road profiles as CSV (MODEL.md 4.3): columns x_m, z_left_m, z_right_m, with x
+// Measured road profiles as CSV (docs/model.md 4.3): columns x_m, z_left_m, z_right_m, with x
 // strictly increasing at any spacing. Other columns are allowed and ignored.
 #pragma once
 

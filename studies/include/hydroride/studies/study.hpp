@@ -24,7 +24,7 @@
 
 namespace hydroride::studies {
 
-// A published improvement of one controller over a baseline (MODEL.md 9).
+// A published improvement of one controller over a baseline (docs/model.md 9).
 struct PaperResult {
   std::string scenario, controller, baseline, metric;
   double improvement_pct = 0.0;

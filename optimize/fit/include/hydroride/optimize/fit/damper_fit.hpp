@@ -1,4 +1,4 @@
-// Fitting the orifice damper of MODEL.md 3.2 to bench data (MODEL.md 8) with Ceres:
+// Fitting the orifice damper of docs/model.md 3.2 to bench data (docs/model.md 8) with Ceres:
 // nonlinear least squares with automatic derivatives, one residual per sample, every
 // coefficient bounded to its physical range, an optional robust loss, several starts when
 // the flow exponent is free, and standard errors and correlations from ceres::Covariance

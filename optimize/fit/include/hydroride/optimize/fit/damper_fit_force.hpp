@@ -1,4 +1,4 @@
-// The orifice damper of MODEL.md 3.2 written for automatic differentiation: the force
+// The orifice damper of docs/model.md 3.2 written for automatic differentiation: the force
 // as a function of the seven bench-fit coefficients (K_d, K_c, K_e, n_e, c_lin, F_fric,
 // dP_relief) with the geometry held fixed. StrutModel::damper_force_N is the model; this
 // is the same formula templated on the scalar so Ceres can differentiate it, and a test
@@ -41,7 +41,7 @@ using DamperCoefficients = std::array<T, kCoefficients>;
 // Jacobian's columns, and the covariance's conditioning, do not span ten decades).
 struct CoefficientInfo {
   std::string_view key;
-  std::string_view symbol;  // MODEL.md's name, for messages
+  std::string_view symbol;  // docs/model.md's name, for messages
   double lower;
   double upper;
   double solver_scale;
@@ -71,7 +71,7 @@ struct DamperGeometry {
 
 // F_damp(v, x_e) = sign(v) min(A2 (rho/2) (A2 |v| / C)^n_e, A2 dP_relief) + c_lin v
 //                  + F_fric tanh(v / v_fric),
-// C = K_d N_d S_d + [v > 0] K_c N_c S_c + K_e S_e x_e (MODEL.md 3.2). T is double or a
+// C = K_d N_d S_d + [v > 0] K_c N_c S_c + K_e S_e x_e (docs/model.md 3.2). T is double or a
 // ceres::Jet; velocity and opening are data, never differentiated.
 template <typename T>
 T damper_force_N(const DamperGeometry& g, const DamperCoefficients<T>& c, double velocity_mps,
