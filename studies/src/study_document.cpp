@@ -1,8 +1,10 @@
 #include "hydroride/studies/study_document.hpp"
 
+#include <algorithm>
 #include <system_error>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/input_limits.hpp"
 #include "hydroride/studies/text_file.hpp"
 
 namespace hydroride::studies {
@@ -24,6 +26,7 @@ void merge_into(toml::table& bottom, const toml::table& top) {
 }
 
 toml::table parse_text(std::string_view text, const std::string& name) {
+  check_toml_shape(text, name);  // before the parser's recursion can overflow the stack
   try {
     return toml::parse(text, name);
   } catch (const toml::parse_error& error) {
@@ -53,11 +56,22 @@ std::vector<std::string> include_list(const toml::table& table, const std::strin
 
 }  // namespace
 
+// The files open (for cycles) and those read (each once), with the graph's totals.
+struct StudyDocument::IncludeGraph {
+  std::vector<std::filesystem::path> open;
+  std::map<std::filesystem::path, StudyDocument> read;
+  std::size_t bytes = 0;
+  int edges = 0;
+};
+
 StudyDocument StudyDocument::build(toml::table table, const std::string& name,
-                                   const std::filesystem::path& base_dir, IncludeStack& stack) {
+                                   const std::filesystem::path& base_dir, IncludeGraph& graph) {
   StudyDocument included;
   for (const auto& file : include_list(table, name)) {
-    StudyDocument next = load(base_dir / file, stack);
+    if (++graph.edges > kMaxIncludeEdges)
+      throw InputError(name + ": include: more than " + std::to_string(kMaxIncludeEdges) +
+                       " include entries in the study's include graph");
+    StudyDocument next = load(base_dir / file, graph);
     next.merge_under(included);  // a later include wins over an earlier one
     included = std::move(next);
   }
@@ -70,29 +84,36 @@ StudyDocument StudyDocument::build(toml::table table, const std::string& name,
   return document;
 }
 
-StudyDocument StudyDocument::load(const std::filesystem::path& path, IncludeStack& stack) {
+StudyDocument StudyDocument::load(const std::filesystem::path& path, IncludeGraph& graph) {
   const std::string name = path.string();
   std::error_code ignored;
   const auto canonical = std::filesystem::weakly_canonical(path, ignored);
-  for (const auto& open : stack) {
+  for (const auto& open : graph.open) {
     if (open == canonical) throw InputError(name + ": includes itself (include cycle)");
   }
-  const std::string text = read_text_file(path, "a study file (TOML)");
-  stack.push_back(canonical);
-  StudyDocument document = build(parse_text(text, name), name, path.parent_path(), stack);
-  stack.pop_back();
+  if (const auto done = graph.read.find(canonical); done != graph.read.end()) return done->second;
+  if (static_cast<int>(graph.read.size()) >= kMaxIncludedFiles)
+    throw InputError(name + ": the study includes more than " + std::to_string(kMaxIncludedFiles) + " files");
+  const std::string text = read_text_file(path, "a study file (TOML)", kMaxStudyFileBytes);
+  graph.bytes += text.size();
+  if (graph.bytes > kMaxIncludedBytes)
+    throw InputError(name + ": the study and its includes exceed " + std::to_string(kMaxIncludedBytes) + " bytes");
+  graph.open.push_back(canonical);
+  StudyDocument document = build(parse_text(text, name), name, path.parent_path(), graph);
+  graph.open.pop_back();
+  graph.read.emplace(canonical, document);
   return document;
 }
 
 StudyDocument StudyDocument::from_file(const std::filesystem::path& path) {
-  IncludeStack stack;
-  return load(path, stack);
+  IncludeGraph graph;
+  return load(path, graph);
 }
 
 StudyDocument StudyDocument::from_string(std::string_view text, const std::string& name,
                                          const std::filesystem::path& base_dir) {
-  IncludeStack stack;
-  return build(parse_text(text, name), name, base_dir, stack);
+  IncludeGraph graph;
+  return build(parse_text(text, name), name, base_dir, graph);
 }
 
 StudyDocument StudyDocument::embedded_reference_truck() {
@@ -110,9 +131,14 @@ void StudyDocument::merge_under(const StudyDocument& other) {
 void StudyDocument::apply_override(std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
-    throw InputError("--set " + std::string(assignment) + ": expected key=value");
+    throw InputError("--set " + echoed(assignment) + ": expected key=value");
   const std::string key(assignment.substr(0, eq));
   const std::string value(assignment.substr(eq + 1));
+  // The same bounds as a file's (the tables made below, and the parser, recurse on them).
+  if (std::count(key.begin(), key.end(), '.') >= kMaxKeyParts)
+    throw InputError("--set " + echoed(key) + ": a key of more than " + std::to_string(kMaxKeyParts) +
+                     " dotted parts (at most " + std::to_string(kMaxKeyParts) + ")");
+  check_toml_shape("v = " + value, "--set " + echoed(key));
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);
@@ -125,17 +151,17 @@ void StudyDocument::apply_override(std::string_view assignment) {
     const auto dot = key.find('.', start);
     const std::string part =
         key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw InputError("--set " + key + ": empty part in the key");
+    if (part.empty()) throw InputError("--set " + echoed(key) + ": empty part in the key");
     if (dot == std::string::npos) {
       if (const auto* existing = table->get(part); existing && existing->is_table())
-        throw InputError("--set " + key + ": is a table, not a value");
+        throw InputError("--set " + echoed(key) + ": is a table, not a value");
       table->insert_or_assign(part, *parsed.get("v"));
       break;
     }
     auto* next = table->get(part);
     if (!next) next = &table->insert_or_assign(part, toml::table{}).first->second;
     if (!next->is_table())
-      throw InputError("--set " + key + ": " + key.substr(0, dot) + " is a value, not a table");
+      throw InputError("--set " + echoed(key) + ": " + echoed(key.substr(0, dot)) + " is a value, not a table");
     table = next->as_table();
     start = dot + 1;
   }

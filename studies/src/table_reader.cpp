@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/input_limits.hpp"
 
 namespace hydroride::studies {
 
@@ -57,14 +58,15 @@ std::string TableReader::value_text(std::string_view key) const {
 void TableReader::fail(std::string_view key, std::string_view expectation) const {
   const std::string full = key_path(key);
   const auto* node = find(key);
-  std::string message = document_->origin(full) + ": " + full;
-  if (node) message += " = " + describe(*node);
+  // The key and value cut (a 50 MB name must not become a 50 MB error line).
+  std::string message = document_->origin(full) + ": " + echoed(full);
+  if (node) message += " = " + echoed(describe(*node));
   message += ": " + std::string(expectation);
   throw InputError(message);
 }
 
 void TableReader::fail_table(std::string_view expectation) const {
-  throw InputError(document_->origin(path_) + ": [" + path_ + "]: " + std::string(expectation));
+  throw InputError(document_->origin(path_) + ": [" + echoed(path_) + "]: " + std::string(expectation));
 }
 
 double TableReader::number(std::string_view key) {

@@ -4,7 +4,11 @@
 //   include = ["reference_truck.toml"]   # paths relative to the including file
 //
 // Included files are read first, in order; the including file's own values win, and
-// `--set key=value` overrides win over everything.
+// `--set key=value` overrides win over everything. The include graph is resolved once:
+// a file included from several places is read and parsed once, and a study may reach at
+// most kMaxIncludedFiles files, kMaxIncludedBytes bytes and kMaxIncludeEdges include
+// entries (input_limits.hpp), so a fan-out (each file including the next twice) costs
+// its files, not 2^depth reads.
 #pragma once
 
 #include <filesystem>
@@ -39,10 +43,10 @@ class StudyDocument {
   const std::string& name() const { return name_; }
 
  private:
-  using IncludeStack = std::vector<std::filesystem::path>;
-  static StudyDocument load(const std::filesystem::path& path, IncludeStack& stack);
+  struct IncludeGraph;
+  static StudyDocument load(const std::filesystem::path& path, IncludeGraph& graph);
   static StudyDocument build(toml::table table, const std::string& name,
-                             const std::filesystem::path& base_dir, IncludeStack& stack);
+                             const std::filesystem::path& base_dir, IncludeGraph& graph);
   void record_origins(const toml::table& table, const std::string& prefix,
                       const std::string& file);
   toml::table root_;
