@@ -20,6 +20,8 @@
 #include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
+#include "hydroride/studies/run_budget.hpp"
+#include "hydroride/thread_team.hpp"
 
 namespace hydroride::app {
 
@@ -27,6 +29,7 @@ namespace {
 
 struct BenchOptions {
   int threads = 0;
+  double budget = 1.0;
   int candidates = 256;
   int repeats = 3;
   std::string out = "results/bench";
@@ -160,7 +163,7 @@ void run_bench(const BenchOptions& options) {
   const studies::Study study = studies::load_study(document);
   const double road_ms = seconds_since(road_start) * 1e3;  // dominated by sampling the road
   const Scenario& scenario = study.scenarios.front();
-  const int all_threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int all_threads = thread_team(options.threads);
   const auto candidates = spread_candidates(study, options.candidates);
 
   progress("a lone candidate, and the batch of " + std::to_string(options.candidates) + " on 1 and on " +
@@ -273,7 +276,7 @@ void run_frame_cost(const BenchOptions& options) {
   document.merge_under(studies::StudyDocument::embedded_reference_truck());
   const studies::Study study = studies::load_study(document);
   const Scenario& scenario = study.scenarios.front();
-  const int all_threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int all_threads = thread_team(options.threads);
   const auto with = spread_candidates(study, options.candidates);
   nlohmann::ordered_json runs = nlohmann::ordered_json::object();
   for (const int threads : {1, all_threads}) {
@@ -321,7 +324,15 @@ DIR/hydroride.lock while it runs, so a second command on DIR stops at once (exit
   cmd->add_flag("--frame-cost", options->frame_cost,
                 "Instead: time the batch with and without the frame metrics (twist, rainflow,\n"
                 "DEL; truck.fatigue.enabled), in turns, and write DIR/bench_frame_metrics.json");
+  cmd->add_option("--budget", options->budget, "Factor on every limit of the work a run may take (docs/limits.md)")
+      ->capture_default_str();
   cmd->callback([options] {
+    check_thread_count(options->threads);
+    studies::check_budget_scale(options->budget);
+    // Each repeat times the batch at least twice (one thread and all), 40 s of road each.
+    const studies::RunBudget budget{options->budget};
+    studies::check_within_budget("bench: --candidates x --repeats", 2.0 * options->candidates * options->repeats,
+                                 budget.max_cells(), "runs", budget);
     if (options->frame_cost) {
       run_frame_cost(*options);
     } else {

@@ -25,6 +25,7 @@
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/scenario_limits.hpp"
 #include "hydroride/studies/study.hpp"
+#include "hydroride/thread_team.hpp"
 
 namespace hydroride::app {
 
@@ -38,6 +39,7 @@ struct SimulateOptions {
   bool timeseries = false;
   int record_every = 1;
   int threads = 0;
+  double budget = 1.0;
 };
 
 // A recorded run holds every step in memory until it is written (48 columns of doubles
@@ -124,18 +126,22 @@ class SimulateProgress {
 };
 
 void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executor) {
-  studies::Study study = studies::load_study(options.study, options.overrides);
+  check_thread_count(options.threads);
+  studies::check_budget_scale(options.budget);
+  const studies::RunBudget budget{options.budget};
+  studies::Study study = studies::load_study(options.study, options.overrides, budget);
   if (study.controllers.empty())
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
   if (study.scenarios.empty())
     throw InputError(options.study + ": the study defines no [scenario.<name>] table");
   for (const auto& warning : study.warnings) std::cerr << "hydroride: warning: " << warning << "\n";
   const std::filesystem::path out(options.out);
+  const std::vector<Candidate> candidates = design_candidates(study, options.study, options.design, options.overrides);
+  studies::check_work(options.study + ": simulate", studies::estimate_work(study, candidates.size(), false), budget);
   const studies::RunDirectoryLock lock(out, "simulate");
   studies::ResultGrid results(study.scenarios.size());
-  const std::vector<Candidate> candidates = design_candidates(study, options.study, options.design, options.overrides);
   const int runs = static_cast<int>(study.scenarios.size() * candidates.size());
-  const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int team = thread_team(options.threads);
   if (options.timeseries) check_timeseries_memory(study, std::min(team, runs));
   const double estimate_s = estimated_time_s(study, candidates.size(), team, options.timeseries);
   if (estimate_s > 60.0)
@@ -216,6 +222,8 @@ and on a terminal shows its progress.)");
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--threads", options->threads, "Threads (0: all cores)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--budget", options->budget, "Factor on every limit of the work a run may take (docs/limits.md)")
+      ->capture_default_str();
   cmd->callback([options, &executor] { run_simulate(*options, executor); });
 }
 

@@ -2,6 +2,8 @@
 #include "study_run_command.hpp"
 
 #include "hydroride/optimize/common/progress_line.hpp"
+#include "hydroride/studies/input_limits.hpp"
+#include "hydroride/thread_team.hpp"
 
 namespace hydroride::app {
 
@@ -21,18 +23,27 @@ evaluations.csv is append-only: a row torn by a kill is cut off by --resume.)");
   cmd->add_option("--threads", options.threads, "Threads evaluating the designs (0: all cores)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--budget", options.budget, "Factor on every limit of the work a run may take (docs/limits.md)")
+      ->capture_default_str();
 }
 
-LoadedStudy load_study_file(const std::string& path, const std::vector<std::string>& overrides) {
+LoadedStudy load_study_file(const std::string& path, const std::vector<std::string>& overrides,
+                            const studies::RunBudget& budget) {
   LoadedStudy loaded{studies::study_document(path, overrides), {}};
-  loaded.study = studies::load_study(loaded.document);
-  if (loaded.study.name.empty()) loaded.study.name = std::filesystem::path(path).stem().string();
+  loaded.study = studies::load_study(loaded.document, budget);
+  if (loaded.study.name.empty()) loaded.study.name = studies::plain_name(std::filesystem::path(path).stem().string());
   return loaded;
 }
 
 OpenedStudyRun open_study_run(const StudyRunOptions& options, const std::string& results_folder,
                               const std::string& command) {
-  LoadedStudy loaded = load_study_file(options.study, options.overrides);
+  check_thread_count(options.threads);
+  studies::check_budget_scale(options.budget);
+  const studies::RunBudget budget{options.budget};
+  LoadedStudy loaded = load_study_file(options.study, options.overrides, budget);
+  // One candidate on every training and validation road: the least any evaluation costs.
+  studies::check_work(options.study + ": " + command + ", one evaluation",
+                      studies::estimate_work(loaded.study, 1.0, true), budget);
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path(results_folder) / loaded.study.name
                                                         : std::filesystem::path(options.out);
   return OpenedStudyRun{std::move(loaded.document), std::move(loaded.study), out,

@@ -22,6 +22,7 @@ struct StudyRunOptions {
   std::vector<std::string> overrides;
   bool resume = false;
   int threads = 0;
+  double budget = 1.0;  // --budget: the factor on every limit (studies/run_budget.hpp)
 };
 
 // Adds the study positional and --out, --resume, --set, --threads to `cmd`, and to its
@@ -37,7 +38,8 @@ struct LoadedStudy {
   studies::StudyDocument document;
   studies::Study study;
 };
-LoadedStudy load_study_file(const std::string& path, const std::vector<std::string>& overrides);
+LoadedStudy load_study_file(const std::string& path, const std::vector<std::string>& overrides,
+                            const studies::RunBudget& budget = {});
 
 // A study opened for a run: its document (with the overrides), the checked study and the
 // locked output directory.

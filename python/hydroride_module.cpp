@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -14,8 +15,11 @@
 #include <vector>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/input_limits.hpp"
 #include "hydroride/studies/road_request.hpp"
+#include "hydroride/studies/run_budget.hpp"
 #include "hydroride/studies/strut_curves.hpp"
+#include "hydroride/thread_team.hpp"
 #include "study_facade.hpp"
 
 namespace py = pybind11;
@@ -69,8 +73,13 @@ std::vector<std::string> overrides_of(const py::object& sets) {
   return out;
 }
 
+// A path as the C++ side will open it: one with a NUL would be cut at the NUL there and
+// open another file, so it is refused.
 std::string path_text(const py::object& path) {
-  return py::module_::import("os").attr("fspath")(path).cast<std::string>();
+  const std::string text = py::module_::import("os").attr("fspath")(path).cast<std::string>();
+  if (text.find('\0') != std::string::npos)
+    throw py::value_error("path " + hydroride::studies::echoed(text) + ": contains a NUL byte");
+  return text;
 }
 
 // A flat vector as a float64 array of `shape` (a copy Python owns).
@@ -174,7 +183,10 @@ std::unique_ptr<StudyFacade> make_study(const py::object& path, const py::object
   return std::make_unique<StudyFacade>(file, overrides);
 }
 
-Result evaluate(const StudyFacade& study, const py::object& X, const py::object& controllers, int threads) {
+Result evaluate(const StudyFacade& study, const py::object& X, const py::object& controllers, int threads,
+                double budget) {
+  hydroride::check_thread_count(threads, "threads");
+  hydroride::studies::check_budget_scale(budget, "budget");
   Evaluation e;
   if (X.is_none()) {
     std::vector<std::string> names;
@@ -190,8 +202,10 @@ Result evaluate(const StudyFacade& study, const py::object& X, const py::object&
     const int d = static_cast<int>(study.variables().size());
     py::ssize_t rows = 0;
     const std::vector<double> values = matrix_of(X, d, rows);
+    if (rows > std::numeric_limits<int>::max())
+      throw py::value_error("X has " + std::to_string(rows) + " rows: more than a batch can hold");
     py::gil_scoped_release release;
-    e = study.evaluate_designs(values, static_cast<int>(rows), d, threads);
+    e = study.evaluate_designs(values, static_cast<int>(rows), d, threads, hydroride::studies::RunBudget{budget});
   }
   return result_of(e);
 }
@@ -522,7 +536,7 @@ unknown key, a bad value.
       .def_property_readonly("reference", &StudyFacade::reference_controller,
                              "The [objective]'s reference controller, or ''.")
       .def("evaluate", &evaluate, py::arg("X") = py::none(), py::kw_only(), py::arg("controllers") = py::none(),
-           py::arg("threads") = 0, R"doc(Evaluate a batch; returns an Evaluation.
+           py::arg("threads") = 0, py::arg("budget") = 1.0, R"doc(Evaluate a batch; returns an Evaluation.
 
 evaluate(X)            X: n x d array of designs (physical units, the order of
                        Study.variables): each row sets the design variables of the
@@ -532,7 +546,10 @@ evaluate(X)            X: n x d array of designs (physical units, the order of
 evaluate()             the study's controllers on the study's truck, on every scenario:
 evaluate(controllers=[...])   the numbers of `hydroride simulate`'s metrics.json.
 
-threads: worker threads (0: all cores). The GIL is released while the batch runs.
+threads: worker threads (0: all cores; at most 4 x the machine's cores, at least 8).
+The GIL is released while the batch runs.
+budget: the factor on the work limits (docs/limits.md): a batch estimated past them
+(runs, core-seconds, the memory of its candidates and cells) raises ValueError first.
 Raises ValueError for an X that is not n x d, or holds a NaN or a value outside its
 variable's bounds (naming the row and the variable), or for X on a study without design
 variables.

@@ -200,8 +200,15 @@ const optimize::Scorer& StudyFacade::scorer() const {
   return *scorer_;
 }
 
-Evaluation StudyFacade::evaluate_designs(const std::vector<double>& values, int rows, int columns,
-                                         int threads) const {
+Evaluation StudyFacade::evaluate_designs(const std::vector<double>& values, int rows, int columns, int threads,
+                                         const studies::RunBudget& budget) const {
+  const std::string what = "evaluate: X of " + std::to_string(rows) + " rows";
+  studies::check_work(what, studies::estimate_work(problem_->scenarios(), rows), budget);
+  // A candidate per row, and a metric per row, scenario and metric (and its status).
+  const double bytes = static_cast<double>(rows) * (sizeof(Candidate) + problem_->scenarios().size() *
+                                                        (problem_->metric_names().size() * sizeof(double) + 64));
+  studies::check_within_budget(what + " (candidates and cells in memory)", bytes, budget.max_table_bytes(), "bytes",
+                               budget);
   check_design_values(values, rows, columns);
   const optimize::Scorer& score = scorer();
   Evaluation e;

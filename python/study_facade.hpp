@@ -74,7 +74,10 @@ class StudyFacade {
   // Each row of `values` (row-major, rows x dimension(), physical units) as a design.
   // Throws InputError naming the row and variable of a value that is not finite or lies
   // outside the variable's bounds, and when the study has no design.
-  Evaluation evaluate_designs(const std::vector<double>& values, int rows, int columns, int threads) const;
+  // Refuses (InputError) a batch past `budget` (run_budget.hpp: its runs, core-seconds
+  // and the memory of its candidates and cells) before any of it is built.
+  Evaluation evaluate_designs(const std::vector<double>& values, int rows, int columns, int threads,
+                              const studies::RunBudget& budget = {}) const;
   // Each named controller (empty: all of the study's) on every scenario of the study.
   Evaluation evaluate_controllers(const std::vector<std::string>& controllers, int threads) const;
 

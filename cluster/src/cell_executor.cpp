@@ -1,5 +1,6 @@
 // The cell plan and the local executor (the OpenMP cell loop).
 #include "hydroride/cluster/cell_executor.hpp"
+#include "hydroride/thread_team.hpp"
 
 #include <omp.h>
 
@@ -29,7 +30,7 @@ RunGrid LocalExecutor::run(const std::vector<Scenario>& scenarios, const std::ve
                            int threads) {
   const int scenario_count = static_cast<int>(scenarios.size());
   const int n = static_cast<int>(candidates.size());
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const int team = thread_team(threads);
   const auto cells = plan_cells(scenario_count, n, block_cell_size(scenario_count, n, team));
   RunGrid grid(scenarios.size(), std::vector<RunResult>(candidates.size()));
   std::vector<std::exception_ptr> errors(cells.size());

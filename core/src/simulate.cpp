@@ -2,6 +2,7 @@
 // ones answered at once, the rest grouped by strut kind into blocks of kBlockSize lanes
 // that run in parallel through the batched kernel. A lone candidate is a block of one.
 #include "hydroride/simulate.hpp"
+#include "hydroride/thread_team.hpp"
 
 #include <omp.h>
 
@@ -24,7 +25,7 @@ RunResult simulate(const Scenario& scenario, const Candidate& candidate, TimeSer
 std::vector<RunResult> simulate_batch(const Scenario& scenario,
                                       const std::vector<Candidate>& candidates, int threads) {
   const int count = static_cast<int>(candidates.size());
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const int team = thread_team(threads);
   std::vector<Lane> lanes(candidates.size());
 #pragma omp parallel for schedule(dynamic, 8) num_threads(team)
   for (int k = 0; k < count; ++k) lanes[k] = prepare_lane(scenario, candidates[k]);

@@ -10,9 +10,11 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/metrics.hpp"
 #include "hydroride/parameter_tables.hpp"
+#include "hydroride/studies/input_limits.hpp"
 #include "hydroride/studies/parameter_reader.hpp"
 #include "hydroride/studies/road_csv.hpp"
 #include "hydroride/studies/scenario_set.hpp"
+#include "hydroride/studies/run_budget.hpp"
 #include "hydroride/studies/scenario_limits.hpp"
 #include "hydroride/studies/table_reader.hpp"
 #include "hydroride/studies/truck_loader.hpp"
@@ -24,6 +26,13 @@ namespace {
 // Every profile starts this far behind the rear axle and is blended in over it, so a
 // run starts at equilibrium (MODEL.md 6).
 constexpr double kLeadIn_m = 10.0;
+
+// What the study's scenarios have taken so far (training and validation together),
+// checked against the budget before each road is sampled.
+struct LoadTally {
+  const RunBudget& budget;
+  double road_bytes = 0.0;
+};
 
 ControllerParams read_controller(TableReader table, const std::string& name) {
   ControllerParams p;
@@ -63,7 +72,7 @@ std::string format(double value) {
 // Reads a scenario and samples its road, from x = -L - lead-in to beyond the run's end.
 Scenario read_scenario(TableReader table, const std::string& name, const TruckParams& truck,
                        const StudyDocument& document, std::string& description,
-                       std::optional<RoadSpectrum>& spectrum) {
+                       std::optional<RoadSpectrum>& spectrum, LoadTally& tally) {
   Scenario s;
   s.name = name;
   const bool has_kmh = table.has("speed_kmh");
@@ -105,6 +114,11 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   const double length = scenario_road_length_m(s.speed_mps, s.duration_s, s.longitudinal) - x_start;
   const std::string road = table.choice_or("road", {"iso8608", "long_slope", "csv", "flat"}, "iso8608");
   check_road_samples(table, road, length, dx);
+  // Every road is held for the whole run: the sum is the memory, before it is taken.
+  tally.road_bytes += 16.0 * (road == "flat" ? 2.0 : length / dx + 1.0);
+  check_within_budget(document.origin(table.key_path("road")) + ": the roads of the study's scenarios (at " +
+                          echoed(name) + ")",
+                      tally.road_bytes, tally.budget.max_road_bytes(), "bytes", tally.budget);
   RoadProfile profile;
   description = road;
   if (road == "iso8608") {
@@ -204,11 +218,12 @@ std::vector<std::string> string_list(TableReader& table, const std::string& key)
 // The tables to read, in the order the study lists them (all of them, in key order with
 // "passive" first, when it lists none): the baseline leads every report.
 std::vector<std::string> ordered(TableReader& tables, const std::vector<std::string>& order,
-                                 const std::string& order_key) {
+                                 const std::string& order_key, const std::string& origin) {
   if (!order.empty()) {
     for (const auto& name : order) {
       if (!tables.has(name))
-        throw InputError(order_key + ": '" + name + "' has no [" + tables.key_path(name) + "] table");
+        throw InputError(origin + ": " + order_key + ": '" + echoed(name) + "' has no [" +
+                         echoed(tables.key_path(name)) + "] table");
     }
     for (const auto& name : tables.keys()) tables.skip(name);  // defined but not run
     return order;
@@ -244,12 +259,12 @@ bool paper_result_runs(const PaperResult& p, const Study& study, const std::vect
 
 // A member read into a scenario, with its info; errors name the member.
 void read_member(const StudyDocument& document, const ScenarioMember& member, const TruckParams& truck,
-                 ScenarioList& out) {
+                 ScenarioList& out, LoadTally& tally) {
   std::string description;
   std::optional<RoadSpectrum> spectrum;
   try {
     out.scenarios.push_back(read_scenario(TableReader(document, member.table, member.path), member.name, truck,
-                                          document, description, spectrum));
+                                          document, description, spectrum, tally));
   } catch (const InputError& error) {
     if (member.group == member.name) throw;  // a hand-written scenario
     throw InputError(std::string(error.what()) + " (in member " + member.name + " of [scenario_set." + member.group +
@@ -271,14 +286,26 @@ void check_unique_names(const ScenarioList& list, const std::string& key) {
   std::set<std::string> names;
   for (const auto& s : list.scenarios) {
     if (!names.insert(s.name).second)
-      throw InputError(key + ": the scenario '" + s.name + "' comes twice (from two sets or entries)");
+      throw InputError(key + ": the scenario '" + echoed(s.name) + "' comes twice (from two sets or entries)");
   }
+}
+
+// The members of `entry`, refused before any is read when they would take the study past
+// its budget of scenarios.
+std::vector<ScenarioMember> budgeted_members(const StudyDocument& document, const std::string& entry,
+                                             std::size_t so_far, const std::string& key, const RunBudget& budget) {
+  std::vector<ScenarioMember> members = expand_scenario_entry(document, entry);
+  check_within_budget(document.origin(key) + ": " + key + " (at '" + echoed(entry) + "')",
+                      static_cast<double>(so_far + members.size()), budget.max_scenarios(), "scenarios", budget);
+  return members;
 }
 
 // The scenarios the study runs: its [study] scenarios list (or every scenario and set),
 // each set expanded into its members.
+
 ScenarioList read_scenario_entries(const StudyDocument& document, TableReader& root,
-                                   const std::vector<std::string>& order, const TruckParams& truck) {
+                                   const std::vector<std::string>& order, const TruckParams& truck,
+                                   LoadTally& tally) {
   std::vector<std::string> names = order;
   if (names.empty()) {
     for (const char* section : {"scenario", "scenario_set"}) {
@@ -294,14 +321,30 @@ ScenarioList read_scenario_entries(const StudyDocument& document, TableReader& r
   if (root.has("scenario_set")) {
     for (const auto& name : root.table("scenario_set").keys()) (void)expand_scenario_entry(document, name);
   }
-  ScenarioList list;
+  // A name listed twice, or past the budget, is refused before anything is expanded:
+  // a list of one name 2 000 000 times must not become 2 000 000 roads.
+  const std::string origin = document.origin("study.scenarios");
+  check_within_budget(origin + ": study.scenarios", static_cast<double>(names.size()), tally.budget.max_scenarios(),
+                      "scenarios", tally.budget);
+  std::set<std::string> listed;
   for (const auto& name : names) {
+    if (!listed.insert(name).second)
+      throw InputError(origin + ": study.scenarios: '" + echoed(name) + "' is listed twice");
     const bool defined = (root.has("scenario") && root.table("scenario").has(name)) ||
                          (root.has("scenario_set") && root.table("scenario_set").has(name));
     if (!defined)
-      throw InputError("study.scenarios: '" + name + "' has no [scenario." + name + "] or [scenario_set." + name +
-                       "] table");
-    for (const auto& member : expand_scenario_entry(document, name)) read_member(document, member, truck, list);
+      throw InputError(origin + ": study.scenarios: '" + echoed(name) + "' has no [scenario." + echoed(name) +
+                       "] or [scenario_set." + echoed(name) + "] table");
+    // A scenario's or set's name names its folder (simulate --timeseries).
+    if (!is_plain_name(name))
+      throw InputError(document.origin(root.has("scenario") && root.table("scenario").has(name) ? "scenario." + name
+                                                                                               : "scenario_set." + name) +
+                       ": '" + echoed(name) + "': the name of a scenario or set must be " + kPlainNameRule);
+  }
+  ScenarioList list;
+  for (const auto& name : names) {
+    for (const auto& member : budgeted_members(document, name, list.scenarios.size(), "study.scenarios", tally.budget))
+      read_member(document, member, truck, list, tally);
   }
   check_unique_names(list, "study.scenarios");
   return list;
@@ -310,7 +353,7 @@ ScenarioList read_scenario_entries(const StudyDocument& document, TableReader& r
 // The held-out validation scenarios: given, or the training scenarios on random roads
 // again on other seeds. Scenarios on deterministic roads (the long slope) have no other
 // realization: they join as they are, so every objective term has its scenarios.
-ScenarioList read_validation(const StudyDocument& document, TableReader table, Study& study) {
+ScenarioList read_validation(const StudyDocument& document, TableReader table, Study& study, LoadTally& tally) {
   ScenarioList list;
   const bool has_seeds = table.has("seeds"), has_scenarios = table.has("scenarios");
   if (has_seeds == has_scenarios)
@@ -352,9 +395,12 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
       if (std::find(done.begin(), done.end(), info.identity) != done.end()) continue;
       done.push_back(info.identity);
       if (!info.random_road) {
-        read_member(document, training[k], study.truck, list);
+        read_member(document, training[k], study.truck, list, tally);
         continue;
       }
+      check_within_budget(document.origin("validation.seeds") + ": validation.seeds",
+                          static_cast<double>(list.scenarios.size() + seeds.size()), tally.budget.max_scenarios(),
+                          "scenarios", tally.budget);
       double group_weight = 0.0;
       for (const auto& other : study.scenario_info) {
         if (other.identity == info.identity) group_weight += other.weight;
@@ -372,7 +418,7 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
           m.name = m.name.substr(0, at) + tag + (end == std::string::npos ? "" : m.name.substr(end));
         }
         m.name = "validation:" + m.name;
-        read_member(document, m, study.truck, list);
+        read_member(document, m, study.truck, list, tally);
       }
     }
   } else {
@@ -388,9 +434,12 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
     for (const auto& name : names) {
       const bool defined = (root.has("scenario") && root.table("scenario").has(name)) ||
                            (root.has("scenario_set") && root.table("scenario_set").has(name));
-      if (!defined) table.fail("scenarios", "'" + name + "' has no [scenario." + name + "] or [scenario_set." + name +
-                                                "] table");
-      for (const auto& member : expand_scenario_entry(document, name)) read_member(document, member, study.truck, list);
+      if (!defined)
+        table.fail("scenarios", "'" + echoed(name) + "' has no [scenario." + echoed(name) + "] or [scenario_set." +
+                                    echoed(name) + "] table");
+      for (const auto& member :
+           budgeted_members(document, name, list.scenarios.size(), "validation.scenarios", tally.budget))
+        read_member(document, member, study.truck, list, tally);
     }
     // Deterministic training roads join as they are (see above).
     for (std::size_t k = 0; k < training.size(); ++k) {
@@ -398,7 +447,7 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
       if (info.random_road) continue;
       bool present = false;
       for (const auto& v : list.info) present = present || v.identity == info.identity;
-      if (!present) read_member(document, training[k], study.truck, list);
+      if (!present) read_member(document, training[k], study.truck, list, tally);
     }
   }
   table.finish();
@@ -462,8 +511,9 @@ std::vector<int> select_scenarios(const std::vector<std::string>& names, const s
   return indices;
 }
 
-Study load_study(const StudyDocument& document) {
+Study load_study(const StudyDocument& document, const RunBudget& budget) {
   Study study;
+  LoadTally tally{budget};
   study.truck = read_truck(document);
   TableReader root = TableReader::root(document);
   for (const char* section : {"truck", "strut", "design", "objective", "constraint", "optimize", "pareto", "scenario",
@@ -472,25 +522,35 @@ Study load_study(const StudyDocument& document) {
   std::vector<std::string> controller_order, scenario_order;
   if (auto info = root.optional_table("study")) {
     study.name = info->string_or("name", "");
-    info->skip("description");
+    // The name becomes the default output folder: it must not lead out of it.
+    if (info->has("name") && !is_plain_name(study.name)) info->fail("name", std::string("must be ") + kPlainNameRule);
+    (void)info->string_or("description", "");  // for people; a string all the same
     if (info->has("controllers")) controller_order = string_list(*info, "controllers");
     if (info->has("scenarios")) scenario_order = string_list(*info, "scenarios");
+    if (info->has("controllers") && controller_order.empty())
+      info->fail("controllers", "an empty list: name at least one controller, or leave the key out to run them all");
+    if (info->has("scenarios") && scenario_order.empty())
+      info->fail("scenarios", "an empty list: name at least one scenario or set, or leave the key out to run them all");
     info->finish();
   }
   if (auto controllers = root.optional_table("controller")) {
-    for (const auto& name : ordered(*controllers, controller_order, "study.controllers"))
+    for (const auto& name :
+         ordered(*controllers, controller_order, "study.controllers", document.origin("study.controllers"))) {
+      // A controller's name names its files (simulate --timeseries).
+      if (!is_plain_name(name)) controllers->table(name).fail_table(std::string("the name must be ") + kPlainNameRule);
       study.controllers.push_back(read_controller(controllers->table(name), name));
+    }
     controllers->finish();
   }
   {
-    ScenarioList list = read_scenario_entries(document, root, scenario_order, study.truck);
+    ScenarioList list = read_scenario_entries(document, root, scenario_order, study.truck, tally);
     study.scenarios = std::move(list.scenarios);
     study.scenario_descriptions = std::move(list.descriptions);
     study.scenario_info = std::move(list.info);
     study.road_spectra = std::move(list.road_spectra);
   }
   if (auto validation = root.optional_table("validation"))
-    study.validation = read_validation(document, *validation, study);
+    study.validation = read_validation(document, *validation, study, tally);
   root.skip("paper_result");
   if (const auto* results = document.root().get("paper_result")) {
     const auto* array = results->as_array();
@@ -527,9 +587,10 @@ StudyDocument study_document(const std::filesystem::path& path, const std::vecto
   return document;
 }
 
-Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
-  Study study = load_study(study_document(path, overrides));
-  if (study.name.empty()) study.name = path.empty() ? "reference_truck" : path.stem().string();
+Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                 const RunBudget& budget) {
+  Study study = load_study(study_document(path, overrides), budget);
+  if (study.name.empty()) study.name = path.empty() ? "reference_truck" : plain_name(path.stem().string());
   return study;
 }
 

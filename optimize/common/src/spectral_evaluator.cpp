@@ -11,6 +11,7 @@
 
 #include "hydroride/linear_model.hpp"
 #include "hydroride/spectral.hpp"
+#include "hydroride/thread_team.hpp"
 
 namespace hydroride::optimize {
 
@@ -105,7 +106,7 @@ void SpectralEvaluator::fill(const std::vector<Candidate>& candidates, std::vect
   }
   std::vector<Cell> cells(work.size());
   std::vector<std::exception_ptr> errors(work.size());
-  const int team = threads_ > 0 ? threads_ : omp_get_max_threads();
+  const int team = thread_team(threads_);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(team)
   for (long k = 0; k < static_cast<long>(work.size()); ++k) {
     // An exception must not leave an OpenMP region: keep it for after the loop.

@@ -17,6 +17,7 @@
 
 #include "hydroride/controller.hpp"
 #include "hydroride/scenario.hpp"
+#include "hydroride/studies/run_budget.hpp"
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/vehicle.hpp"
 
@@ -77,10 +78,15 @@ const ControllerParams* passive_controller(const Study& study);
 StudyDocument study_document(const std::filesystem::path& path, const std::vector<std::string>& overrides);
 // Reads a study file (or the embedded reference truck with no scenarios when `path` is
 // empty), applies `overrides` ("key=value"), validates everything and samples roads.
-Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides);
+// The study's scenarios (training and validation) and their roads' memory are held to
+// `budget` (run_budget.hpp) before each is expanded or sampled; a study's `name` and its
+// controllers' names must be plain (input_limits.hpp: they name output folders and
+// files), a file's stem standing for a missing name is made plain.
+Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                 const RunBudget& budget = {});
 // The same from a document already layered and overridden. The sections that drive the
 // optimisers (`design`, `objective`, `constraint`, `optimize`, `pareto`) are left to
 // their own readers.
-Study load_study(const StudyDocument& document);
+Study load_study(const StudyDocument& document, const RunBudget& budget = {});
 
 }  // namespace hydroride::studies
