@@ -4,15 +4,19 @@
 // scenario's road. Writes the modes, the frequency responses and the spectral RMS; no
 // time simulation.
 #include <algorithm>
-#include <fstream>
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "commands.hpp"
 #include "design_file.hpp"
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/run_budget.hpp"
 #include "hydroride/studies/study.hpp"
 #include "modes_compare.hpp"
 #include "modes_report.hpp"
@@ -29,6 +33,7 @@ struct ModesOptions {
   std::vector<std::string> scenarios;
   FrequencyGrid grid;
   int compare_seeds = 0;
+  double budget = 1.0;
 };
 
 std::string road_text(const RoadSpectrum& r) {
@@ -74,14 +79,26 @@ std::vector<ChosenScenario> chosen_scenarios(const studies::Study& study, const 
 
 void run_modes(const ModesOptions& options) {
   const FrequencyGrid& grid = options.grid;
-  if (!(grid.min_Hz > 0.0))
-    throw InputError("--f-min-Hz = " + std::to_string(grid.min_Hz) + ": must be > 0");
+  if (!(grid.min_Hz > 0.0 && std::isfinite(grid.min_Hz)))
+    throw InputError("--f-min-Hz = " + std::to_string(grid.min_Hz) + ": must be a finite number > 0");
+  if (!std::isfinite(grid.max_Hz))
+    throw InputError("--f-max-Hz = " + std::to_string(grid.max_Hz) + ": must be a finite number");
   if (!(grid.max_Hz > grid.min_Hz))
     throw InputError("--f-max-Hz = " + std::to_string(grid.max_Hz) + ": must exceed --f-min-Hz = " +
                      std::to_string(grid.min_Hz) + " (the frequency range is empty)");
-  studies::Study study = studies::load_study(options.study, options.overrides);
+  // DIR takes four files: a file in its place is a bad --out, said before any work.
+  const std::filesystem::path out(options.out);
+  std::error_code ignored;
+  if (std::filesystem::exists(out, ignored) && !std::filesystem::is_directory(out, ignored))
+    throw InputError("--out " + options.out + ": is a file, expected a directory (modes writes four files into it)");
+  studies::check_budget_scale(options.budget);
+  const studies::RunBudget budget{options.budget};
+  studies::Study study = studies::load_study(options.study, options.overrides, budget);
   if (study.controllers.empty())
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
+  // --compare-seeds simulates each passive point on that many roads, twice.
+  studies::check_work(options.study + ": modes --compare-seeds",
+                      studies::estimate_work(study, 2.0 * options.compare_seeds, false), budget);
   // The design applies to its own controller only (and a failsafe column), as in simulate.
   const std::vector<Candidate> candidates =
       design_candidates(study, options.study, options.design, options.overrides);
@@ -116,14 +133,9 @@ void run_modes(const ModesOptions& options) {
   }
   if (points.empty()) throw InputError(options.study + ": no controller with a linear form to analyse");
 
-  const std::filesystem::path out(options.out);
   write_modes_json(out / "modes.json", study.name, points);
   const std::string md = modes_markdown(study.name, points);
-  {
-    std::filesystem::create_directories(out);
-    std::ofstream file(out / "modes.md");
-    file << md;
-  }
+  studies::write_file_atomically(out / "modes.md", md);
   write_spectral_json(out / "spectral.json", points);
   write_frequency_response_csv(out / "frequency_response.csv", points, grid);
   std::cout << md << "\n";
@@ -172,6 +184,8 @@ the road's two-track spectrum). Plot with scripts/plot_modes.py DIR.)");
                   "real dampers, and with equivalent linear struts) and compare the mean with the "
                   "spectral RMS: DIR/time_domain_comparison.json and .md")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--budget", options->budget, "Factor on every limit of the work a run may take (docs/limits.md)")
+      ->capture_default_str();
   cmd->callback([options] { run_modes(*options); });
 }
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -12,6 +11,7 @@
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/simulate.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -162,9 +162,8 @@ std::string compare_with_simulation(const std::string& study_file, const std::ve
          << " failed (" << c.failure << ")\n\n";
   }
   root["rows"] = std::move(rows);
-  std::filesystem::create_directories(out);
-  std::ofstream(out / "time_domain_comparison.json") << root.dump(2) << "\n";
-  std::ofstream(out / "time_domain_comparison.md") << md.str();
+  studies::write_file_atomically(out / "time_domain_comparison.json", root.dump(2) + "\n");
+  studies::write_file_atomically(out / "time_domain_comparison.md", md.str());
   return md.str();
 }
 

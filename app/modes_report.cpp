@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 
 namespace hydroride::app {
 
@@ -19,13 +19,6 @@ std::string number(const char* format, double value) {
   char text[64];
   std::snprintf(text, sizeof text, format, value);
   return text;
-}
-
-std::ofstream open_output(const std::filesystem::path& file) {
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot write");
-  return out;
 }
 
 std::string damper_note(const OperatingPoint& p, int corner) {
@@ -111,7 +104,7 @@ void write_modes_json(const std::filesystem::path& file, const std::string& stud
     list.push_back(std::move(op));
   }
   root["operating_points"] = std::move(list);
-  open_output(file) << root.dump(2) << "\n";
+  studies::write_file_atomically(file, root.dump(2) + "\n");
 }
 
 std::string modes_markdown(const std::string& study, const std::vector<OperatingPoint>& points) {
@@ -161,12 +154,13 @@ void write_spectral_json(const std::filesystem::path& file, const std::vector<Op
     entry["converged"] = p.linear.converged;
     root[p.scenario][p.controller] = std::move(entry);
   }
-  open_output(file) << root.dump(2) << "\n";
+  studies::write_file_atomically(file, root.dump(2) + "\n");
 }
 
 void write_frequency_response_csv(const std::filesystem::path& file,
                                   const std::vector<OperatingPoint>& points, const FrequencyGrid& grid) {
-  std::ofstream csv = open_output(file);
+  // Built whole, then written whole or not at all (atomic_file.hpp).
+  std::ostringstream csv;
   // Every operating point has the same truck points (one study), so one header serves.
   csv << "scenario,controller,input,frequency_Hz,heave_acc_mps2_per_m,pitch_acc_radps2_per_m,"
          "roll_acc_radps2_per_m";
@@ -198,6 +192,7 @@ void write_frequency_response_csv(const std::filesystem::path& file,
       }
     }
   }
+  studies::write_file_atomically(file, csv.str());
 }
 
 }  // namespace hydroride::app

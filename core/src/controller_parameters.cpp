@@ -8,9 +8,16 @@ namespace {
 using C = ControllerParams;
 constexpr bool kOptional = false;
 
+// A gain past these is no damper's (the reference truck's are 3e5 N s/m, a strut's
+// orifice at its stiffest some 1e6): 1e8 N s/m, and for the modal gains their sums over
+// the corners with the lever arms squared (1e10 N m s/rad). A larger one (1e307) only
+// breaks the linear model's eigensolver and overflows the kernel's forces.
+constexpr ParamBounds kGain = closed(0.0, 1e8);
+constexpr ParamBounds kModalGain = closed(0.0, 1e10);
+
 // A modal gain whose default -1 means "derive it from the corner c_sky" (controller.hpp).
 constexpr Param<C> modal(std::string_view key, double C::*member, std::string_view unit, std::string_view meaning) {
-  Param<C> p = real_param(key, member, unit, non_negative(), kOptional, meaning);
+  Param<C> p = real_param(key, member, unit, kModalGain, kOptional, meaning);
   p.sentinel_default = true;
   return p;
 }
@@ -19,10 +26,10 @@ constexpr Param<C> kController[] = {
     choice_param<C, &C::law>("law", kControlLawNames, kAnyKind, "control law (default: the controller's name)"),
     real_param("passive_opening", &C::passive_opening, "-", closed(0.0, 1.0), kOptional,
                "valve opening of the passive law, and every law's start"),
-    real_param("c_sky_front_Nspm", &C::c_sky_front_Nspm, "N s/m", non_negative(), kOptional, "skyhook gain, front struts"),
-    real_param("c_sky_rear_Nspm", &C::c_sky_rear_Nspm, "N s/m", non_negative(), kOptional, "skyhook gain, rear struts"),
-    real_param("c_gnd_front_Nspm", &C::c_gnd_front_Nspm, "N s/m", non_negative(), kOptional, "groundhook gain, front struts"),
-    real_param("c_gnd_rear_Nspm", &C::c_gnd_rear_Nspm, "N s/m", non_negative(), kOptional, "groundhook gain, rear struts"),
+    real_param("c_sky_front_Nspm", &C::c_sky_front_Nspm, "N s/m", kGain, kOptional, "skyhook gain, front struts"),
+    real_param("c_sky_rear_Nspm", &C::c_sky_rear_Nspm, "N s/m", kGain, kOptional, "skyhook gain, rear struts"),
+    real_param("c_gnd_front_Nspm", &C::c_gnd_front_Nspm, "N s/m", kGain, kOptional, "groundhook gain, front struts"),
+    real_param("c_gnd_rear_Nspm", &C::c_gnd_rear_Nspm, "N s/m", kGain, kOptional, "groundhook gain, rear struts"),
     real_param("hybrid_alpha", &C::hybrid_alpha, "-", closed(0.0, 1.0), kOptional, "hybrid: alpha skyhook + (1 - alpha) groundhook"),
     modal("c_heave_Nspm", &C::c_heave_Nspm, "N s/m", "modal skyhook heave gain (default: sum of c_sky)"),
     modal("c_pitch_Nmspr", &C::c_pitch_Nmspr, "N m s/rad", "modal skyhook pitch gain (default: sum of c_sky x_i^2)"),
