@@ -157,8 +157,16 @@ void finish_metrics(Lane& lane, double dt) {
     const std::array<double, 4> point_values = {rms(point.sum_wk2), rms(point.sum_vertical2),
                                                 rms(point.sum_lateral2),
                                                 rms(point.sum_longitudinal2)};
-    for (std::size_t k = 0; k < kPointMetricSuffixes.size(); ++k)
-      metrics.emplace_back(name + "_" + kPointMetricSuffixes[k], point_values[k]);
+    for (std::size_t k = 0; k < kPointMetricSuffixes.size(); ++k) {
+      const std::string key = name + "_" + kPointMetricSuffixes[k];
+      if (!std::isfinite(point_values[k])) {  // a point far off the body: its lever arm overflows
+        lane.result.status = RunStatus::diverged;
+        lane.result.reason = "a metric is not finite (" + key + ")";
+        metrics.clear();
+        return;
+      }
+      metrics.emplace_back(key, point_values[k]);
+    }
   }
   if (!lane.config.fatigue.enabled) return;
   const auto frame = frame_values(lane.config, a, dt);

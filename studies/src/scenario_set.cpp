@@ -24,6 +24,18 @@ struct Axis {
   std::vector<double> weights;  // empty: all 1
 };
 
+// Weights scaled by a power of two (exact: the shares, and every draw made from them, are
+// unchanged) so that the largest is in [0.5, 1): their sums and the members' products of
+// them cannot overflow ([1e308, 1e308]) and depend on the shares only, not on the scale.
+void scale_to_unit(std::vector<double>& weights) {
+  double largest = 0.0;
+  for (const double w : weights) largest = std::max(largest, w);
+  if (!(largest > 0.0)) return;
+  int exponent = 0;
+  std::frexp(largest, &exponent);
+  for (double& w : weights) w = std::ldexp(w, -exponent);
+}
+
 std::string format_number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", value);
@@ -136,6 +148,7 @@ Variable read_variable(TableReader sample, const std::string& key, int count) {
           if (!(w >= 0.0) || !std::isfinite(w)) t.fail("weights", "weights must be finite and >= 0");
         }
       }
+      scale_to_unit(weights);
       double total = 0.0;
       for (const double w : weights) v.cumulative.push_back(total += w);
       if (!(total > 0.0)) t.fail("weights", "the weights sum to zero");
@@ -234,6 +247,7 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
       for (const double w : axis->weights) {
         if (!(w > 0.0) || !std::isfinite(w)) weights->fail(key, "weights must be finite and > 0");
       }
+      scale_to_unit(axis->weights);
     }
     weights->finish();
   }

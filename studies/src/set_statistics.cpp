@@ -35,15 +35,22 @@ std::vector<double> checked_weights(const char* function, const std::vector<doub
   for (std::size_t i = 0; i < values.size(); ++i)
     if (std::isnan(values[i])) fail(function, "value " + std::to_string(i) + " is NaN");
   if (weights.empty()) return std::vector<double>(values.size(), 1.0);
-  double total = 0.0;
+  double largest = 0.0;
   for (std::size_t i = 0; i < weights.size(); ++i) {
     if (!(weights[i] >= 0.0) || !std::isfinite(weights[i]))
       fail(function, "weight " + std::to_string(i) + " = " + number_text(weights[i]) +
                          ": must be finite and >= 0");
-    total += weights[i];
+    largest = std::max(largest, weights[i]);
   }
-  if (!(total > 0.0)) fail(function, "the weights sum to 0: must be > 0");
-  return weights;
+  if (!(largest > 0.0)) fail(function, "the weights sum to 0: must be > 0");
+  // Only the shares matter: scaled by a power of two (exact) so that the largest is in
+  // [0.5, 1), the sums and the squares of the Kish size neither overflow (1e308 twice)
+  // nor underflow (6e-170 squared), and the shares do not depend on the weights' scale.
+  int exponent = 0;
+  std::frexp(largest, &exponent);
+  std::vector<double> scaled(weights.size());
+  for (std::size_t i = 0; i < weights.size(); ++i) scaled[i] = std::ldexp(weights[i], -exponent);
+  return scaled;
 }
 
 void check_level(const char* function, const char* name, double level) {

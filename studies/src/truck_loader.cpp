@@ -28,9 +28,11 @@ LoadCase read_load_case(TableReader table, const std::string& name) {
 BodyPoint read_point(TableReader table, const std::string& name) {
   BodyPoint point;
   point.name = name;
-  point.x_behind_front_axle_m = table.number("x_behind_front_axle_m");
-  point.y_left_m = table.number_or("y_left_m", 0.0);
-  point.height_m = table.non_negative_or("height_m", 0.0);
+  // A point of the body: within 50 m of the front axle along and 20 m across and up (a
+  // haul truck is some 15 m long and 10 m wide); beyond, no truck has it.
+  point.x_behind_front_axle_m = table.in_range("x_behind_front_axle_m", -50.0, 50.0);
+  point.y_left_m = table.in_range_or("y_left_m", -20.0, 20.0, 0.0);
+  point.height_m = table.in_range_or("height_m", 0.0, 20.0, 0.0);
   table.finish();
   return point;
 }

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <glog/logging.h>
+
 #include "damper_fit_problem.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/fit/damper_fit_stats.hpp"
@@ -134,6 +136,10 @@ ceres::Solver::Options solver_options(int max_iterations) {
   options.parameter_tolerance = 1e-13;
   options.logging_type = ceres::SILENT;
   options.num_threads = 1;  // deterministic, and the problem is too small to share
+  // SILENT covers the per-iteration report, not glog's own lines (a start that stops on
+  // invalid steps logs an ERROR to stderr): the fit reports each start's termination
+  // itself, and an error is one line, so glog keeps only what ends the process.
+  FLAGS_minloglevel = google::GLOG_FATAL;
   return options;
 }
 
@@ -233,6 +239,17 @@ DamperFit fit_damper(const StrutParams& strut, const BenchData& data, const FitO
     sum_sq += r * r;
     total_sq += (data.force_N[i] - mean) * (data.force_N[i] - mean);
     fit.max_residual_N = std::max(fit.max_residual_N, std::abs(r));
+  }
+  // A residual that overflows (a force of 1e308 N) leaves no fit to report: rmse inf and
+  // R^2 NaN are no result, whatever the solver's termination said.
+  if (!have_best || !std::isfinite(sum_sq) || !std::isfinite(total_sq)) {
+    std::size_t worst = 0;
+    for (std::size_t i = 1; i < n; ++i) {
+      if (!(std::abs(data.force_N[i]) <= std::abs(data.force_N[worst]))) worst = i;
+    }
+    throw InputError(data.source + ": the fit's residuals are not finite (the largest force, " +
+                     number_text(data.force_N[worst]) + " N at sample " + std::to_string(worst + 1) +
+                     ", is out of any damper's range): no fit");
   }
   fit.rmse_N = std::sqrt(sum_sq / static_cast<double>(n));
   fit.r2 = total_sq > 0.0 ? 1.0 - sum_sq / total_sq : 0.0;
