@@ -128,6 +128,34 @@ namespace {
 
 using studies::TableReader;
 
+// A term or constraint that aggregates its scenarios (mean, a quantile, a probability:
+// anything but `worst`, which holds on each scenario there is) needs at least one
+// validation scenario of its kind (the same table up to its seed: validation_of). With
+// none, the held-out score of every design would aggregate nothing, which is found only
+// after the whole search; such a study cannot be validated as written, so it is refused
+// here. (A set sampled in training and another set in [validation] scenarios is such a
+// study: the other set's members are other tables, not the training members' roads.)
+void check_validation_covers(const studies::StudyDocument& document, const studies::Study& study,
+                             const OptimizeSpec& spec) {
+  if (study.validation.scenarios.empty()) return;
+  const std::string why =
+      " has no validation scenario of its kind (the same scenario table up to its seed), so the held-out "
+      "score could not aggregate it; give [validation] seeds = \"a..b\" (its scenarios on other roads) or "
+      "validation scenarios of its kind";
+  for (std::size_t c = 0; c < spec.constraints.size(); ++c) {
+    const Constraint& constraint = spec.constraints[c];
+    if (constraint.aggregate.kind != studies::AggregateKind::worst && spec.validation_constraints[c].empty())
+      throw InputError(document.origin("validation") + ": [validation]: constraint '" + constraint.name + "' (" +
+                       constraint.metric + ", an aggregate over its scenarios)" + why);
+  }
+  for (std::size_t t = 0; t < spec.objective.terms.size(); ++t) {
+    const ObjectiveTerm& term = spec.objective.terms[t];
+    if (term.aggregate.kind != studies::AggregateKind::worst && spec.validation_terms[t].empty())
+      throw InputError(document.origin("validation") + ": [validation]: objective term " + std::to_string(t + 1) +
+                       " (" + term.metric + ")" + why);
+  }
+}
+
 AlgorithmInfo check_algorithm(TableReader& table, std::string_view key, const std::string& name) {
   std::string why;
   const auto info = find_algorithm(name, why);
@@ -210,6 +238,7 @@ OptimizeSpec read_optimize_spec(const studies::StudyDocument& document, const st
   detail::link_validation(study, spec);
   for (const auto& t : spec.objective.terms)
     spec.validation_terms.push_back(detail::validation_of(t.scenarios, spec.scenarios, study, spec.validation));
+  check_validation_covers(document, study, spec);
   return spec;
 }
 
