@@ -282,11 +282,12 @@ void read_member(const StudyDocument& document, const ScenarioMember& member, co
   out.road_spectra.push_back(spectrum);
 }
 
-void check_unique_names(const ScenarioList& list, const std::string& key) {
+void check_unique_names(const StudyDocument& document, const ScenarioList& list, const std::string& key) {
   std::set<std::string> names;
   for (const auto& s : list.scenarios) {
     if (!names.insert(s.name).second)
-      throw InputError(key + ": the scenario '" + echoed(s.name) + "' comes twice (from two sets or entries)");
+      throw InputError(document.origin(key) + ": " + key + ": the scenario '" + echoed(s.name) +
+                       "' comes twice (from two sets or entries)");
   }
 }
 
@@ -346,7 +347,7 @@ ScenarioList read_scenario_entries(const StudyDocument& document, TableReader& r
     for (const auto& member : budgeted_members(document, name, list.scenarios.size(), "study.scenarios", tally.budget))
       read_member(document, member, truck, list, tally);
   }
-  check_unique_names(list, "study.scenarios");
+  check_unique_names(document, list, "study.scenarios");
   return list;
 }
 
@@ -451,7 +452,7 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
     }
   }
   table.finish();
-  check_unique_names(list, "validation");
+  check_unique_names(document, list, "validation");
   // A name shared with training must be the same scenario (a deterministic road).
   for (std::size_t v = 0; v < list.scenarios.size(); ++v) {
     for (std::size_t k = 0; k < study.scenarios.size(); ++k) {
