@@ -301,6 +301,22 @@ std::vector<ScenarioMember> budgeted_members(const StudyDocument& document, cons
   return members;
 }
 
+// Reads the members of one entry. The first member's road, times the members, is the
+// estimate of the entry's roads: checked before the second is sampled, so a set of
+// 20 000 members is refused after one road, not after 2 GB of them.
+void read_members(const StudyDocument& document, const std::vector<ScenarioMember>& members, const TruckParams& truck,
+                  ScenarioList& out, LoadTally& tally, const std::string& key) {
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const double before = tally.road_bytes;
+    read_member(document, members[k], truck, out, tally);
+    if (k == 0 && members.size() > 1)
+      check_within_budget(document.origin(key) + ": " + key + " (at '" + echoed(members[0].group) + "', " +
+                              std::to_string(members.size()) + " members like its first)",
+                          before + (tally.road_bytes - before) * static_cast<double>(members.size()),
+                          tally.budget.max_road_bytes(), "bytes of roads", tally.budget);
+  }
+}
+
 // The scenarios the study runs: its [study] scenarios list (or every scenario and set),
 // each set expanded into its members.
 
@@ -343,10 +359,9 @@ ScenarioList read_scenario_entries(const StudyDocument& document, TableReader& r
                        ": '" + echoed(name) + "': the name of a scenario or set must be " + kPlainNameRule);
   }
   ScenarioList list;
-  for (const auto& name : names) {
-    for (const auto& member : budgeted_members(document, name, list.scenarios.size(), "study.scenarios", tally.budget))
-      read_member(document, member, truck, list, tally);
-  }
+  for (const auto& name : names)
+    read_members(document, budgeted_members(document, name, list.scenarios.size(), "study.scenarios", tally.budget),
+                 truck, list, tally, "study.scenarios");
   check_unique_names(document, list, "study.scenarios");
   return list;
 }
@@ -406,7 +421,14 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
       for (const auto& other : study.scenario_info) {
         if (other.identity == info.identity) group_weight += other.weight;
       }
-      for (const auto seed : seeds) {
+      const double before = tally.road_bytes;
+      for (std::size_t i = 0; i < seeds.size(); ++i) {
+        const auto seed = seeds[i];
+        if (i == 1)  // the first road sampled: the estimate of all of them
+          check_within_budget(document.origin("validation.seeds") + ": validation.seeds (" +
+                                  std::to_string(seeds.size()) + " roads like the first)",
+                              before + (tally.road_bytes - before) * static_cast<double>(seeds.size()),
+                              tally.budget.max_road_bytes(), "bytes of roads", tally.budget);
         ScenarioMember m = training[k];
         m.table.insert_or_assign("seed", seed);
         m.weight = group_weight / static_cast<double>(seeds.size());
@@ -438,9 +460,9 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
       if (!defined)
         table.fail("scenarios", "'" + echoed(name) + "' has no [scenario." + echoed(name) + "] or [scenario_set." +
                                     echoed(name) + "] table");
-      for (const auto& member :
-           budgeted_members(document, name, list.scenarios.size(), "validation.scenarios", tally.budget))
-        read_member(document, member, study.truck, list, tally);
+      read_members(document, budgeted_members(document, name, list.scenarios.size(), "validation.scenarios",
+                                              tally.budget),
+                   study.truck, list, tally, "validation.scenarios");
     }
     // Deterministic training roads join as they are (see above).
     for (std::size_t k = 0; k < training.size(); ++k) {
