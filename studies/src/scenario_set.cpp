@@ -25,8 +25,8 @@ struct Axis {
 };
 
 // Weights scaled by a power of two (exact: the shares, and every draw made from them, are
-// unchanged) so that the largest is in [0.5, 1): their sums and the members' products of
-// them cannot overflow ([1e308, 1e308]) and depend on the shares only, not on the scale.
+// unchanged) so that the largest is in [0.5, 1): their cumulative sums cannot overflow
+// ([1e308, 1e308]) and the draws depend on the shares only, not on the scale.
 void scale_to_unit(std::vector<double>& weights) {
   double largest = 0.0;
   for (const double w : weights) largest = std::max(largest, w);
@@ -247,7 +247,6 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
       for (const double w : axis->weights) {
         if (!(w > 0.0) || !std::isfinite(w)) weights->fail(key, "weights must be finite and > 0");
       }
-      scale_to_unit(axis->weights);
     }
     weights->finish();
   }
@@ -312,6 +311,11 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
     for (std::size_t k = 0; k < all.size(); ++k) {
       const Axis& a = *all[k];
       if (!a.weights.empty()) base.weight *= a.weights[index[k]];
+      // The members' weights are reported as written (their shares are taken, scale-free,
+      // by set_statistics); a product of them past a double's range has no share.
+      if (!(std::isfinite(base.weight) && base.weight > 0.0))
+        set.fail_table("the weights of the set and its axes multiply past a double's range for member " +
+                       std::to_string(g + 1) + ": scale them down (only their shares matter)");
       if (k == 0) continue;
       const toml::node& value = *a.values.get(index[k]);
       base.table.insert_or_assign(a.key, value);
