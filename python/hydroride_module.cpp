@@ -205,7 +205,8 @@ Result evaluate(const StudyFacade& study, const py::object& X, const py::object&
     if (rows > std::numeric_limits<int>::max())
       throw py::value_error("X has " + std::to_string(rows) + " rows: more than a batch can hold");
     py::gil_scoped_release release;
-    e = study.evaluate_designs(values, static_cast<int>(rows), d, threads, hydroride::studies::RunBudget{budget});
+    e = study.evaluate_designs(values, static_cast<int>(rows), d, threads,
+                               hydroride::studies::RunBudget{budget, "budget="});
   }
   return result_of(e);
 }

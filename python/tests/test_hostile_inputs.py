@@ -39,7 +39,7 @@ class HostileInputs(unittest.TestCase):
                 study.evaluate(x)
             message = str(raised.exception)
             self.assertIn("evaluate: X of %d rows" % rows, message)
-            self.assertIn("past the budget of 1e+06 runs", message)
+            self.assertIn("past the budget of 1e+06 runs (raise it with budget=%d)" % (2 * rows // 10 ** 6), message)
             self.assertNotIn("\n", message)
 
     def test_path_with_a_nul_is_not_cut(self):

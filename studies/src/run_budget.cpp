@@ -30,7 +30,7 @@ void check_within_budget(const std::string& what, double amount, double limit, c
   if (amount <= limit) return;
   const double base = limit / budget.scale;
   const std::string raise = std::isfinite(amount) && amount / base <= 1e6
-                                ? "raise it with --budget " + text(std::ceil(amount / base))
+                                ? "raise it with " + std::string(budget.option) + text(std::ceil(amount / base))
                                 : "no budget allows it";
   throw InputError(what + ": " + text(amount) + " " + unit + ", past the budget of " + text(limit) + " " + unit +
                    " (" + raise + ")");

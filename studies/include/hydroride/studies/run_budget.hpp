@@ -15,7 +15,8 @@
 namespace hydroride::studies {
 
 struct RunBudget {
-  double scale = 1.0;  // --budget
+  double scale = 1.0;                  // --budget
+  const char* option = "--budget ";    // how a refusal says to raise it (Python: "budget=")
 
   // Scenarios of the study, and of its validation (each a road held in memory).
   double max_scenarios() const { return 10000.0 * scale; }
