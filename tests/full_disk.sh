@@ -64,6 +64,10 @@ expect fit "fit/fit\.json" fit bench_ok.csv --axle front --out fit
 expect strut "strut\.csv" strut --axle rear --curve force-velocity --out strut.csv
 expect road "road\.csv" road --class C --length-m 100 --dx-m 0.05 --seed 1 --out road.csv
 expect bench "bench/bench\.json" bench --candidates 1 --repeats 1 --threads 1 --out bench
+# rainflow and modes (issue 29.2: they wrote with unchecked streams and said "Wrote").
+"$binary" road --class C --length-m 2000 --dx-m 0.05 --seed 1 --out signal.csv >/dev/null || { echo "FAIL rainflow set-up"; exit 1; }
+expect rainflow "cycles\.csv" rainflow signal.csv --column z_left_m --time-column x_m --out cycles.csv
+expect modes "modes/modes\.json" modes "$source_dir/studies/modes.toml" --out modes
 
 leftovers=$(find . -name '.*.hydroride-tmp.*' | wc -l)
 [[ $leftovers -ne 0 ]] && { echo "FAIL: $leftovers temporary files left behind"; failures=$((failures + 1)); }

@@ -197,6 +197,11 @@ TEST_CASE("case 4: counts typed small that would grow without bound are refused 
   check_refused(run_hydroride("simulate " + paper + " --set 'scenario_set.class_c_roads.grid.seed=\"1..20000\"' --out " +
                           (kDir / "p").string()),
                 "past the budget of 1e+04 scenarios");
+  // 9 000 roads pass the count; their bytes, estimated from the first, do not.
+  check_refused(run_hydroride("simulate " + paper + " --set 'scenario_set.class_c_roads.grid.seed=\"1..9000\"' --out " +
+                              (kDir / "p").string()),
+                "(at 'class_c_roads', 9000 members like its first): 4.26e+09 bytes of roads, past the budget of "
+                "2.15e+09 bytes of roads (raise it with --budget 2)");
   const std::string signal = write_text(kDir, "bins.csv", "twist_load_N\n1\n3\n2\n");
   check_refused(run_hydroride("rainflow " + signal + " --range-bins 100000 --mean-bins 100000 --out " +
                           (kDir / "bins_out.csv").string()),
@@ -216,17 +221,22 @@ TEST_CASE("case 4: counts typed small that would grow without bound are refused 
 }
 
 TEST_CASE("case 5: a study's name cannot choose where results go") {
-  for (const char* name : {"../../../x", "/tmp/x", "a/b", "..", "nul\\u0000name"}) {
+  // Where the names would lead from kDir's results/optimize/: beside kDir, and into it.
+  const std::string escape = "escape_" + kDir.filename().string();
+  const std::string absolute = (kDir / "absolute").string();
+  for (const std::string name : {"../../../" + escape, absolute, std::string("a/b"), std::string(".."),
+                                 std::string("nul\\u0000name")}) {
     const std::string file = write_text(kDir, "named.toml", tiny_study() + "");
     std::string text = fixtures::replaced(fixtures::read_text(file), "[study]\n",
-                                          std::string("[study]\nname = \"") + name + "\"\n");
+                                          "[study]\nname = \"" + name + "\"\n");
     write_text(kDir, "named.toml", text);
     const Outcome o = shell("cd " + kDir.string() + " && $H optimize " + file);
     INFO(name);
     check_refused(o, "study.name = ");
     CHECK_THAT(o.output, Contains("must be a plain name"));
   }
-  CHECK_FALSE(fs::exists(kDir.parent_path() / "x"));
+  CHECK_FALSE(fs::exists(kDir.parent_path() / escape));
+  CHECK_FALSE(fs::exists(absolute));
 }
 
 TEST_CASE("case 6: bad input that gave internal errors is exit 2") {
