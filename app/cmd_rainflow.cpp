@@ -7,11 +7,10 @@
 // study's [truck.fatigue] (--study) or the reference truck's.
 #include <cmath>
 #include <filesystem>
-#include <limits>
-#include <memory>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -20,7 +19,9 @@
 #include "hydroride/frame_loads.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/rainflow.hpp"
+#include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/csv_table.hpp"
+#include "hydroride/studies/run_budget.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -30,12 +31,18 @@ namespace {
 struct RainflowOptions {
   std::string csv, column = "twist_load_N", time_column = "time_s", out, study;
   double from_s = -std::numeric_limits<double>::infinity();
+  bool from_given = false;  // --from-s given: then it must be a finite time
   int range_bins = 0, mean_bins = 0;
   // NaN: the study's (or the reference truck's) fatigue settings.
   double exponent = std::numeric_limits<double>::quiet_NaN();
   double reference_cycles_per_hour = std::numeric_limits<double>::quiet_NaN();
   double reference_cycles = std::numeric_limits<double>::quiet_NaN();
+  double budget = 1.0;
 };
+
+// Bytes a range x mean matrix takes to count and print: 8 for the count, and at most 24
+// for its text (17 significant digits, an exponent and the comma).
+constexpr double kMatrixBytesPerCell = 32.0;
 
 // The fatigue channel whose S-N settings a column takes: the twist for twist_load_N, a
 // corner's strut force for <corner>_strut_force_N, else the twist's.
@@ -53,58 +60,38 @@ std::string unit_of(const std::string& column) {
   return at == std::string::npos ? "" : " " + column.substr(at + 1);
 }
 
-std::string number_text(double value) {
+std::string number(double value, int digits = 17) {
   std::ostringstream text;
-  text << std::setprecision(6) << value;
+  text << std::setprecision(digits) << value;
   return text.str();
 }
 
-void run_rainflow(RainflowOptions o) {
-  const FatigueParams fatigue = studies::load_study(o.study, {}).truck.fatigue;
-  const SnCurve& curve = fatigue.channels[channel_of(o.column)];
-  if (std::isnan(o.exponent)) o.exponent = curve.wohler_exponent;
-  if (std::isnan(o.reference_cycles_per_hour)) o.reference_cycles_per_hour = fatigue.del_reference_cycles_per_hour;
-  if (!(o.exponent > 0.0))
-    throw InputError("--wohler-exponent = " + number_text(o.exponent) + ": must be > 0");
-  if (!(o.reference_cycles_per_hour > 0.0))
-    throw InputError("--del-reference-cycles-per-hour = " + number_text(o.reference_cycles_per_hour) +
-                     ": must be > 0");
-  if (!std::isnan(o.reference_cycles) && !(o.reference_cycles > 0.0))
-    throw InputError("--del-reference-cycles = " + number_text(o.reference_cycles) + ": must be > 0");
+// Every option checked before the CSV is read (the fatigue defaults filled in first): a
+// count that would make a table past the budget is refused before a byte of it is taken.
+void check_options(const RainflowOptions& o) {
+  if (!(o.exponent > 0.0 && o.exponent <= 100.0))
+    throw InputError("--wohler-exponent = " + number(o.exponent) + ": must be in (0, 100] (a Woehler exponent)");
+  if (!(o.reference_cycles_per_hour > 0.0 && std::isfinite(o.reference_cycles_per_hour)))
+    throw InputError("--del-reference-cycles-per-hour = " + number(o.reference_cycles_per_hour) +
+                     ": must be a finite number > 0");
+  if (!std::isnan(o.reference_cycles) && !(o.reference_cycles > 0.0 && std::isfinite(o.reference_cycles)))
+    throw InputError("--del-reference-cycles = " + number(o.reference_cycles) + ": must be a finite number > 0");
+  if (o.from_given && !std::isfinite(o.from_s))
+    throw InputError("--from-s = " + number(o.from_s) + ": must be a finite time (s)");
   if ((o.range_bins > 0) != (o.mean_bins > 0))
     throw InputError("--range-bins and --mean-bins: give both (a matrix) or neither (every cycle)");
-  studies::CsvOptions options;
-  options.required_columns = {o.column};
-  // N_ref from the window needs its duration, from the time column.
-  const bool window_reference = std::isnan(o.reference_cycles);
-  if (std::isfinite(o.from_s) || window_reference) options.required_columns.push_back(o.time_column);
-  options.parse_other_columns = false;
-  const studies::CsvTable table = studies::read_csv_table(o.csv, options);
-  const std::vector<double>& values = table.column(o.column);
-  std::vector<double> signal;
-  for (std::size_t r = 0; r < table.rows(); ++r) {
-    if (!std::isfinite(o.from_s) || table.column(o.time_column)[r] >= o.from_s - 1e-12) signal.push_back(values[r]);
-  }
-  if (signal.empty()) throw InputError(o.csv + ": no row at or after --from-s = " + std::to_string(o.from_s));
-  if (window_reference) {
-    // As simulate: each counted row stands for one step of the window.
-    const std::vector<double>& time = table.column(o.time_column);
-    if (time.size() < 2 || !(time[1] > time[0]))
-      throw InputError(o.csv + ": " + o.time_column + " does not increase from its first row to its second, so "
-                       "the window's duration is unknown: give --del-reference-cycles");
-    const double window_s = static_cast<double>(signal.size()) * (time[1] - time[0]);
-    o.reference_cycles = o.reference_cycles_per_hour * window_s / 3600.0;
-  }
-  const auto cycles = rainflow::count_cycles(signal);
-  const std::filesystem::path dir =
-      output_directory(o.out, "rainflow", std::filesystem::path(o.csv).stem().string());
-  const std::filesystem::path file = dir / (o.column + (o.range_bins > 0 ? "_matrix.csv" : "_cycles.csv"));
-  std::filesystem::create_directories(dir);
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot write");
+  studies::check_budget_scale(o.budget);
+  const studies::RunBudget budget{o.budget};
+  studies::check_within_budget("--range-bins x --mean-bins (" + std::to_string(o.range_bins) + " x " +
+                                   std::to_string(o.mean_bins) + " cells of " + number(kMatrixBytesPerCell) + " bytes)",
+                               kMatrixBytesPerCell * o.range_bins * o.mean_bins, budget.max_table_bytes(), "bytes",
+                               budget);
+}
+
+// The whole output text: the cycles, or the matrix.
+std::string cycles_text(const RainflowOptions& o, const std::vector<rainflow::Cycle>& cycles) {
+  std::ostringstream out;
   out << std::setprecision(17);
-  double count = 0.0;
-  for (const auto& c : cycles) count += c.count;
   if (o.range_bins > 0) {
     const rainflow::Matrix m = rainflow::bin_cycles(cycles, o.range_bins, o.mean_bins);
     // One row per range bin: its lower and upper edges, then the counts per mean bin.
@@ -121,11 +108,54 @@ void run_rainflow(RainflowOptions o) {
     out << "range,mean,count\n";
     for (const auto& c : cycles) out << c.range << "," << c.mean << "," << c.count << "\n";
   }
+  return out.str();
+}
+
+void run_rainflow(RainflowOptions o) {
+  const FatigueParams fatigue = studies::load_study(o.study, {}).truck.fatigue;
+  const SnCurve& curve = fatigue.channels[channel_of(o.column)];
+  if (std::isnan(o.exponent)) o.exponent = curve.wohler_exponent;
+  if (std::isnan(o.reference_cycles_per_hour)) o.reference_cycles_per_hour = fatigue.del_reference_cycles_per_hour;
+  check_options(o);
+  studies::CsvOptions options;
+  options.required_columns = {o.column};
+  // N_ref from the window needs its duration, from the time column.
+  const bool window_reference = std::isnan(o.reference_cycles);
+  if (o.from_given || window_reference) options.required_columns.push_back(o.time_column);
+  options.parse_other_columns = false;
+  const studies::CsvTable table = studies::read_csv_table(o.csv, options);
+  const std::vector<double>& values = table.column(o.column);
+  std::vector<double> signal;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    if (!o.from_given || table.column(o.time_column)[r] >= o.from_s - 1e-12) signal.push_back(values[r]);
+  }
+  if (signal.empty()) throw InputError(o.csv + ": no row at or after --from-s = " + number(o.from_s));
+  if (window_reference) {
+    // As simulate: each counted row stands for one step of the window.
+    const std::vector<double>& time = table.column(o.time_column);
+    if (time.size() < 2 || !(time[1] > time[0]))
+      throw InputError(o.csv + ": " + o.time_column + " does not increase from its first row to its second, so "
+                       "the window's duration is unknown: give --del-reference-cycles");
+    const double window_s = static_cast<double>(signal.size()) * (time[1] - time[0]);
+    o.reference_cycles = o.reference_cycles_per_hour * window_s / 3600.0;
+  }
+  const auto cycles = rainflow::count_cycles(signal);
+  double count = 0.0;
+  for (const auto& c : cycles) count += c.count;
   const double del = rainflow::damage_equivalent_load(rainflow::damage_sum(cycles, o.exponent), o.exponent,
                                                       o.reference_cycles);
+  // A range whose m-th power overflows is no load a structure saw: refused, not printed as inf.
+  if (!std::isfinite(del))
+    throw InputError(o.csv + ": column " + o.column + ": the DEL at m = " + number(o.exponent) +
+                     " is not finite (a range^m overflows): the values are out of any physical range");
+  // Everything is computed before the file is touched; it is then written whole or not at all.
+  const std::filesystem::path dir =
+      output_directory(o.out, "rainflow", std::filesystem::path(o.csv).stem().string());
+  const std::filesystem::path file = dir / (o.column + (o.range_bins > 0 ? "_matrix.csv" : "_cycles.csv"));
+  studies::write_file_atomically(file, cycles_text(o, cycles));
   std::cout << o.column << ": " << signal.size() << " samples, " << count << " cycles (" << cycles.size()
-            << " ranges)\nDEL (m = " << number_text(o.exponent) << ", N_ref = " << number_text(o.reference_cycles)
-            << " cycles): " << number_text(del) << unit_of(o.column) << "\nWrote " << file.string() << "\n";
+            << " ranges)\nDEL (m = " << number(o.exponent, 6) << ", N_ref = " << number(o.reference_cycles, 6)
+            << " cycles): " << number(del, 6) << unit_of(o.column) << "\nWrote " << file.string() << "\n";
 }
 
 }  // namespace
@@ -167,7 +197,12 @@ DIR/<column>_matrix.csv; DIR is --out, by default runs/rainflow/<CSV file's stem
   add_deprecated_option(cmd, "--reference-cycles", "--del-reference-cycles", o->reference_cycles);
   cmd->add_option("--out", o->out,
                   "Output directory: DIR/<column>_cycles.csv or _matrix.csv (default: runs/rainflow/<CSV stem>)");
-  cmd->callback([o] { run_rainflow(*o); });
+  cmd->add_option("--budget", o->budget, "Factor on every limit of the work a run may take (docs/limits.md)")
+      ->capture_default_str();
+  cmd->callback([o, cmd] {
+    o->from_given = cmd->count("--from-s") > 0;
+    run_rainflow(*o);
+  });
 }
 
 }  // namespace hydroride::app

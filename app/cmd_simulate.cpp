@@ -28,6 +28,7 @@
 #include "hydroride/studies/scenario_limits.hpp"
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/version.hpp"
+#include "hydroride/thread_team.hpp"
 
 namespace hydroride::app {
 
@@ -43,6 +44,7 @@ struct SimulateOptions {
   bool quiet = false;
   int record_every = 1;
   int threads = 0;
+  double budget = 1.0;
 };
 
 // Keeps only the scenarios --scenario names (a scenario's own name, or a set's for all
@@ -160,7 +162,10 @@ void write_run_json(const std::filesystem::path& file, const studies::Study& stu
 }
 
 void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executor) {
-  studies::Study study = studies::load_study(options.study, options.overrides);
+  check_thread_count(options.threads);
+  studies::check_budget_scale(options.budget);
+  const studies::RunBudget budget{options.budget};
+  studies::Study study = studies::load_study(options.study, options.overrides, budget);
   if (study.controllers.empty())
     throw InputError(options.study + ": the study defines no [controller.<name>] table");
   if (study.scenarios.empty())
@@ -170,11 +175,12 @@ void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executo
   const std::string name = study.name.empty() ? std::filesystem::path(options.study).stem().string() : study.name;
   const std::filesystem::path out = options.out.empty() ? std::filesystem::path("runs/simulate") / name
                                                         : std::filesystem::path(options.out);
+  const std::vector<Candidate> candidates = design_candidates(study, options.study, options.design, options.overrides);
+  studies::check_work(options.study + ": simulate", studies::estimate_work(study, candidates.size(), false), budget);
   const studies::RunDirectoryLock lock(out, "simulate");
   studies::ResultGrid results(study.scenarios.size());
-  const std::vector<Candidate> candidates = design_candidates(study, options.study, options.design, options.overrides);
   const int runs = static_cast<int>(study.scenarios.size() * candidates.size());
-  const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int team = thread_team(options.threads);
   if (options.timeseries) check_timeseries_memory(study, std::min(team, runs));
   const double estimate_s = estimated_time_s(study, candidates.size(), team, options.timeseries);
   if (estimate_s > 60.0)
@@ -265,6 +271,8 @@ and on a terminal shows its progress.)");
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--threads", options->threads, "Threads (0: all cores)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--budget", options->budget, "Factor on every limit of the work a run may take (docs/limits.md)")
+      ->capture_default_str();
   cmd->callback([options, &executor] { run_simulate(*options, executor); });
 }
 
