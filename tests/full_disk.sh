@@ -65,8 +65,8 @@ expect strut "strut/strut_rear_force_velocity\.csv" strut --axle rear --curve fo
 expect road "road/road\.csv" road --road-class C --length-m 100 --road-dx-m 0.05 --seed 1 --out road
 expect bench "bench/bench\.json" bench --candidates 1 --repeats 1 --threads 1 --out bench
 # rainflow and modes (issue 29.2: they wrote with unchecked streams and said "Wrote").
-"$binary" road --class C --length-m 2000 --dx-m 0.05 --seed 1 --out signal.csv >/dev/null || { echo "FAIL rainflow set-up"; exit 1; }
-expect rainflow "cycles\.csv" rainflow signal.csv --column z_left_m --time-column x_m --out cycles.csv
+"$binary" road --road-class C --length-m 2000 --road-dx-m 0.05 --seed 1 --out signal >/dev/null || { echo "FAIL rainflow set-up"; exit 1; }
+expect rainflow "cycles/z_left_m_cycles\.csv" rainflow signal/road.csv --column z_left_m --time-column x_m --out cycles
 expect modes "modes/modes\.json" modes "$source_dir/studies/modes.toml" --out modes
 
 leftovers=$(find . -name '.*.hydroride-tmp.*' | wc -l)

@@ -394,13 +394,13 @@ std::vector<Input> make_inputs(const fs::path& root, int count, unsigned seed) {
       if (fit) {
         in.args = {"fit", file, "--axle", "front", "--out", (in.dir / "out").string()};
       } else {
-        in.args = {"rainflow", file, "--out", (in.dir / "cycles.csv").string()};
+        in.args = {"rainflow", file, "--out", (in.dir / "out").string()};
         if (m.below(2) == 0) in.args.insert(in.args.end(), {"--from-s", m.pick(rainflow_values)});
         if (m.below(3) == 0) {
           const std::string bins = m.pick(rainflow_values);
           in.args.insert(in.args.end(), {"--range-bins", bins, "--mean-bins", m.below(2) ? bins : "4"});
         }
-        if (m.below(4) == 0) in.args.insert(in.args.end(), {"--exponent", m.pick(rainflow_values)});
+        if (m.below(4) == 0) in.args.insert(in.args.end(), {"--wohler-exponent", m.pick(rainflow_values)});
       }
     } else {  // command-line values on a valid study
       in.kind = "cli";

@@ -96,13 +96,14 @@ TEST_CASE("case 2: rainflow and modes on a full disk say so and leave no half fi
   std::string csv = "time_s,twist_load_N\n";
   for (int k = 0; k < 20000; ++k) csv += std::to_string(k * 1e-3) + "," + std::to_string(k % 2 ? k : -k) + "\n";
   const std::string input = write_text(kDir, "signal.csv", csv);
-  const std::string out = (kDir / "cycles.csv").string();
-  const Outcome good = run_hydroride("rainflow " + input + " --out " + out);
+  const std::string dir = (kDir / "cycles").string();
+  const std::string out = (kDir / "cycles" / "twist_load_N_cycles.csv").string();
+  const Outcome good = run_hydroride("rainflow " + input + " --out " + dir);
   REQUIRE(good.code == 0);
   const std::string before = fixtures::read_text(out);
   REQUIRE(before.size() > 65536);
   // ulimit -f 64: as a full disk to a writer past 64 KiB (the issue's tmpfs).
-  const Outcome full = shell("(ulimit -f 64; exec $H rainflow " + input + " --out " + out + ")");
+  const Outcome full = shell("(ulimit -f 64; exec $H rainflow " + input + " --out " + dir + ")");
   check_refused(full, out + ": cannot write the file (File too large)");
   CHECK_THAT(full.output, !Contains("Wrote"));
   CHECK(fixtures::read_text(out) == before);  // the good earlier file is whole
@@ -118,10 +119,12 @@ TEST_CASE("case 2: rainflow and modes on a full disk say so and leave no half fi
 }
 
 TEST_CASE("case 2: rainflow computes before it opens its output") {
-  const std::string out = (kDir / "untouched.csv").string();
-  write_text(kDir, "untouched.csv", "old\n");
+  const fs::path dir = kDir / "untouched";
+  fs::create_directories(dir);
+  const std::string out = write_text(dir, "twist_load_N_cycles.csv", "old\n");
   const std::string empty = write_text(kDir, "header_only.csv", "time_s,twist_load_N\n0,1\n");
-  check_refused(run_hydroride("rainflow " + empty + " --from-s 5 --out " + out), "no row at or after --from-s");
+  check_refused(run_hydroride("rainflow " + empty + " --from-s 5 --out " + dir.string()),
+                "no row at or after --from-s");
   CHECK(fixtures::read_text(out) == "old\n");
 }
 
