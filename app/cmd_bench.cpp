@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
+#include "hydroride/kernel_path.hpp"
 #include "hydroride/studies/atomic_file.hpp"
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/study.hpp"
@@ -201,6 +202,7 @@ void run_bench(const BenchOptions& options) {
       {"cpu_ms_per_eval_1_thread", batch.one.cpu_s / options.candidates * 1e3},
       {"cpu_ms_per_eval_all_threads", batch.all.cpu_s / options.candidates * 1e3},
       {"block_size", kBlockSize},
+      {"kernel_path", kernel_path()},
       {"road_generation_ms", road_ms},
       {"repeats", options.repeats},
       {"cost_against_duration", by_duration},
@@ -292,6 +294,7 @@ void run_frame_cost(const BenchOptions& options) {
       {"repeats", options.repeats},
       {"threads", all_threads},
       {"block_size", kBlockSize},
+      {"kernel_path", kernel_path()},
       {"runs", runs},
       {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()},
                    {"load_average_1min_before", load_before}, {"load_average_1min_after", load_average()}}},

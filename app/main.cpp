@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "hydroride/cluster/launch.hpp"
 #include "hydroride/input_error.hpp"
+#include "hydroride/kernel_path.hpp"
 
 namespace {
 
@@ -74,6 +75,7 @@ int run_command_line(int argc, char** argv, hydroride::cluster::CellExecutor& ex
   app.formatter(std::make_shared<CommandListFormatter>());
   for (const Command& command : kCommands) command.add(app, executor);
   try {
+    hydroride::kernel_path();  // a bad HYDRORIDE_KERNEL is refused before any command starts
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error);

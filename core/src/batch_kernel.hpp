@@ -42,7 +42,10 @@
 #include "lane_metrics.hpp"
 #include "step_inputs.hpp"
 
+#include "kernel_isa.hpp"
+
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 template <int W, bool kFast>
 class BlockKernel {
@@ -642,4 +645,5 @@ void BlockKernel<W, kFast>::record(TimeSeries& series, double t, const Drive& d,
   series.rows.push_back(std::move(row));
 }
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

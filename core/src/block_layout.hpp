@@ -9,7 +9,10 @@
 #include "hydroride/constants.hpp"
 #include "lane.hpp"
 
+#include "kernel_isa.hpp"
+
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 // True when a lane's struts are all of the common kind the vectorised path covers (van der
 // Waals gas, isothermal, square-law orifices, no seal friction); any other strut runs
@@ -126,4 +129,5 @@ struct alignas(kLaneAlignment) BlockForces {
   double locked[W];  // W > 1: 1 where some strut's gas is at its co-volume (strut_law::gas_locked)
 };
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

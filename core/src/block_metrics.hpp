@@ -25,7 +25,10 @@
 #include <immintrin.h>
 #endif
 
+#include "kernel_isa.hpp"
+
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 // The metric accumulators of a block, lane by lane, summed in the same order at every
 // width, so a lane's metrics equal its lone run's.
@@ -355,4 +358,5 @@ void BlockMetricSums<W>::store(int l, Accumulator& a, double end_x_m) const {
   a.energy_J = m.energy[l];
 }
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

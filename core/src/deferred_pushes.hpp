@@ -15,7 +15,10 @@
 #include <immintrin.h>
 #endif
 
+#include "kernel_isa.hpp"
+
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 class DeferredPushes {
  public:
@@ -56,4 +59,5 @@ class DeferredPushes {
   int size_ = 0;
 };
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

@@ -5,6 +5,7 @@
 #include <memory>
 
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 namespace {
 
@@ -33,4 +34,5 @@ void run_block_lanes(const Scenario& scenario, Lane* lanes, int count, bool fast
   }
 }
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

@@ -5,6 +5,7 @@
 #include <memory>
 
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 void run_lone_lane(const Scenario& scenario, Lane& lane, bool fast, TimeSeries* series) {
   if (fast) {
@@ -16,4 +17,5 @@ void run_lone_lane(const Scenario& scenario, Lane& lane, bool fast, TimeSeries* 
   }
 }
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

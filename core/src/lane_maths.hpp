@@ -23,7 +23,10 @@
 
 #include "hydroride/vehicle.hpp"
 
+#include "kernel_isa.hpp"
+
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 // a b + c: fused (one rounding) or plain (two).
 template <bool kFused>
@@ -194,4 +197,5 @@ template <bool kFused>
   return multiply_add<kFused>(dt / 6, sum + k4, base);
 }
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

@@ -11,7 +11,10 @@
 
 #include "lane_maths.hpp"
 
+#include "kernel_isa.hpp"
+
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 // sum += x^2.
 template <bool kFused>
@@ -62,4 +65,5 @@ template <bool kFused>
   s.sum_wk4_dt = multiply_add<kFused>(weighted * weighted * weighted * weighted, dt, s.sum_wk4_dt);
 }
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

@@ -17,7 +17,8 @@ using namespace detail;
 
 RunResult simulate(const Scenario& scenario, const Candidate& candidate, TimeSeries* series) {
   Lane lane = prepare_lane(scenario, candidate);
-  if (lane.running) run_lone_lane(scenario, lane, fast_struts(lane.config), series);
+  const KernelEntries& kernel = chosen_kernel();
+  if (lane.running) kernel.run_lone_lane(scenario, lane, fast_struts(lane.config), series);
   return lane.result;
 }
 
@@ -25,6 +26,7 @@ std::vector<RunResult> simulate_batch(const Scenario& scenario,
                                       const std::vector<Candidate>& candidates, int threads) {
   const int count = static_cast<int>(candidates.size());
   const int team = threads > 0 ? threads : omp_get_max_threads();
+  const KernelEntries& kernel = chosen_kernel();  // here: it may throw, a parallel region must not
   std::vector<Lane> lanes(candidates.size());
 #pragma omp parallel for schedule(dynamic, 8) num_threads(team)
   for (int k = 0; k < count; ++k) lanes[k] = prepare_lane(scenario, candidates[k]);
@@ -60,7 +62,7 @@ std::vector<RunResult> simulate_batch(const Scenario& scenario,
     std::vector<Lane> group;
     group.reserve(blocks[b].members.size());
     for (const int k : blocks[b].members) group.push_back(std::move(lanes[k]));
-    run_block_lanes(scenario, group.data(), static_cast<int>(group.size()), blocks[b].fast);
+    kernel.run_block_lanes(scenario, group.data(), static_cast<int>(group.size()), blocks[b].fast);
     for (std::size_t m = 0; m < group.size(); ++m) lanes[blocks[b].members[m]] = std::move(group[m]);
   }
   std::vector<RunResult> results;

@@ -16,7 +16,10 @@
 #include "hydroride/scenario.hpp"
 #include "hydroride/vehicle.hpp"
 
+#include "kernel_isa.hpp"
+
 namespace hydroride::detail {
+inline namespace HYDRORIDE_KERNEL_ISA {
 
 // The shared drive: front-axle road position, speed, manoeuvre accelerations.
 struct Drive {
@@ -89,4 +92,5 @@ inline void step_inputs(const Scenario& scenario, double wheelbase_m, double t, 
 // Steps of a scenario.
 inline long step_count(const Scenario& scenario) { return std::lround(scenario.duration_s / scenario.dt_s); }
 
+}  // namespace HYDRORIDE_KERNEL_ISA
 }  // namespace hydroride::detail

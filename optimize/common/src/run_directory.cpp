@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/kernel_path.hpp"
 #include "hydroride/studies/atomic_file.hpp"
 
 namespace hydroride::optimize::detail {
@@ -22,7 +23,7 @@ std::uint64_t fnv1a(const std::string& text) {
 }
 
 void write_run_json(const std::filesystem::path& file, const std::string& fingerprint, const std::string& study) {
-  nlohmann::ordered_json run = {{"study", study}, {"fingerprint", fingerprint}};
+  nlohmann::ordered_json run = {{"study", study}, {"fingerprint", fingerprint}, {"kernel_path", kernel_path()}};
   studies::write_file_atomically(file, run.dump(2) + "\n");
 }
 
