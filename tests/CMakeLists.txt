@@ -23,3 +23,38 @@ set_tests_properties(full_disk PROPERTIES TIMEOUT 600)
 foreach(name test_uq_indices test_uq_statistics test_uq_model test_uq_cli test_enum_names)
   target_link_libraries(${name} PRIVATE hydroride_uq)
 endforeach()
+
+# Kernel paths (core/src/kernel_dispatch.cpp). The suite above runs on the widest path this
+# CPU has; the programs that run the batched kernel itself (label `kernel`: its block
+# widths against the reference loop and lone runs, the closed forms the simulator meets,
+# the fatigue passes with and without the AVX-512 intrinsics) run again once per lower
+# path, forced by HYDRORIDE_KERNEL. The rest of the suite (files, the optimisers, the CLI)
+# runs baseline code whatever the path, so repeating it would test nothing new.
+set(HYDRORIDE_KERNEL_TESTS test_batch_kernel test_body_point_fatigue test_frame_loads test_quarter_car
+  test_integration test_vehicle)
+if(NOT HYDRORIDE_KERNEL_PATHS STREQUAL "native")
+  foreach(path v3 v2)
+    foreach(name ${HYDRORIDE_KERNEL_TESTS})
+      add_test(NAME ${name}[kernel=${path}] COMMAND ${name})
+      set_tests_properties(${name}[kernel=${path}] PROPERTIES ENVIRONMENT HYDRORIDE_KERNEL=${path}
+        LABELS kernel TIMEOUT 600)
+    endforeach()
+  endforeach()
+  # The shipped paper study, byte for byte, on every path; and the variable's refusals.
+  add_test(NAME kernel_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernel_paths.sh
+    $<TARGET_FILE:hydroride> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(kernel_paths PROPERTIES LABELS kernel TIMEOUT 600)
+endif()
+# No path's objects share a symbol with another's or with the baseline (kernel_isa.hpp).
+foreach(path ${HYDRORIDE_KERNEL_PATHS})
+  add_test(NAME kernel_symbols_${path} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernel_symbols.sh ${CMAKE_NM}
+    isa_${path} $<TARGET_OBJECTS:hydroride_kernel_${path}> COMMAND_EXPAND_LISTS)
+  set_tests_properties(kernel_symbols_${path} PROPERTIES LABELS kernel)
+endforeach()
+# The installed-elsewhere case: the program under qemu-user as an AVX2 and an SSE4.2 CPU.
+find_program(HYDRORIDE_QEMU qemu-x86_64)
+if(HYDRORIDE_QEMU AND NOT HYDRORIDE_KERNEL_PATHS STREQUAL "native")
+  add_test(NAME kernel_qemu COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernel_qemu.sh $<TARGET_FILE:hydroride>
+    ${PROJECT_SOURCE_DIR} ${HYDRORIDE_QEMU})
+  set_tests_properties(kernel_qemu PROPERTIES LABELS kernel TIMEOUT 900)
+endif()
