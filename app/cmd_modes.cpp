@@ -14,6 +14,7 @@
 #include "design_file.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/study.hpp"
+#include "study_lookup.hpp"
 #include "modes_compare.hpp"
 #include "modes_report.hpp"
 
@@ -150,7 +151,7 @@ mode's frequency, damping ratio and energy shares), DIR/frequency_response.csv
 (per metre of road: in phase, left/right anti-phase and the front left wheel alone;
 the rear wheels L/u behind on a road) and DIR/spectral.json (the RMS metrics from
 the road's two-track spectrum). Plot with scripts/plot_modes.py DIR.)");
-  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("study", options->study, "Study file (TOML), or a shipped study's name")->required()->transform(study_file());
   cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
   cmd->add_option("--set", options->overrides,
                   "Override a study value, e.g. --set strut.front.precharge_Pa=3.1e6 (repeatable)");

@@ -25,6 +25,7 @@
 #include "hydroride/studies/run_lock.hpp"
 #include "hydroride/studies/scenario_limits.hpp"
 #include "hydroride/studies/study.hpp"
+#include "study_lookup.hpp"
 
 namespace hydroride::app {
 
@@ -200,7 +201,7 @@ command on DIR stops at once with exit code 2 and the pid that holds it.
 A scenario beyond what a run can do (dt_s < 1e-6 s, over 1e9 steps, a road over 1e8
 samples) is an input error; a run estimated at over a minute says so before it starts,
 and on a terminal shows its progress.)");
-  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("study", options->study, "Study file (TOML), or a shipped study's name")->required()->transform(study_file());
   cmd->add_option("--out", options->out, "Output directory")->capture_default_str();
   cmd->add_option("--set", options->overrides,
                   "Override a study value, e.g. --set strut.front.precharge_Pa=3.1e6 (repeatable)");

@@ -2,6 +2,7 @@
 #include "study_run_command.hpp"
 
 #include "hydroride/optimize/common/progress_line.hpp"
+#include "study_lookup.hpp"
 
 namespace hydroride::app {
 
@@ -12,7 +13,7 @@ Every result file is written whole or not at all (to a temporary file, flushed, 
 renamed over the old one), and DIR/hydroride.lock is held for the whole run: a second
 command on DIR stops at once with exit code 2 and the pid that holds it.
 evaluations.csv is append-only: a row torn by a kill is cut off by --resume.)");
-  cmd->add_option("study", options.study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("study", options.study, "Study file (TOML), or a shipped study's name")->required()->transform(study_file());
   cmd->add_option("--out", options.out, "Output directory (default: " + results_folder + "/<study name>)");
   cmd->add_flag("--resume", options.resume,
                 "Continue the run recorded in DIR/evaluations.csv: the evaluations are replayed from the "

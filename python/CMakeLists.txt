@@ -25,18 +25,17 @@ set_target_properties(hydroride_core hydroride_cluster hydroride_studies hydrori
 add_library(hydroride_python_facade STATIC study_facade.cpp)
 set_target_properties(hydroride_python_facade PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(hydroride_python_facade PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hydroride_python_facade PUBLIC hydroride_optimize_common hydroride_studies
-  hydroride_build_flags)
+target_link_libraries(hydroride_python_facade PUBLIC hydroride_optimize_common hydroride_studies)
 
 pybind11_add_module(hydroride_python MODULE hydroride_module.cpp)
-target_link_libraries(hydroride_python PRIVATE hydroride_python_facade hydroride_build_flags)
+target_link_libraries(hydroride_python PRIVATE hydroride_python_facade)
 set_target_properties(hydroride_python PROPERTIES
   OUTPUT_NAME hydroride
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 
 # The C++ side of scripts/bench_python.py: the same batch through the facade, no Python.
 add_executable(hydroride_python_bench bench_evaluate.cpp)
-target_link_libraries(hydroride_python_bench PRIVATE hydroride_python_facade hydroride_build_flags)
+target_link_libraries(hydroride_python_bench PRIVATE hydroride_python_facade)
 set_target_properties(hydroride_python_bench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 

@@ -4,7 +4,7 @@
 # Usage: scripts/setup.sh [--mpi]   (--mpi: also Open MPI, for the HYDRORIDE_MPI build)
 set -euo pipefail
 
-packages=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libceres-dev catch2 libcli11-dev
+packages=(cmake g++ make dpkg-dev qemu-user libeigen3-dev libnlopt-cxx-dev libceres-dev catch2 libcli11-dev
           libtomlplusplus-dev nlohmann-json3-dev libpagmo-dev python3-matplotlib python3-numpy
           libboost-dev pybind11-dev python3-dev python3-scipy libopenturns-dev)
 [ "${1:-}" = "--mpi" ] && packages+=(libopenmpi-dev openmpi-bin)
