@@ -51,9 +51,10 @@ foreach(path ${HYDRORIDE_KERNEL_PATHS})
     isa_${path} $<TARGET_OBJECTS:hydroride_kernel_${path}> COMMAND_EXPAND_LISTS)
   set_tests_properties(kernel_symbols_${path} PROPERTIES LABELS kernel)
 endforeach()
-# The installed-elsewhere case: the program under qemu-user as an AVX2 and an SSE4.2 CPU.
+# The installed-elsewhere case: the program under qemu-user as an AVX2 and an SSE4.2 CPU
+# (not with the sanitizers, whose shadow memory qemu-user's address space does not hold).
 find_program(HYDRORIDE_QEMU qemu-x86_64)
-if(HYDRORIDE_QEMU AND NOT HYDRORIDE_KERNEL_PATHS STREQUAL "native")
+if(HYDRORIDE_QEMU AND NOT HYDRORIDE_KERNEL_PATHS STREQUAL "native" AND NOT HYDRORIDE_SANITIZE)
   add_test(NAME kernel_qemu COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernel_qemu.sh $<TARGET_FILE:hydroride>
     ${PROJECT_SOURCE_DIR} ${HYDRORIDE_QEMU})
   set_tests_properties(kernel_qemu PROPERTIES LABELS kernel TIMEOUT 900)
