@@ -10,6 +10,11 @@
 
 namespace hydroride::detail {
 
+void DeferredPushes::flush() {
+  for (int n = 0; n < size_; ++n) counters_[n]->push(points_[n]);
+  size_ = 0;
+}
+
 double accumulate(Lane& lane, const std::array<double, 3>& body_acc, const CornerForces& f,
                   const WkFilter& wk, double dt, bool in_window) {
   const LaneConfig& c = lane.config;

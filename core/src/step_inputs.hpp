@@ -19,12 +19,26 @@
 #include "kernel_isa.hpp"
 
 namespace hydroride::detail {
-inline namespace HYDRORIDE_KERNEL_ISA {
 
+// The types are shared by every kernel path and the baseline code (control() takes a
+// Drive); the functions are each path's own (kernel_isa.hpp).
 // The shared drive: front-axle road position, speed, manoeuvre accelerations.
 struct Drive {
   double x_m, u_mps, ax_mps2, ay_mps2;
 };
+
+// The road under each corner at one stage time: height and vertical rate. A cache line.
+struct alignas(64) CornerRoad {
+  double height[kCorners], rate[kCorners];
+};
+
+struct StepInputs {
+  std::array<Drive, 4> drive;
+  CornerRoad road[4];
+};
+
+inline namespace HYDRORIDE_KERNEL_ISA {
+
 
 // Braking to a stop holds the truck still: once stopped, a braking demand no longer
 // decelerates the body (no speed change, no dive moment).
@@ -49,11 +63,6 @@ inline void advance_drive(const std::array<Drive, 4>& d, double dt, double& x, d
   u = std::max(0.0, u);
 }
 
-// The road under each corner at one stage time: height and vertical rate. A cache line.
-struct alignas(64) CornerRoad {
-  double height[kCorners], rate[kCorners];
-};
-
 // The road at a stage: the front axle at d.x_m, the rear one a wheelbase behind; the rate
 // is the slope times the speed.
 inline void road_at_stage(const RoadProfile& road, double wheelbase_m, const Drive& d, CornerRoad& out) {
@@ -68,11 +77,6 @@ inline void road_at_stage(const RoadProfile& road, double wheelbase_m, const Dri
   out.rate[rear_left] = rear.slope_left * d.u_mps;
   out.rate[rear_right] = rear.slope_right * d.u_mps;
 }
-
-struct StepInputs {
-  std::array<Drive, 4> drive;
-  CornerRoad road[4];
-};
 
 // The inputs of the step from t, with the drive at road position x and speed u.
 inline void step_inputs(const Scenario& scenario, double wheelbase_m, double t, double x, double u,
