@@ -29,6 +29,7 @@
 #include "hydroride/studies/study.hpp"
 #include "hydroride/studies/version.hpp"
 #include "hydroride/thread_team.hpp"
+#include "study_lookup.hpp"
 
 namespace hydroride::app {
 
@@ -251,7 +252,7 @@ command on DIR stops at once with exit code 2 and the pid that holds it.
 A scenario beyond what a run can do (dt_s < 1e-6 s, over 1e9 steps, a road over 1e8
 samples) is an input error; a run estimated at over a minute says so before it starts,
 and on a terminal shows its progress.)");
-  cmd->add_option("study", options->study, "Study file (TOML)")->required()->check(existing_file());
+  cmd->add_option("study", options->study, "Study file (TOML), or a shipped study's name")->required()->transform(study_file());
   cmd->add_option("--out", options->out, "Output directory (default: runs/simulate/<study name>)");
   cmd->add_option("--scenario", options->scenarios,
                   "Run only this scenario, or every member of this scenario set (repeatable). Default: "

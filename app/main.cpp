@@ -14,6 +14,7 @@
 #include "hydroride/cluster/launch.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/version.hpp"
+#include "hydroride/kernel_path.hpp"
 
 namespace {
 
@@ -99,6 +100,7 @@ int run_command_line(int argc, char** argv, hydroride::cluster::CellExecutor& ex
     return 0;
   }
   try {
+    hydroride::kernel_path();  // a bad HYDRORIDE_KERNEL is refused before any command starts
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     // Help and --version are "errors" with code 0 in CLI11: printed on stdout.
