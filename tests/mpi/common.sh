@@ -30,12 +30,12 @@ without_times() {
         -e 's/(replayed from evaluations\.csv\), )[0-9.]+ s\./\1<time>./' \
         -e 's/^(Speed of this session:).*/\1 <speed>/' "$file" ;;
     *.json)
-      # The version and commit that wrote a run are not its numbers; nor is the trade-off
+      # The version, commit and kernel path that wrote a run are not its numbers; nor is the trade-off
       # study's wall time.
       /usr/bin/python3 -c 'import json, sys
 d = json.load(open(sys.argv[1]))
 if isinstance(d, dict):
-    for key in ("version", "commit", "wall_s"):
+    for key in ("version", "commit", "kernel_path", "wall_s"):
         d.pop(key, None)
 print(json.dumps(d, indent=1))' "$file" ;;
     *)
