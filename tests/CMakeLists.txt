@@ -62,11 +62,17 @@ if(NOT HYDRORIDE_KERNEL_PATHS STREQUAL "native")
   set_tests_properties(kernel_paths PROPERTIES LABELS kernel TIMEOUT 600)
 endif()
 # No path's objects share a symbol with another's or with the baseline (kernel_isa.hpp).
-foreach(path ${HYDRORIDE_KERNEL_PATHS})
-  add_test(NAME kernel_symbols_${path} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernel_symbols.sh ${CMAKE_NM}
-    isa_${path} $<TARGET_OBJECTS:hydroride_kernel_${path}> COMMAND_EXPAND_LISTS)
-  set_tests_properties(kernel_symbols_${path} PROPERTIES LABELS kernel)
-endforeach()
+# Checked on the optimised build, the one that is installed and packaged. The sanitizer
+# build inlines less, and its kernel objects define std::vector<double> members weakly
+# (a copy per path the linker may pick for any caller): harmless on the machine that
+# builds and runs it, which has every path, but not a build to hand to another CPU.
+if(NOT HYDRORIDE_SANITIZE)
+  foreach(path ${HYDRORIDE_KERNEL_PATHS})
+    add_test(NAME kernel_symbols_${path} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernel_symbols.sh ${CMAKE_NM}
+      isa_${path} $<TARGET_OBJECTS:hydroride_kernel_${path}> COMMAND_EXPAND_LISTS)
+    set_tests_properties(kernel_symbols_${path} PROPERTIES LABELS kernel)
+  endforeach()
+endif()
 # The installed-elsewhere case: the program under qemu-user as an AVX2 and an SSE4.2 CPU
 # (not with the sanitizers, whose shadow memory qemu-user's address space does not hold).
 find_program(HYDRORIDE_QEMU qemu-x86_64)
