@@ -58,6 +58,7 @@ optimize::RunOptions driver_options(const OpenedStudyRun& run, const StudyRunOpt
   driver.resume = options.resume;
   driver.threads = options.threads;
   driver.progress = optimize::ProgressLine::stderr_is_terminal();
+  driver.budget = studies::RunBudget{options.budget};
   return driver;
 }
 

@@ -223,6 +223,51 @@ TEST_CASE("case 4: counts typed small that would grow without bound are refused 
   CHECK(fs::file_size(kDir / "fo" / "metrics.json") > 0);
 }
 
+TEST_CASE("case 4: a study driver checks its whole run before its first evaluation") {
+  // Each count is legal on its own (the readers bound them far higher); the run it makes
+  // is not, and the driver refuses before it writes its record.
+  const auto shipped = [](const std::string& name) {
+    return (fs::path(HYDRORIDE_SOURCE_DIR) / "studies" / (name + ".toml")).string();
+  };
+  struct Case {
+    std::string command, study, set, expected;
+  };
+  const Case cases[] = {
+      {"optimize", "full_design", "optimize.max_evaluations=10000000",
+       ": optimize, the whole run (1.4e+08 evaluations, estimated from the step counts): 7.04e+06 core-seconds, "
+       "past the budget of 8.64e+04 core-seconds (raise it with --budget 82)"},
+      {"pareto", "pareto_ride_attitude", "pareto.local.evaluations=1000000",
+       ": pareto, the whole run (1.46e+08 evaluations"},
+      {"sensitivity", "sensitivity_full_design", "sensitivity.sobol_samples=100000000",
+       ": sensitivity, the whole run (1.5e+09 evaluations"},
+      {"uncertainty", "uncertainty_full_design", "uncertainty.samples=100000000",
+       ": uncertainty, the whole run (1e+08 evaluations"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = kDir / ("whole_" + c.command);
+    fs::remove_all(out);
+    const Outcome refused = run_hydroride(c.command + " " + shipped(c.study) + " --set " + c.set + " --out " + out.string());
+    check_refused(refused, shipped(c.study) + c.expected);
+    CHECK_FALSE(fs::exists(out / "evaluations.csv"));
+  }
+}
+
+TEST_CASE("case 4 under ulimit -v 1 GB: each refusal comes before any large allocation") {
+  // Each run below would need 4 GB to 300 GB if it allocated on its counts first; with
+  // 1 GB of address space, a bad_alloc or a signal would show that it had.
+  const auto bounded = [](const std::string& arguments) { return shell("(ulimit -v 1000000; exec $H " + arguments + ")"); };
+  const std::string studies_dir = (fs::path(HYDRORIDE_SOURCE_DIR) / "studies").string();
+  check_refused(bounded("sensitivity " + studies_dir + "/sensitivity_full_design.toml --set "
+                        "sensitivity.sobol_samples=100000000 --out " + (kDir / "v_sens").string()),
+                "sensitivity, the whole run (1.5e+09 evaluations");
+  check_refused(bounded("simulate " + studies_dir + "/paper.toml --set 'scenario_set.class_c_roads.grid.seed=\"1..9000\"' "
+                        "--out " + (kDir / "v_paper").string()),
+                "4.26e+09 bytes of roads, past the budget");
+  const std::string signal = write_text(kDir, "v_bins.csv", "twist_load_N\n1\n3\n2\n");
+  check_refused(bounded("rainflow " + signal + " --range-bins 100000 --mean-bins 100000 --out " + (kDir / "v_bins").string()),
+                "3.2e+11 bytes, past the budget");
+}
+
 TEST_CASE("case 5: a study's name cannot choose where results go") {
   // Where the names would lead from kDir's results/optimize/: beside kDir, and into it.
   const std::string escape = "escape_" + kDir.filename().string();

@@ -64,4 +64,12 @@ void check_work(const std::string& what, const WorkEstimate& work, const RunBudg
                       budget);
 }
 
+void check_study_run(const std::string& what, double evaluations, double numbers_per_evaluation,
+                     const std::vector<Scenario>& scenarios, const RunBudget& budget) {
+  check_within_budget(what + " (" + text(evaluations) + " evaluations, estimated from the step counts)",
+                      estimate_work(scenarios, evaluations).core_s, budget.max_core_s(), "core-seconds", budget);
+  check_within_budget(what + " (the record of " + text(evaluations) + " evaluations)",
+                      evaluations * numbers_per_evaluation * 8.0, budget.max_table_bytes(), "bytes", budget);
+}
+
 }  // namespace hydroride::studies

@@ -1,7 +1,6 @@
 // The build with MPI. MPI starts only under a launcher (mpirun, srun, mpiexec), seen from
 // the variables it sets, so a plain `hydroride ...` pays nothing for the MPI build.
 #include <mpi.h>
-#include <omp.h>
 
 #include <cstdlib>
 #include <exception>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "hydroride/cluster/launch.hpp"
+#include "hydroride/thread_team.hpp"
 #include "mpi_executor.hpp"
 #include "worker.hpp"
 
@@ -52,7 +52,9 @@ int run_main(int argc, char** argv, CommandMain command_main) {
     MPI_Finalize();
     return 3;
   }
-  const int threads = omp_get_max_threads();
+  // The team a rank forms for `--threads 0` (OMP_NUM_THREADS or its cores), held to the
+  // machine's bound as every team is: what rank 0 plans its cells with.
+  const int threads = thread_team(0);
   std::vector<int> rank_threads(static_cast<std::size_t>(size));
   MPI_Gather(&threads, 1, MPI_INT, rank_threads.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
 

@@ -272,6 +272,24 @@ std::vector<int> feasible_front(const std::vector<EvaluatedPoint>& points) {
   return front;
 }
 
+double planned_evaluations(const ParetoMethodSettings& s) {
+  // The simplex lattice of H divisions over m objectives has C(H + m - 1, m - 1) points.
+  const auto lattice = [&](int divisions) {
+    double points = 1.0;
+    for (int j = 1; j < s.objectives; ++j) points = points * (divisions + j) / j;
+    return points;
+  };
+  const auto or_default = [&](int evaluations) { return evaluations > 0 ? evaluations : s.subproblem_evaluations; };
+  double total = s.screen_points;
+  if (s.weight_divisions > 0) total += lattice(s.weight_divisions) * or_default(s.weighted_evaluations);
+  if (s.epsilon_bounds > 0)
+    total += std::pow(s.epsilon_bounds, s.objectives - 1) * s.epsilon_sweeps * s.subproblem_evaluations;
+  if (s.chebyshev_divisions > 0)
+    total += lattice(s.chebyshev_divisions) * s.chebyshev_sweeps * or_default(s.chebyshev_evaluations);
+  if (s.end_evaluations > 0) total += static_cast<double>(s.objectives) * s.end_evaluations;
+  return total;
+}
+
 ParetoMethodResult run_pareto_method(const ParetoMethodSettings& settings, BatchObjectiveSource& source) {
   check_settings(settings);
   ParetoMethodResult result;

@@ -246,6 +246,13 @@ std::vector<std::string> marker_designs(const ParetoSpec& spec) {
 ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Study& study, const ParetoSpec& spec,
                      const RunOptions& options, cluster::CellExecutor& executor) {
   const DesignProblem problem(study, spec.design);
+  // The method's evaluations, and as many again for the peer (it runs at equal budget),
+  // checked against the budget before anything is written.
+  const double planned = planned_evaluations(spec.method) * (spec.peer.enabled ? 2.0 : 1.0);
+  studies::check_study_run(document.name() + ": pareto, the whole run", planned,
+                           static_cast<double>(spec.design.variables.size() +
+                                               problem.metric_names().size() * problem.scenarios().size()),
+                           problem.scenarios(), options.budget);
   std::vector<std::string> variable_names, objective_columns, constraint_names;
   for (const auto& v : spec.design.variables) variable_names.push_back(v.name);
   for (const auto& o : spec.objectives) objective_columns.push_back("obj_" + o.name);

@@ -206,6 +206,16 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
                              const OptimizeSpec& spec, const RunOptions& options, cluster::CellExecutor& executor) {
   const double cpu_start_s = process_cpu_time_s();
   const DesignProblem problem(study, spec);
+  // The whole run's evaluations, checked against the budget before anything is written.
+  const auto plan = plan_searches(spec.settings, problem.unit_of_values(spec.start));
+  long budget = 0;
+  const bool polish = spec.settings.local != "none";
+  for (std::size_t k = 0; k < plan.size(); ++k)
+    budget += spec.settings.max_evaluations + (polish ? spec.settings.local_evaluations : 0);
+  studies::check_study_run(document.name() + ": optimize, the whole run", static_cast<double>(budget),
+                           static_cast<double>(spec.variables.size() +
+                                               problem.metric_names().size() * problem.scenarios().size()),
+                           problem.scenarios(), options.budget);
   std::vector<std::string> variable_names, constraint_names;
   for (const auto& v : spec.variables) variable_names.push_back(v.name);
   for (const auto& c : spec.constraints) constraint_names.push_back(c.name);
@@ -222,11 +232,6 @@ OptimizeRun run_optimization(const studies::StudyDocument& document, const studi
     row.score = scorer->score(row.result);
   });
 
-  const auto plan = plan_searches(spec.settings, problem.unit_of_values(spec.start));
-  long budget = 0;
-  const bool polish = spec.settings.local != "none";
-  for (std::size_t k = 0; k < plan.size(); ++k)
-    budget += spec.settings.max_evaluations + (polish ? spec.settings.local_evaluations : 0);
   RunContext run(logged, spec.settings, options.progress, budget);
 
   // The reference designs: search -1, one batch, the reference first.

@@ -65,6 +65,14 @@ SensitivityRun run_sensitivity(const studies::StudyDocument& document, const stu
   run.scenarios = model.problem().scenario_names();
   for (const auto& o : run.spec.outputs) run.outputs.push_back(output_name(o));
   options.batch = run.spec.batch;
+  // Morris: r (d + 1) samples; Sobol: N (d + 2); checked before a design is drawn.
+  const double d = static_cast<double>(run.inputs.size());
+  const double samples = (run.spec.morris ? run.spec.morris_settings.trajectories * (d + 1.0) : 0.0) +
+                         (run.spec.sobol ? run.spec.sobol_settings.base_samples * (d + 2.0) : 0.0);
+  const DesignProblem& problem = model.problem();
+  studies::check_study_run(document.name() + ": sensitivity, the whole run", samples,
+                           d + static_cast<double>(problem.metric_names().size() * problem.scenarios().size()),
+                           problem.scenarios(), options.budget);
   SampleRecorder recorder(options, document, "sensitivity", model, run.spec.outputs);
   const OT::Distribution inputs = model.input_distribution();
 

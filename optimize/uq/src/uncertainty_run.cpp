@@ -89,6 +89,13 @@ UncertaintyRun run_uncertainty(const std::vector<DesignUnderStudy>& designs, Sam
   for (const auto& o : run.spec.outputs) run.outputs.push_back(output_name(o));
   for (const auto& e : run.spec.events) run.events.push_back(e.name);
   options.batch = run.spec.batch;
+  // Every design on every sample, checked before the sample is drawn.
+  const DesignProblem& problem = model.problem();
+  studies::check_study_run(first.document->name() + ": uncertainty, the whole run",
+                           static_cast<double>(run.spec.samples) * static_cast<double>(models.size()),
+                           static_cast<double>(run.inputs.size() +
+                                               problem.metric_names().size() * problem.scenarios().size()),
+                           problem.scenarios(), options.budget);
 
   const OT::Sample sample =
       propagation_sample(model.input_distribution(), run.spec.samples, run.spec.latin_hypercube, run.spec.seed);

@@ -27,8 +27,9 @@ struct RunBudget {
   // Core-seconds of simulation estimated from the step counts (scenario_limits.hpp's
   // per-step costs): 24 hours of one core.
   double max_core_s() const { return 86400.0 * scale; }
-  // Bytes of a table a command builds from counts typed on its command line (rainflow's
-  // matrix of range x mean bins, 8 bytes a cell).
+  // Bytes of a table a command builds from counts it was given (rainflow's matrix of
+  // range x mean bins; a study's record of its evaluations, its sample designs), 8 bytes
+  // a number.
   double max_table_bytes() const { return 1.0 * (1 << 30) * scale; }
 };
 
@@ -58,5 +59,14 @@ WorkEstimate estimate_work(const std::vector<Scenario>& scenarios, double candid
 // Throws InputError "<what>: ..." (check_within_budget) when `work` has more cells or
 // core-seconds than `budget` allows.
 void check_work(const std::string& what, const WorkEstimate& work, const RunBudget& budget);
+
+// What a whole study run asks for, estimated from its counts once its driver has read
+// them (an evaluation: one candidate on every scenario of `scenarios`):
+//   core-seconds = evaluations x estimate_work(scenarios, evaluations) per candidate,
+//   bytes        = evaluations x numbers_per_evaluation x 8 (what the run keeps of each).
+// Throws InputError "<what>: ..." (check_within_budget) past max_core_s() or
+// max_table_bytes(). A spectral study is costed as its time-domain runs: an upper bound.
+void check_study_run(const std::string& what, double evaluations, double numbers_per_evaluation,
+                     const std::vector<Scenario>& scenarios, const RunBudget& budget);
 
 }  // namespace hydroride::studies

@@ -9,17 +9,20 @@
 #include <vector>
 
 #include "hydroride/optimize/common/evaluation_log.hpp"
+#include "hydroride/studies/run_budget.hpp"
 #include "hydroride/studies/study_document.hpp"
 
 namespace hydroride::optimize {
 
 // How a resumable driver runs: where, whether it continues a killed run, on how many
-// threads per process, and whether it draws a progress line.
+// threads per process, whether it draws a progress line, and the budget its whole run is
+// checked against once the driver has read its counts (studies::check_study_run).
 struct RunOptions {
   std::filesystem::path out;  // DIR
   bool resume = false;        // continue DIR/evaluations.csv; else it must not exist
   int threads = 0;            // <= 0: all cores
   bool progress = false;      // draw a progress line on stderr
+  studies::RunBudget budget;
 };
 
 }  // namespace hydroride::optimize

@@ -121,6 +121,10 @@ struct ParetoMethodResult {
 // settings; rethrows what the source threw.
 ParetoMethodResult run_pareto_method(const ParetoMethodSettings& settings, BatchObjectiveSource& source);
 
+// The evaluations run_pareto_method may spend with `settings`: every stage's subproblems
+// times their budgets, plus the screen (in doubles: a budget is checked before it runs).
+double planned_evaluations(const ParetoMethodSettings& settings);
+
 // Indices of the feasible points no other feasible point dominates (exact duplicates:
 // the first one), ordered by the first objective then the next.
 std::vector<int> feasible_front(const std::vector<EvaluatedPoint>& points);
