@@ -53,5 +53,5 @@ target_link_libraries(hydroride_optimize INTERFACE hydroride_optimize_common hyd
   hydroride_optimize_pareto hydroride_optimize_fit)
 
 # uq/: `hydroride sensitivity` and `uncertainty` on OpenTURNS (hydroride_uq, not part of
-# hydroride_optimize: only the app and its tests link OpenTURNS).
+# hydroride_optimize: only the app, the Python module and their tests link OpenTURNS).
 add_subdirectory(uq)

@@ -19,13 +19,13 @@ endif()
 
 # The libraries go into a shared object: position-independent code (the same arithmetic,
 # so the same bits as the command line's).
-set_target_properties(hydroride_core hydroride_cluster hydroride_studies hydroride_optimize_common
+set_target_properties(hydroride_core hydroride_cluster hydroride_studies hydroride_optimize_common hydroride_uq
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(hydroride_python_facade STATIC study_facade.cpp)
+add_library(hydroride_python_facade STATIC study_facade.cpp study_samples.cpp)
 set_target_properties(hydroride_python_facade PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(hydroride_python_facade PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hydroride_python_facade PUBLIC hydroride_optimize_common hydroride_studies)
+target_link_libraries(hydroride_python_facade PUBLIC hydroride_optimize_common hydroride_uq hydroride_studies)
 
 pybind11_add_module(hydroride_python MODULE hydroride_module.cpp)
 target_link_libraries(hydroride_python PRIVATE hydroride_python_facade)

@@ -100,7 +100,8 @@ py::array object_array(const std::vector<std::string>& values, py::ssize_t rows,
 
 // X as an n x d row-major vector, with a ValueError for anything that is not a 2-D
 // array of numbers (NaN and bounds are checked by the facade, naming the cell).
-std::vector<double> matrix_of(const py::object& X, int columns, py::ssize_t& rows) {
+std::vector<double> matrix_of(const py::object& X, int columns, py::ssize_t& rows,
+                              const char* column = "design variable") {
   py::module_ np = py::module_::import("numpy");
   py::array array;
   try {
@@ -122,7 +123,7 @@ std::vector<double> matrix_of(const py::object& X, int columns, py::ssize_t& row
   std::vector<double> values(c_array.data(), c_array.data() + rows * cols);
   if (cols != columns)
     throw py::value_error("X has shape (" + std::to_string(rows) + ", " + std::to_string(cols) + "): expected " +
-                          std::to_string(columns) + " columns, one per design variable");
+                          std::to_string(columns) + " columns, one per " + column);
   return values;
 }
 
@@ -136,6 +137,8 @@ struct Result {
   py::object objective = py::none(), constraints = py::none(), feasible = py::none(), ran = py::none(),
              violation = py::none();
   std::vector<std::string> constraint_names;
+  py::object outputs = py::none();
+  std::vector<std::string> output_names;
 
   py::array_t<double> metric(const std::string& name) const {
     for (std::size_t i = 0; i < metric_names.size(); ++i) {
@@ -173,6 +176,10 @@ Result result_of(const Evaluation& e) {
     r.feasible = feasible;
     r.ran = ran;
   }
+  if (!e.output_names.empty()) {
+    r.output_names = e.output_names;
+    r.outputs = array_of(e.outputs, {n, static_cast<py::ssize_t>(e.output_names.size())});
+  }
   return r;
 }
 
@@ -209,6 +216,25 @@ Result evaluate(const StudyFacade& study, const py::object& X, const py::object&
     py::gil_scoped_release release;
     e = study.evaluate_designs(values, static_cast<int>(rows), d, threads,
                                hydroride::studies::RunBudget{budget, "budget="});
+  }
+  return result_of(e);
+}
+
+Result evaluate_samples(const StudyFacade& study, const py::object& X, int threads, double budget) {
+  hydroride::check_thread_count(threads, "threads");
+  hydroride::studies::check_budget_scale(budget, "budget");
+  const int d = static_cast<int>(study.sample_input_names().size());
+  if (d == 0)
+    throw py::value_error(study.path() + ": the study has no [optimize] and [uncertain.<name>] tables, so no "
+                          "samples to evaluate (a sensitivity or uncertainty study has them)");
+  py::ssize_t rows = 0;
+  const std::vector<double> values = matrix_of(X, d, rows, "sample input (Study.sample_inputs)");
+  if (rows > std::numeric_limits<int>::max())
+    throw py::value_error("X has " + std::to_string(rows) + " rows: more than a batch can hold");
+  Evaluation e;
+  {
+    py::gil_scoped_release release;
+    e = study.evaluate_samples(values, static_cast<int>(rows), d, threads, hydroride::studies::RunBudget{budget, "budget="});
   }
   return result_of(e);
 }
@@ -480,6 +506,11 @@ For designs of a study with an [objective] (else None):
                     "bool array per candidate: ran ok on every scenario (None unscored).")
       .def_readonly("violation", &Result::violation,
                     "float64 array per candidate: the sum of the positive constraint values (None unscored).")
+      .def_readonly("outputs", &Result::outputs,
+                    "float64 array, samples x outputs: the analysis' outputs (Study.evaluate_samples only, "
+                    "else None).")
+      .def_readonly("output_names", &Result::output_names,
+                    "The outputs' names (the obj_<name> columns of that command's evaluations.csv).")
       .def("metric", &Result::metric, py::arg("name"),
            "One metric over the batch: a candidates x scenarios float64 array.")
       .def("__repr__", [](const Result& r) {
@@ -565,6 +596,25 @@ budget: the factor on the work limits (docs/limits.md): a batch estimated past t
 Raises ValueError for an X that is not n x d, or holds a NaN or a value outside its
 variable's bounds (naming the row and the variable), or for X on a study without design
 variables.
+)doc")
+      .def_property_readonly("sample_inputs", &StudyFacade::sample_input_names,
+                             "The inputs of a sensitivity or uncertainty study's samples, in the order of "
+                             "evaluate_samples' columns: the design variables (as unit coordinates) when the "
+                             "analysis varies them, then each [uncertain.<name>]; [] for another study.")
+      .def("evaluate_samples", &evaluate_samples, py::arg("X"), py::kw_only(), py::arg("threads") = 0,
+           py::arg("budget") = 1.0, R"doc(Evaluate samples of a sensitivity or uncertainty study.
+
+evaluate_samples(X)    X: n x len(Study.sample_inputs) array, each row a sample exactly as
+                       `hydroride sensitivity` or `hydroride uncertainty` records it in
+                       evaluations.csv: the design variables as their unit coordinate in
+                       [0, 1] (a log variable evenly in log) when the analysis varies them,
+                       then each uncertain parameter's value. Each row runs on the study's
+                       [optimize] scenarios; returns an Evaluation whose metrics, status and
+                       outputs (the obj_<output> columns) are that file's, bit for bit.
+
+threads, budget: as evaluate(). Raises ValueError for an X that is not n x d, or holds a
+value outside its input's range (naming the row and the input), or on a study without
+[uncertain.<name>] tables.
 )doc")
       .def("simulate", &simulate, py::arg("design") = py::none(), py::kw_only(), py::arg("scenario") = py::none(),
            py::arg("controller") = py::none(), py::arg("record_every") = 1, R"doc(One run's time series.

@@ -14,16 +14,11 @@
 #include "hydroride/evaluate.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/common/spectral_evaluator.hpp"
+#include "number_text.hpp"
 
 namespace hydroride::python {
 
 namespace {
-
-std::string number_text(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
 
 // Per-cell results of every candidate on every scenario, in the flat layout of
 // Evaluation.
@@ -119,6 +114,7 @@ StudyFacade::StudyFacade(const std::string& path, const std::vector<std::string>
   if (document.root().contains("optimize")) {
     spec_ = std::make_unique<optimize::OptimizeSpec>(optimize::read_optimize_spec(document, study_));
     problem_ = std::make_unique<optimize::DesignProblem>(study_, *spec_);
+    if (document.root().contains("uncertain")) samples_ = std::make_unique<StudySamples>(document, study_, *spec_);
   }
 }
 
@@ -227,6 +223,24 @@ Evaluation StudyFacade::evaluate_designs(const std::vector<double>& values, int 
     e.ran.push_back(s.ran);
     e.violation.push_back(s.violation);
   }
+  return e;
+}
+
+std::vector<std::string> StudyFacade::sample_input_names() const {
+  return samples_ ? samples_->input_names() : std::vector<std::string>{};
+}
+
+Evaluation StudyFacade::evaluate_samples(const std::vector<double>& values, int rows, int columns, int threads,
+                                         const studies::RunBudget& budget) const {
+  if (!samples_)
+    throw InputError(path_ + ": the study has no [optimize] and [uncertain.<name>] tables, so no samples to "
+                     "evaluate (a sensitivity or uncertainty study has them)");
+  const StudySamples::Answers answers = samples_->evaluate(values, rows, columns, threads, budget);
+  const optimize::DesignProblem& problem = samples_->problem();
+  Evaluation e = evaluation_of(cells_of(answers.points, problem.scenarios().size()), rows, problem.scenario_names(),
+                               problem.metric_names());
+  e.output_names = samples_->output_names();
+  e.outputs = answers.outputs;
   return e;
 }
 

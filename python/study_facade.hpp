@@ -4,12 +4,14 @@
 // and its .cpp only, and so that a C++ program (python/bench_evaluate.cpp) can run the
 // very batch the module runs.
 //
-// Two kinds of batch:
+// Three kinds of batch:
 //   - designs: a study with an [optimize] table (and its [design.<name>] tables, as
 //     `hydroride optimize` reads them): each row of X sets the design variables on the
 //     designed controller's candidate, run on the [optimize] scenarios, scored by the
 //     [objective] and [[constraint]] tables against the reference, exactly as the
 //     optimiser scores a point (the same numbers as evaluations.csv);
+//   - samples: a sensitivity or uncertainty study's rows of inputs (study_samples.hpp),
+//     the same numbers as that command's evaluations.csv;
 //   - controllers: each controller of the study on the study's truck, on every scenario
 //     of the study (the same numbers as `hydroride simulate`'s metrics.json).
 #pragma once
@@ -24,6 +26,7 @@
 #include "hydroride/optimize/common/score.hpp"
 #include "hydroride/simulate.hpp"
 #include "hydroride/studies/study.hpp"
+#include "study_samples.hpp"
 
 namespace hydroride::python {
 
@@ -50,6 +53,9 @@ struct Evaluation {
   std::vector<double> constraints;  // [candidate][constraint], <= 0 holds
   std::vector<char> feasible, ran;  // [candidate]
   std::vector<double> violation;    // [candidate]
+  // Samples of a sensitivity or uncertainty study only (else empty):
+  std::vector<std::string> output_names;
+  std::vector<double> outputs;  // [candidate][output]; NaN unless the sample ran
 };
 
 class StudyFacade {
@@ -78,6 +84,13 @@ class StudyFacade {
   // and the memory of its candidates and cells) before any of it is built.
   Evaluation evaluate_designs(const std::vector<double>& values, int rows, int columns, int threads,
                               const studies::RunBudget& budget = {}) const;
+  // The inputs of the study's samples (StudySamples: design unit coordinates, then the
+  // uncertain parameters), empty unless it has [optimize] and [uncertain.<name>] tables.
+  std::vector<std::string> sample_input_names() const;
+  // Rows of samples exactly as `hydroride sensitivity` / `uncertainty` record them in
+  // evaluations.csv: their metrics and the analysis' outputs. InputError without samples.
+  Evaluation evaluate_samples(const std::vector<double>& values, int rows, int columns, int threads,
+                              const studies::RunBudget& budget = {}) const;
   // Each named controller (empty: all of the study's) on every scenario of the study.
   Evaluation evaluate_controllers(const std::vector<std::string>& controllers, int threads) const;
 
@@ -98,6 +111,7 @@ class StudyFacade {
   studies::Study study_;
   std::unique_ptr<optimize::OptimizeSpec> spec_;
   std::unique_ptr<optimize::DesignProblem> problem_;
+  std::unique_ptr<StudySamples> samples_;  // a study with [uncertain.<name>] tables
   // The reference design is evaluated once, on first use.
   mutable std::once_flag scorer_once_;
   mutable std::unique_ptr<optimize::Scorer> scorer_;

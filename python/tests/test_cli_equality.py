@@ -5,7 +5,10 @@
 - every design `hydroride optimize` logs in evaluations.csv (17 significant digits, so the
   values read back are the ones it ran) against the same designs through Python: metrics,
   status, objective, constraints and feasibility; on a test study and on every shipped
-  design study, the spectral screen among them.
+  design study, the spectral screen among them;
+- every sample `hydroride sensitivity` and `hydroride uncertainty` log against
+  Study.evaluate_samples on the same rows: metrics, status and outputs, on the shipped
+  sensitivity and uncertainty studies.
 """
 import csv
 import math
@@ -123,6 +126,50 @@ class ShippedStudies(unittest.TestCase):
         self.check("full_design")
 
 
+class ShippedSampleStudies(unittest.TestCase):
+    def test_sensitivity_full_design(self):
+        # Short designs of both methods (a sample's numbers do not depend on how many
+        # others were drawn): 2 x 14 Morris rows and 16 x 15 Sobol rows.
+        checked = assert_samples_equal_log(self, "sensitivity", "sensitivity_full_design",
+                                           {"sensitivity.morris_trajectories": 2, "sensitivity.sobol_samples": 16})
+        self.assertEqual(checked, 2 * 14 + 16 * 15)
+
+    def test_uncertainty_full_design(self):
+        checked = assert_samples_equal_log(self, "uncertainty", "uncertainty_full_design", {"uncertainty.samples": 20})
+        self.assertEqual(checked, 20)
+
+
+def assert_samples_equal_log(test, command, name, sets):
+    """Runs `hydroride <command>` on the shipped study and evaluates every sample it logged
+    through Study.evaluate_samples: outputs, status and metrics bit for bit. Returns the
+    number of samples compared."""
+    study_path = source("studies", name + ".toml")
+    out = scratch(command + "_" + name)
+    cli(command, study_path, "--out", out, *set_args(sets))
+    with open(os.path.join(out, "evaluations.csv")) as f:
+        rows = [r for r in csv.DictReader(f)]
+    study = hydroride.Study(study_path, sets=sets)
+    inputs = study.sample_inputs
+    test.assertGreater(len(inputs), 0)
+    result = study.evaluate_samples(np.array([[float(r[name]) for name in inputs] for r in rows]))
+    test.assertEqual(result.scenario_names, study.design_scenarios)
+    for k, r in enumerate(rows):
+        test.assertEqual(all(result.status[k] == "ok"), r["status"] == "ok", "status of row %d" % k)
+        for o, output in enumerate(result.output_names):
+            test.assertTrue(same_bits(result.outputs[k, o], logged_number(r["obj_" + output])),
+                            "%s row %d %s: %r != %r" % (name, k, output, result.outputs[k, o], r["obj_" + output]))
+        for s, scenario in enumerate(result.scenario_names):
+            for m, metric in enumerate(result.metric_names):
+                test.assertTrue(same_bits(result.metrics[k, s, m], logged_number(r["%s.%s" % (scenario, metric)])),
+                                "%s row %d %s %s" % (name, k, scenario, metric))
+    return len(rows)
+
+
+def logged_number(text):
+    """A number of evaluations.csv: empty (or nan) where the run gave none."""
+    return float(text) if text not in ("", "nan") else math.nan
+
+
 def assert_evaluate_equals_log(test, study_path, sets):
     """Runs `hydroride optimize` on the study and evaluates every design it logged through
     Study.evaluate: metrics, status, objective, constraints and feasibility bit for bit.
@@ -148,8 +195,7 @@ def assert_evaluate_equals_log(test, study_path, sets):
         test.assertEqual(all(result.status[k] == "ok"), r["status"] == "ok")
         for s, scenario in enumerate(result.scenario_names):
             for m, metric in enumerate(result.metric_names):
-                logged = r["%s.%s" % (scenario, metric)]
-                value = float(logged) if logged not in ("", "nan") else math.nan
+                value = logged_number(r["%s.%s" % (scenario, metric)])
                 test.assertTrue(same_bits(result.metrics[k, s, m], value),
                                 "%s row %d %s %s: %r != %r" % (study_path, k, scenario, metric,
                                                                result.metrics[k, s, m], value))

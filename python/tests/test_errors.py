@@ -77,6 +77,22 @@ class DesignErrors(unittest.TestCase):
             hydroride.Study(PAPER).evaluate(np.ones((1, 2)))
         self.assertIn("no [optimize] table", str(raised.exception))
 
+    def test_samples_errors(self):
+        uq = hydroride.Study(source("studies", "uncertainty_full_design.toml"))
+        for X, fragments in [
+                (np.ones((1, 4)), ["shape (1, 4)", "expected 3 columns, one per sample input"]),
+                (np.array([[250.0, 1.0, 1.0]]), ["X[0, 0] (gas_temperature) = 250", "[283, 318]"]),
+                (np.array([[293.0, np.nan, 1.0]]), ["X[0, 1] (payload) = nan", "finite"])]:
+            with self.assertRaises(ValueError) as raised:
+                uq.evaluate_samples(X)
+            message = str(raised.exception)
+            self.assertNotIn("\n", message)
+            for fragment in fragments:
+                self.assertIn(fragment, message)
+        with self.assertRaises(ValueError) as raised:
+            hydroride.Study(PAPER).evaluate_samples(np.ones((1, 1)))
+        self.assertIn("no [optimize] and [uncertain.<name>] tables", str(raised.exception))
+
     def test_simulate_errors(self):
         with self.assertRaises(ValueError) as raised:
             self.study.simulate(scenario="no_such_scenario")
