@@ -9,6 +9,7 @@
 
 #include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/cluster/codec.hpp"
+#include "hydroride/spectral_run.hpp"
 #include "sim_fixtures.hpp"
 
 namespace {
@@ -146,4 +147,60 @@ TEST_CASE("cells cover every candidate on every scenario once, in order") {
     }
     for (const int times : covered) CHECK(times == 1);
   }
+}
+
+TEST_CASE("a road spectrum round-trips, and spectral cells are spectral_run's whatever the thread count") {
+  RoadSpectrum road;
+  road.params.road_class = 'D';
+  road.params.level = RoadLevel::upper;
+  road.params.coherence_k = 0.375;
+  road.params.harmonics = 3;
+  road.params.noise_track_correlation = 0.25;
+  road.filtered_noise = true;
+  road.dx_m = 0.03125;
+  road.tyre_envelope_m = 0.2;
+  ByteWriter out;
+  cluster::encode(out, road);
+  ByteReader in(out.bytes());
+  const RoadSpectrum back = cluster::decode_road_spectrum(in);
+  CHECK(in.done());
+  ByteWriter again;
+  cluster::encode(again, back);
+  CHECK(again.bytes() == out.bytes());
+  CHECK(back.params.road_class == 'D');
+  CHECK(back.params.level == RoadLevel::upper);
+  CHECK(back.filtered_noise);
+
+  // Two scenarios alike but for their seed: only the spectrum given sets the road.
+  const std::vector<Scenario> scenarios = {fixtures::iso_scenario('C', 13.9, 1.5, 0.5, 1),
+                                           fixtures::iso_scenario('C', 13.9, 1.5, 0.5, 2)};
+  RoadSpectrum plain;
+  RoadSpectrum rough = plain;
+  rough.params.road_class = 'D';
+  const std::vector<RoadSpectrum> spectra = {plain, rough};
+  std::vector<Candidate> candidates;
+  for (int k = 0; k < 5; ++k) {
+    Candidate c{fixtures::reference_truck(), fixtures::controller(k % 2 ? ControlLaw::skyhook : ControlLaw::passive)};
+    c.controller.passive_opening = 0.2 + 0.1 * k;
+    candidates.push_back(c);
+  }
+  candidates[3].truck.strut_front.precharge_Pa = 1.0e5;  // cannot stand: infeasible
+  cluster::LocalExecutor executor;
+  for (const int threads : {1, 2}) {
+    INFO("threads " << threads);
+    const cluster::RunGrid grid = executor.run_spectral(scenarios, spectra, candidates, threads);
+    REQUIRE(grid.size() == scenarios.size());
+    for (std::size_t s = 0; s < scenarios.size(); ++s) {
+      for (std::size_t c = 0; c < candidates.size(); ++c)
+        require_identical(grid[s][c], spectral_run(scenarios[s], spectra[s], candidates[c]));
+    }
+    CHECK(grid[0][3].status == RunStatus::infeasible);
+    CHECK(grid[0][0].status == RunStatus::ok);
+  }
+  // Class D has 4 times class C's PSD: about twice the heave, so each cell had its own
+  // spectrum.
+  const auto heave = [](const RunResult& r) { return r.metric("rms_heave_acc_mps2"); };
+  const cluster::RunGrid grid = executor.run_spectral(scenarios, spectra, candidates, 2);
+  CHECK(heave(grid[1][0]) > 1.5 * heave(grid[0][0]));
+  CHECK_THROWS_AS(executor.run_spectral(scenarios, {plain}, candidates, 1), std::invalid_argument);
 }

@@ -1,11 +1,13 @@
 // The cell plan and the local executor (the OpenMP cell loop).
 #include "hydroride/cluster/cell_executor.hpp"
+#include "hydroride/spectral_run.hpp"
 #include "hydroride/thread_team.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <exception>
+#include <stdexcept>
 
 namespace hydroride::cluster {
 
@@ -26,8 +28,25 @@ std::vector<Cell> plan_cells(int scenarios, int candidates, int cell_size) {
   return cells;
 }
 
+std::vector<RunResult> run_cell(const Scenario& scenario, const RoadSpectrum* spectrum,
+                                const std::vector<Candidate>& block, int threads) {
+  return spectrum ? spectral_batch(scenario, *spectrum, block, threads) : simulate_batch(scenario, block, threads);
+}
+
 RunGrid LocalExecutor::run(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
                            int threads) {
+  return run_grid(scenarios, nullptr, candidates, threads);
+}
+
+RunGrid LocalExecutor::run_spectral(const std::vector<Scenario>& scenarios, const std::vector<RoadSpectrum>& spectra,
+                                    const std::vector<Candidate>& candidates, int threads) {
+  if (spectra.size() != scenarios.size())
+    throw std::invalid_argument("LocalExecutor::run_spectral: one road spectrum per scenario");
+  return run_grid(scenarios, &spectra, candidates, threads);
+}
+
+RunGrid LocalExecutor::run_grid(const std::vector<Scenario>& scenarios, const std::vector<RoadSpectrum>* spectra,
+                                const std::vector<Candidate>& candidates, int threads) {
   const int scenario_count = static_cast<int>(scenarios.size());
   const int n = static_cast<int>(candidates.size());
   const int team = thread_team(threads);
@@ -42,7 +61,8 @@ RunGrid LocalExecutor::run(const std::vector<Scenario>& scenarios, const std::ve
       const Cell& cell = cells[k];
       const std::vector<Candidate> block(candidates.begin() + cell.first,
                                          candidates.begin() + cell.first + cell.count);
-      auto results = simulate_batch(scenarios[cell.scenario], block, 1);
+      const RoadSpectrum* spectrum = spectra ? &(*spectra)[cell.scenario] : nullptr;
+      auto results = run_cell(scenarios[cell.scenario], spectrum, block, 1);
       std::move(results.begin(), results.end(), grid[cell.scenario].begin() + cell.first);
     } catch (...) {
       errors[k] = std::current_exception();

@@ -239,6 +239,15 @@ Manoeuvre decode_manoeuvre(ByteReader& in) {
   return m;
 }
 
+// ---- The road spectrum of a spectral cell.
+
+HYDRORIDE_CODEC_SIZE(Iso8608Params, 64);
+HYDRORIDE_CODEC_SIZE(RoadSpectrum, 88);
+[[maybe_unused]] void spectrum_field_count(const RoadSpectrum& r) {
+  [[maybe_unused]] const auto& [params, filtered_noise, dx_m, envelope_m] = r;
+  [[maybe_unused]] const auto& [c, level, n_min, n_max, w, k, width, harmonics, rho] = r.params;
+}
+
 // ---- The result.
 
 HYDRORIDE_CODEC_SIZE(RunResult, 64);
@@ -301,6 +310,34 @@ Scenario decode_scenario(ByteReader& in) {
   road->z_right_m = in.f64s();
   s.road = std::move(road);
   return s;
+}
+
+void encode(ByteWriter& out, const RoadSpectrum& r) {
+  const Iso8608Params& p = r.params;
+  out.i32(p.road_class);
+  put_enum(out, p.level);
+  for (const double v : {p.n_min_cycles_per_m, p.n_max_cycles_per_m, p.waviness, p.coherence_k, p.track_width_m})
+    out.f64(v);
+  out.i32(p.harmonics);
+  out.f64(p.noise_track_correlation);
+  out.i32(r.filtered_noise ? 1 : 0);
+  out.f64(r.dx_m);
+  out.f64(r.tyre_envelope_m);
+}
+
+RoadSpectrum decode_road_spectrum(ByteReader& in) {
+  RoadSpectrum r;
+  Iso8608Params& p = r.params;
+  p.road_class = static_cast<char>(in.i32());
+  p.level = get_enum(in, RoadLevel::upper);
+  for (double* v : {&p.n_min_cycles_per_m, &p.n_max_cycles_per_m, &p.waviness, &p.coherence_k, &p.track_width_m})
+    *v = in.f64();
+  p.harmonics = in.i32();
+  p.noise_track_correlation = in.f64();
+  r.filtered_noise = in.i32() != 0;
+  r.dx_m = in.f64();
+  r.tyre_envelope_m = in.f64();
+  return r;
 }
 
 void encode(ByteWriter& out, const RunResult& r) {

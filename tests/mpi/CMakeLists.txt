@@ -5,22 +5,27 @@ find_program(HYDRORIDE_MPIRUN NAMES mpirun mpiexec REQUIRED)
 set(HYDRORIDE_MPI_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
 set(HYDRORIDE_TINY_STUDY ${CMAKE_CURRENT_SOURCE_DIR}/tiny_study.toml)
 
-# One command of a study, alone and under `mpirun -np 2` and `-np 3`: the same files.
-function(hydroride_mpi_same_outputs command study)
+# One command of a study, alone and under `mpirun -np 2` and `-np 3`: the same files,
+# with cells run on the other ranks. Tests mpi_<name>_np2 and _np3.
+function(hydroride_mpi_same_outputs name command study)
   foreach(np 2 3)
-    add_test(NAME mpi_${command}_np${np}
+    add_test(NAME mpi_${name}_np${np}
       COMMAND ${HYDRORIDE_MPI_TESTS}/same_outputs.sh $<TARGET_FILE:hydroride> ${np} ${command} ${study} ${ARGN})
-    set_tests_properties(mpi_${command}_np${np} PROPERTIES LABELS mpi TIMEOUT 600)
+    set_tests_properties(mpi_${name}_np${np} PROPERTIES LABELS mpi TIMEOUT 600)
   endforeach()
 endfunction()
 
-hydroride_mpi_same_outputs(simulate ${HYDRORIDE_TINY_STUDY})
-hydroride_mpi_same_outputs(optimize ${HYDRORIDE_TINY_STUDY})
-hydroride_mpi_same_outputs(pareto ${HYDRORIDE_TINY_STUDY})
+hydroride_mpi_same_outputs(simulate simulate ${HYDRORIDE_TINY_STUDY})
+hydroride_mpi_same_outputs(optimize optimize ${HYDRORIDE_TINY_STUDY})
+hydroride_mpi_same_outputs(pareto pareto ${HYDRORIDE_TINY_STUDY})
 # Sobol and Morris, and propagation, on a 3 s road: the same indices and moments.
 set(HYDRORIDE_TINY_UQ_STUDY ${CMAKE_CURRENT_SOURCE_DIR}/tiny_uq_study.toml)
-hydroride_mpi_same_outputs(sensitivity ${HYDRORIDE_TINY_UQ_STUDY})
-hydroride_mpi_same_outputs(uncertainty ${HYDRORIDE_TINY_UQ_STUDY})
+hydroride_mpi_same_outputs(sensitivity sensitivity ${HYDRORIDE_TINY_UQ_STUDY})
+hydroride_mpi_same_outputs(uncertainty uncertainty ${HYDRORIDE_TINY_UQ_STUDY})
+# A spectral study: its cells are the linear model's, spread over the ranks like the
+# simulator's (the shipped screen, 898 designs on 3 scenarios, with the time-domain
+# confirmation of its best designs).
+hydroride_mpi_same_outputs(screen_spectral optimize ${PROJECT_SOURCE_DIR}/studies/screen_spectral.toml)
 
 foreach(np 2 3)
   add_test(NAME mpi_bad_study_np${np} COMMAND ${HYDRORIDE_MPI_TESTS}/bad_study.sh $<TARGET_FILE:hydroride> ${np})

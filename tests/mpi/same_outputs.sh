@@ -14,6 +14,8 @@ timeout 300 "${MPIRUN[@]}" -np "$NP" "$HYDRORIDE" "$COMMAND" "$STUDY" --out "$WO
   >"$WORK/mpi.log" 2>&1 || { cat "$WORK/mpi.log" >&2; fail "the run under mpirun -np $NP failed"; }
 grep -q "hydroride: cluster: $NP ranks" "$WORK/mpi.log" ||
   { cat "$WORK/mpi.log" >&2; fail "the run under mpirun did not spread its work over $NP ranks"; }
+grep -qE "hydroride: cluster: rank [1-9][0-9]*: [1-9][0-9]* cells" "$WORK/mpi.log" ||
+  { cat "$WORK/mpi.log" >&2; fail "no rank but rank 0 ran a cell"; }
 same_outputs "$WORK/alone" "$WORK/mpi"
 grep "hydroride: cluster:" "$WORK/mpi.log"
 echo "same files: $COMMAND alone and under mpirun -np $NP"

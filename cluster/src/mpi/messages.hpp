@@ -1,7 +1,8 @@
 // The messages between rank 0 and the workers, and how they are waited for. Every
 // message is a byte buffer of the codec; the tag says what it holds:
 //   scenario  0 -> w  id, scenario (with its road): sent once per worker, then cached
-//   cell      0 -> w  cell id, scenario id, threads, candidates
+//   cell      0 -> w  cell id, scenario id, threads, kind (simulated, or spectral followed
+//                     by the road spectrum), candidates
 //   result    w -> 0  cell id, outcome, busy seconds, then the results or the error text
 //   stop      0 -> w  the exit code the worker ends with
 // MPI keeps the order of messages between two ranks, so a scenario sent before a cell
@@ -17,6 +18,9 @@
 namespace hydroride::cluster::mpi {
 
 enum Tag : int { kScenarioTag = 1, kCellTag = 2, kResultTag = 3, kStopTag = 4 };
+
+// What a cell runs (cell_executor.hpp's run_cell).
+enum CellKind : int { kSimulatedCell = 0, kSpectralCell = 1 };
 
 // What a result message says about its cell.
 enum Outcome : int { kRan = 0, kInputError = 1, kInternalError = 2 };

@@ -44,6 +44,18 @@ const MpiExecutor::CachedScenario& MpiExecutor::cached(const Scenario& scenario)
 
 RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
                          int threads) {
+  return run_grid(scenarios, nullptr, candidates, threads);
+}
+
+RunGrid MpiExecutor::run_spectral(const std::vector<Scenario>& scenarios, const std::vector<RoadSpectrum>& spectra,
+                                  const std::vector<Candidate>& candidates, int threads) {
+  if (spectra.size() != scenarios.size())
+    throw std::invalid_argument("MpiExecutor::run_spectral: one road spectrum per scenario");
+  return run_grid(scenarios, &spectra, candidates, threads);
+}
+
+RunGrid MpiExecutor::run_grid(const std::vector<Scenario>& scenarios, const std::vector<RoadSpectrum>* spectra,
+                              const std::vector<Candidate>& candidates, int threads) {
   std::lock_guard lock(batch_mutex_);
   const auto start = Clock::now();
   const int ranks = static_cast<int>(rank_threads_.size());
@@ -97,6 +109,8 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
     out.u64(static_cast<std::uint64_t>(k));
     out.u64(scenario.id);
     out.i32(threads);
+    out.i32(spectra ? kSpectralCell : kSimulatedCell);
+    if (spectra) encode(out, (*spectra)[cell.scenario]);
     out.u64(static_cast<std::uint64_t>(cell.count));
     for (int m = 0; m < cell.count; ++m) encode(out, candidates[cell.first + m]);
     cell_bytes_out_ += static_cast<double>(out.bytes().size());
@@ -131,7 +145,8 @@ RunGrid MpiExecutor::run(const std::vector<Scenario>& scenarios, const std::vect
         const Cell& cell = cells[k];
         const std::vector<Candidate> block(candidates.begin() + cell.first,
                                            candidates.begin() + cell.first + cell.count);
-        auto results = simulate_batch(scenarios[cell.scenario], block, threads);
+        const RoadSpectrum* spectrum = spectra ? &(*spectra)[cell.scenario] : nullptr;
+        auto results = run_cell(scenarios[cell.scenario], spectrum, block, threads);
         std::move(results.begin(), results.end(), grid[cell.scenario].begin() + cell.first);
         ++stats_[0].cells;
         stats_[0].busy_s += seconds_between(t0, Clock::now());

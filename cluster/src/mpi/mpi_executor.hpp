@@ -1,4 +1,4 @@
-// Rank 0's executor: hands the cells of a batch out one at a time to whichever rank has
+// Rank 0's executor: hands the cells of a batch (simulated or spectral) out one at a time to whichever rank has
 // room for one (each worker holds the cell it runs and the next; rank 0 computes too, on
 // a thread of its own, while this thread does the messaging), and puts each result in
 // its fixed place in the grid, so the grid does not depend on which rank ran what, or
@@ -26,6 +26,8 @@ class MpiExecutor final : public CellExecutor {
 
   RunGrid run(const std::vector<Scenario>& scenarios, const std::vector<Candidate>& candidates,
               int threads) override;
+  RunGrid run_spectral(const std::vector<Scenario>& scenarios, const std::vector<RoadSpectrum>& spectra,
+                       const std::vector<Candidate>& candidates, int threads) override;
 
   // Tells every worker to exit with `exit_code`. Called once, at the end of the command.
   void stop(int exit_code);
@@ -43,6 +45,9 @@ class MpiExecutor final : public CellExecutor {
     double busy_s = 0.0;
   };
   const CachedScenario& cached(const Scenario& scenario);
+  // Either kind of batch: `spectra` null for the simulator's cells.
+  RunGrid run_grid(const std::vector<Scenario>& scenarios, const std::vector<RoadSpectrum>* spectra,
+                   const std::vector<Candidate>& candidates, int threads);
 
   std::vector<int> rank_threads_;
   std::mutex batch_mutex_;  // one batch at a time: MPI is called from one thread at a time

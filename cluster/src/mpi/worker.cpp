@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <mpi.h>
 
+#include "hydroride/cluster/cell_executor.hpp"
 #include "hydroride/cluster/codec.hpp"
 #include "hydroride/input_error.hpp"
 #include "messages.hpp"
@@ -29,7 +31,7 @@ bool injected_failure(int rank, long cell) {
 }
 
 // Runs one cell message; the answer is the result message.
-std::vector<char> run_cell(int rank, long cell_number, ByteReader& in,
+std::vector<char> answer_cell(int rank, long cell_number, ByteReader& in,
                            const std::map<std::uint64_t, Scenario>& scenarios) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -39,6 +41,11 @@ std::vector<char> run_cell(int rank, long cell_number, ByteReader& in,
   try {
     const std::uint64_t scenario_id = in.u64();
     const int threads = in.i32();
+    const int kind = in.i32();
+    if (kind != kSimulatedCell && kind != kSpectralCell)
+      throw std::runtime_error("cluster: a cell of unknown kind " + std::to_string(kind));
+    std::optional<RoadSpectrum> spectrum;
+    if (kind == kSpectralCell) spectrum = decode_road_spectrum(in);
     std::vector<Candidate> candidates(static_cast<std::size_t>(in.u64()));
     for (auto& candidate : candidates) candidate = decode_candidate(in);
     const auto scenario = scenarios.find(scenario_id);
@@ -46,7 +53,7 @@ std::vector<char> run_cell(int rank, long cell_number, ByteReader& in,
       throw std::runtime_error("cluster: a cell of scenario " + std::to_string(scenario_id) + ", never sent");
     if (injected_failure(rank, cell_number))
       throw std::runtime_error("injected failure (HYDRORIDE_TEST_FAIL_RANK) at cell " + std::to_string(cell_number));
-    const auto results = simulate_batch(scenario->second, candidates, threads);
+    const auto results = run_cell(scenario->second, spectrum ? &*spectrum : nullptr, candidates, threads);
     out.i32(kRan);
     out.f64(std::chrono::duration<double>(Clock::now() - start).count());
     for (const auto& result : results) encode(out, result);
@@ -79,7 +86,7 @@ int serve_cells(int rank) {
         break;
       }
       case kCellTag:
-        send(run_cell(rank, ++cells, in, scenarios), 0, kResultTag);
+        send(answer_cell(rank, ++cells, in, scenarios), 0, kResultTag);
         break;
       default:
         throw std::runtime_error("cluster: a message with unknown tag " + std::to_string(message.tag));

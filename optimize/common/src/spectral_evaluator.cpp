@@ -1,57 +1,22 @@
 // The linear model behind a spectral study, and the evaluator a study's fidelity picks.
 #include "hydroride/optimize/common/spectral_evaluator.hpp"
 
-#include <omp.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <limits>
 
-#include "hydroride/linear_model.hpp"
 #include "hydroride/spectral.hpp"
-#include "hydroride/thread_team.hpp"
 
 namespace hydroride::optimize {
 
 namespace {
 
-// One cell's answer: the spectral metrics in spectral_metrics' order, or why not.
-struct Cell {
-  RunStatus status = RunStatus::ok;
-  std::string reason;
-  std::vector<double> values;
-};
-
-Cell spectral_cell(const Candidate& candidate, const Scenario& scenario, const RoadSpectrum& road) {
-  Cell cell;
-  // The readers refuse such a law where it is designed or scores; a marker beside a
-  // spectral term may still bring one, and gets no spectral figure rather than an abort.
-  if (candidate.controller.law == ControlLaw::skyhook_onoff) {
-    cell.status = RunStatus::infeasible;
-    cell.reason = "controller " + candidate.controller.name + ": skyhook_onoff has no linear form";
-    return cell;
-  }
-  const LinearTruck truck = linear_truck(candidate, scenario.load_case, scenario.gas_temperature_K);
-  if (!truck.feasible) {
-    cell.status = RunStatus::infeasible;
-    cell.reason = truck.reason;
-    return cell;
-  }
-  const EquivalentLinearSystem linear = equivalent_linear_system(truck, road, scenario.speed_mps);
-  if (!linear.converged) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "the statistical linearisation of the dampers did not settle (last relative change %.3g after %d "
-                  "iterations)",
-                  linear.last_change, linear.iterations);
-    cell.status = RunStatus::diverged;
-    cell.reason = text;
-    return cell;
-  }
-  for (const auto& [name, value] : spectral_metrics(truck, linear.rms)) cell.values.push_back(value);
-  return cell;
+// The executor of a SpectralEvaluator not given one: this process's threads.
+cluster::LocalExecutor& process_executor() {
+  static cluster::LocalExecutor executor;
+  return executor;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -61,7 +26,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 SpectralEvaluator::SpectralEvaluator(const DesignProblem& problem, int threads, const std::string& column_prefix)
-    : problem_(problem), threads_(threads) {
+    : SpectralEvaluator(problem, process_executor(), threads, column_prefix) {}
+
+SpectralEvaluator::SpectralEvaluator(const DesignProblem& problem, cluster::CellExecutor& executor, int threads,
+                                     const std::string& column_prefix)
+    : problem_(problem), executor_(&executor), threads_(threads) {
   const auto keys = spectral_metric_names(problem.base());
   for (const auto& column : problem.metric_names()) {
     int source = -1;
@@ -95,46 +64,44 @@ void SpectralEvaluator::fill(const std::vector<Candidate>& candidates, std::vect
   const auto& twin = problem_.seed_free_twin();
   // The cells to compute: candidates still ok, on scenarios with a spectrum; a scenario
   // that differs from an earlier one only in its seed is that one's answer again.
-  std::vector<std::pair<int, int>> work;
+  std::vector<int> live, own;
   for (std::size_t c = 0; c < candidates.size(); ++c) {
-    if (results[c].status != RunStatus::ok) continue;
-    for (std::size_t s = 0; s < scenarios.size(); ++s) {
-      if (roads[s] && twin[s] == static_cast<int>(s)) work.emplace_back(static_cast<int>(c), static_cast<int>(s));
-    }
+    if (results[c].status == RunStatus::ok) live.push_back(static_cast<int>(c));
   }
-  std::vector<Cell> cells(work.size());
-  std::vector<std::exception_ptr> errors(work.size());
-  const int team = thread_team(threads_);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(team)
-  for (long k = 0; k < static_cast<long>(work.size()); ++k) {
-    // An exception must not leave an OpenMP region: keep it for after the loop.
-    try {
-      const auto [c, s] = work[k];
-      cells[k] = spectral_cell(candidates[c], scenarios[s], *roads[s]);
-    } catch (...) {
-      errors[k] = std::current_exception();
-    }
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    if (roads[s] && twin[s] == static_cast<int>(s)) own.push_back(static_cast<int>(s));
   }
-  for (const auto& error : errors) {
-    if (error) std::rethrow_exception(error);
+  std::vector<Candidate> batch;
+  for (const int c : live) batch.push_back(candidates[c]);
+  std::vector<Scenario> batch_scenarios;
+  std::vector<RoadSpectrum> spectra;
+  for (const int s : own) {
+    batch_scenarios.push_back(scenarios[s]);
+    spectra.push_back(*roads[s]);
   }
-  // Work is in (candidate, scenario) order: the first failure of a candidate is its
+  const cluster::RunGrid grid = batch.empty() || own.empty()
+                                    ? cluster::RunGrid{}
+                                    : executor_->run_spectral(batch_scenarios, spectra, batch, threads_);
+  // Candidate by candidate, scenario by scenario: the first failure of a candidate is its
   // first failing scenario, as the simulator reports it.
-  for (std::size_t k = 0; k < work.size(); ++k) {
-    const auto [c, s] = work[k];
-    PointResult& result = results[c];
-    const Cell& cell = cells[k];
-    if (cell.status != RunStatus::ok) {
-      // The answer of a seed-free twin is its twins' too.
-      for (std::size_t t = 0; t < scenarios.size(); ++t) {
-        if (twin[t] == s) result.fail_cell(t, problem_.scenario_names()[t], cell.status, cell.reason);
+  const std::size_t answered = grid.empty() ? 0 : live.size();
+  for (std::size_t k = 0; k < answered; ++k) {
+    PointResult& result = results[live[k]];
+    for (std::size_t j = 0; j < own.size(); ++j) {
+      const int s = own[j];
+      const RunResult& cell = grid[j][k];
+      if (cell.status != RunStatus::ok) {
+        // The answer of a seed-free twin is its twins' too.
+        for (std::size_t t = 0; t < scenarios.size(); ++t) {
+          if (twin[t] == s) result.fail_cell(t, problem_.scenario_names()[t], cell.status, cell.reason);
+        }
+        continue;
       }
-      continue;
-    }
-    for (std::size_t t = 0; t < scenarios.size(); ++t) {
-      if (twin[t] != s) continue;
-      for (std::size_t i = 0; i < source_.size(); ++i) {
-        if (source_[i] >= 0) result.metrics[t][i] = cell.values[source_[i]];
+      for (std::size_t t = 0; t < scenarios.size(); ++t) {
+        if (twin[t] != s) continue;
+        for (std::size_t i = 0; i < source_.size(); ++i) {
+          if (source_[i] >= 0) result.metrics[t][i] = cell.metrics[source_[i]].second;
+        }
       }
     }
   }
@@ -156,8 +123,8 @@ void SpectralEvaluator::evaluate(std::vector<LoggedEvaluation>& rows, const std:
 StudyEvaluator::StudyEvaluator(const DesignProblem& problem, cluster::CellExecutor& executor, int threads)
     : problem_(problem),
       simulator_(problem, executor, threads),
-      whole_(problem, threads, ""),
-      beside_(problem, threads, kSpectralColumnPrefix) {
+      whole_(problem, executor, threads, ""),
+      beside_(problem, executor, threads, kSpectralColumnPrefix) {
   if (problem.fidelity() == Fidelity::time) {
     for (const auto& column : problem.metric_names()) {
       if (column.rfind(kSpectralColumnPrefix, 0) == 0) prefixed_.push_back(column);

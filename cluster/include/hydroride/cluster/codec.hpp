@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hydroride/metrics.hpp"
+#include "hydroride/road.hpp"
 #include "hydroride/scenario.hpp"
 #include "hydroride/simulate.hpp"
 
@@ -59,7 +60,9 @@ class ByteReader {
 void encode(ByteWriter& out, const Candidate& candidate);
 void encode(ByteWriter& out, const Scenario& scenario);
 void encode(ByteWriter& out, const RunResult& result);
+void encode(ByteWriter& out, const RoadSpectrum& spectrum);
 Candidate decode_candidate(ByteReader& in);
+RoadSpectrum decode_road_spectrum(ByteReader& in);
 Scenario decode_scenario(ByteReader& in);
 RunResult decode_run_result(ByteReader& in);
 

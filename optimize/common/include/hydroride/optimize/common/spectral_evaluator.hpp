@@ -19,10 +19,11 @@
 //   some terms are spectral, the spectral evaluator too for their spectral_<metric>
 //   columns. It keeps the time each side took, for the run's report of speed.
 //
-// Cost: one spectral cell is about a millisecond on the reference truck (the damper
-// iteration's passes, then one RMS integral of every output: equivalent_linear_system);
-// cells run in parallel over `threads`.
-// Throws what the linear model threw (std::exception), after every thread has finished.
+// Cost: one spectral run is about a millisecond on the reference truck (the damper
+// iteration's passes, then one RMS integral of every output: equivalent_linear_system).
+// The runs are cells of the cell executor (CellExecutor::run_spectral, each one
+// hydroride::spectral_run), spread over `threads` or, under mpirun, over the ranks.
+// Throws what the linear model threw (std::exception), after every cell has finished.
 #pragma once
 
 #include <string>
@@ -40,6 +41,9 @@ class SpectralEvaluator final : public BatchEvaluator {
   // spectral study, kSpectralColumnPrefix beside the simulator). Every scenario the
   // columns are read on needs a road spectrum (the spec readers check it); a scenario
   // without one is left NaN. `threads` <= 0: all cores. The problem must outlive it.
+  SpectralEvaluator(const DesignProblem& problem, cluster::CellExecutor& executor, int threads,
+                    const std::string& column_prefix = "");
+  // On this process's threads (a local executor).
   SpectralEvaluator(const DesignProblem& problem, int threads, const std::string& column_prefix = "");
 
   std::vector<PointResult> run(const std::vector<Candidate>& candidates) const;
@@ -51,6 +55,7 @@ class SpectralEvaluator final : public BatchEvaluator {
 
  private:
   const DesignProblem& problem_;
+  cluster::CellExecutor* executor_;
   int threads_;
   std::vector<int> source_;  // per problem column: index into spectral_metrics' list, or -1
 };
