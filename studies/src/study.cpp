@@ -12,6 +12,8 @@
 #include "hydroride/parameter_tables.hpp"
 #include "hydroride/studies/input_limits.hpp"
 #include "hydroride/studies/parameter_reader.hpp"
+#include "hydroride/studies/opencrg_file.hpp"
+#include "hydroride/studies/opencrg_road.hpp"
 #include "hydroride/studies/road_csv.hpp"
 #include "hydroride/studies/scenario_set.hpp"
 #include "hydroride/studies/run_budget.hpp"
@@ -69,6 +71,49 @@ std::string format(double value) {
   return text;
 }
 
+// A road_file, relative to the file that names it.
+std::filesystem::path road_file_path(TableReader& table, const StudyDocument& document) {
+  std::filesystem::path path(table.string("road_file"));
+  if (path.is_relative())
+    path = std::filesystem::path(document.origin(table.key_path("road_file"))).parent_path() / path;
+  return path;
+}
+
+// road = "opencrg": the truck's two wheel tracks on the surface (docs/model.md 4.4), on
+// the scenario's grid; the surface must reach the run's end, as a CSV profile must.
+RoadProfile read_opencrg_road(TableReader& table, const StudyDocument& document, const TruckParams& truck,
+                              double x_start, double length, double dx, std::string& description) {
+  const CrgSurface surface = read_opencrg(road_file_path(table, document));
+  CrgDrive drive;
+  drive.track_m = truck.road_track_m;
+  drive.lateral_offset_m = table.in_range_or("road_lateral_offset_m", -1e6, 1e6, 0.0);
+  drive.start_u_m = table.in_range_or("road_start_m", -1e9, 1e9, surface.u_start_m);
+  const auto offset_fault = [&](const std::string& message) {
+    table.fail(table.has("road_lateral_offset_m") ? "road_lateral_offset_m" : "road_file", message);
+  };
+  if (!(drive.start_u_m >= surface.u_start_m && drive.start_u_m <= surface.u_end_m()))
+    table.fail("road_start_m", "must lie on the surface, u = " + format(surface.u_start_m) + " .. " +
+                                   format(surface.u_end_m()) + " m");
+  for (const double v : {drive.lateral_offset_m - 0.5 * drive.track_m, drive.lateral_offset_m + 0.5 * drive.track_m})
+    if (!(v >= surface.v_m.front() && v <= surface.v_m.back()))
+      offset_fault("a wheel track at v = " + format(v) + " m (track " + format(drive.track_m) +
+                   " m) is off the surface, v = " + format(surface.v_m.front()) + " .. " +
+                   format(surface.v_m.back()) + " m");
+  CrgRoad road;
+  try {
+    road = crg_drive_road(surface, drive, x_start, length, dx);
+  } catch (const InputError& error) {
+    offset_fault(error.what());
+  }
+  const double needed_end = x_start + length - 20.0;
+  if (road.surface_end_x_m < needed_end)
+    table.fail("road_file", "the surface ends at x = " + format(road.surface_end_x_m) +
+                                " m; the run needs it to x = " + format(needed_end) + " m");
+  description = "OpenCRG surface " + table.string("road_file") + " (" + crg_format_name(surface.format) +
+                ", v = " + format(drive.lateral_offset_m) + " m)";
+  return std::move(road.profile);
+}
+
 // Reads a scenario and samples its road, from x = -L - lead-in to beyond the run's end.
 Scenario read_scenario(TableReader table, const std::string& name, const TruckParams& truck,
                        const StudyDocument& document, std::string& description,
@@ -112,7 +157,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
   const double dx = table.positive_or("road_dx_m", 0.02);
   const double x_start = -truck.wheelbase_m - kLeadIn_m;
   const double length = scenario_road_length_m(s.speed_mps, s.duration_s, s.longitudinal) - x_start;
-  const std::string road = table.choice_or("road", {"iso8608", "long_slope", "csv", "flat"}, "iso8608");
+  const std::string road = table.choice_or("road", {"iso8608", "long_slope", "csv", "opencrg", "flat"}, "iso8608");
   check_road_samples(table, road, length, dx);
   // Every road is held for the whole run: the sum is the memory, before it is taken.
   tally.road_bytes += 16.0 * (road == "flat" ? 2.0 : length / dx + 1.0);
@@ -150,9 +195,7 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
     description = "long slope " + format(height) + " m x " + format(wavelength) + " m";
   } else if (road == "csv") {
     const std::string file = table.string("road_file");
-    std::filesystem::path path(file);
-    if (path.is_relative())
-      path = std::filesystem::path(document.origin(table.key_path("road_file"))).parent_path() / path;
+    const std::filesystem::path path = road_file_path(table, document);
     // The measured profile on the scenario's grid: held at its first height before it
     // starts (then blended in from zero like every profile), and it must reach the end.
     const RoadProfile measured = read_road_csv(path, dx);
@@ -169,6 +212,8 @@ Scenario read_scenario(TableReader table, const std::string& name, const TruckPa
       profile.z_right_m.push_back(at.z_right_m);
     }
     description = "measured profile " + file;
+  } else if (road == "opencrg") {
+    profile = read_opencrg_road(table, document, truck, x_start, length, dx, description);
   } else {
     profile.x_start_m = x_start;
     profile.dx_m = length;
