@@ -100,8 +100,9 @@ void register_road_command(CLI::App& app, cluster::CellExecutor& /*executor: eva
 The profile (docs/model.md 4.1, 4.2) is written as DIR/road.csv, columns x_m, z_left_m,
 z_right_m (heights in m, up +), whole or not at all (a temporary file renamed over the
 old one); DIR is --out, by default runs/road/road. With --to-opencrg FILE it is written
-as an OpenCRG surface instead (docs/model.md 4.4), for road = "opencrg" or other tools. The options that a study's scenario
-also has are named as its keys (--road-class for road_class).
+as an OpenCRG surface instead (docs/model.md 4.4), for road = "opencrg" or other tools
+(Chrono, CarMaker, Adams, VTD). The options that a study's scenario also has are named
+as its keys (--road-class for road_class).
 stdout gives the class, G_d(n0) and each track's expected against its sampled RMS.)");
   road->add_option("--road", options->profile, "iso8608 | long_slope")->capture_default_str();
   road->add_option("--road-class", options->road_class,
@@ -122,7 +123,8 @@ stdout gives the class, G_d(n0) and each track's expected against its sampled RM
   road->add_option("--seed", options->seed, "random seed: the same seed gives the same road")
       ->capture_default_str();
   road->add_option("--road-track-m", options->track_m,
-                   "harmonic: spacing d of the two wheel tracks (m; truck.road_track_m in a study)")
+                   "harmonic and --to-opencrg: spacing d of the two wheel tracks\n"
+                   "(m; truck.road_track_m in a study)")
       ->capture_default_str();
   road->add_option("--coherence-k", options->coherence_k,
                    "harmonic: k of the left/right coherence gamma(n) = exp(-k d n)")
@@ -154,8 +156,8 @@ stdout gives the class, G_d(n0) and each track's expected against its sampled RM
       ->capture_default_str();
   road->add_option("--out", options->out, "Output directory: DIR/road.csv (default: runs/road/road)");
   road->add_option("--to-opencrg", options->to_opencrg,
-                   "write the road as this OpenCRG file instead of DIR/road.csv: two long sections,\n"
-                   "right track at v = -d/2 and left at +d/2 (d = --road-track-m), u = x");
+                   "write the road as this OpenCRG file instead of DIR/road.csv: two long\n"
+                   "sections, right track at v = -d/2, left at +d/2 (d = --road-track-m), u = x");
   road->add_option("--opencrg-format", options->opencrg_format,
                    "kdbi (binary doubles: reads back bit for bit) | ldfi (text, 14 to 17 digits)")
       ->capture_default_str();

@@ -63,6 +63,8 @@ expect bench_data "bench_data/bench\.csv" bench-data --axle front --out bench_da
 expect fit "fit/fit\.json" fit bench_ok/bench.csv --axle front --out fit
 expect strut "strut/strut_rear_force_velocity\.csv" strut --axle rear --curve force-velocity --out strut
 expect road "road/road\.csv" road --road-class C --length-m 100 --road-dx-m 0.05 --seed 1 --out road
+expect road_opencrg "road\.crg" road --road-class C --length-m 100 --road-dx-m 0.05 --seed 1 --to-opencrg road.crg
+[[ -e road.crg ]] && { echo "FAIL road_opencrg: a road.crg was left"; failures=$((failures + 1)); }
 expect bench "bench/bench\.json" bench --candidates 1 --repeats 1 --threads 1 --out bench
 # rainflow and modes (issue 29.2: they wrote with unchecked streams and said "Wrote").
 "$binary" road --road-class C --length-m 2000 --road-dx-m 0.05 --seed 1 --out signal >/dev/null || { echo "FAIL rainflow set-up"; exit 1; }
