@@ -305,6 +305,8 @@ TEST_CASE("the LDFI field keeps the shortest exact form when it fits") {
 
 TEST_CASE("malformed OpenCRG files are refused with one line naming the file") {
   const std::string lrfi = lrfi_file(), ldfi = ldfi_file();
+  std::string many_columns;  // with the file's 3, one more than a file may have
+  for (int k = 0; k < 99998; ++k) many_columns += "D:unused,-\n";
   const auto edit = [](std::string text, const std::string& what, const std::string& by) {
     const auto at = text.find(what);
     REQUIRE(at != std::string::npos);
@@ -344,6 +346,11 @@ TEST_CASE("malformed OpenCRG files are refused with one line naming the file") {
       {"kdbi_torn", kdbi_file().substr(0, kdbi_file().size() - 3), "not 6 cross sections of 24 bytes"},
       {"file_reference", edit(lrfi, "$KD_Definition", "$ROAD_CRG_FILE\n  other.crg\n$\n$KD_Definition"),
        "$ROAD_CRG_FILE: a reference to another file is not supported"},
+      {"mixed_sections", edit(ldfi, "D:long section at v = 0.0,m", "D:long section 2,m"), "mixes 'long section N'"},
+      {"same_v", edit(ldfi, "D:long section at v = 0.0,m", "D:long section at v = 1.0000001,m"),
+       "long sections at v = 1 and 1.0000001"},
+      {"too_many_columns", edit(lrfi, "D:long section 3,m\n", "D:long section 3,m\n" + many_columns),
+       ":100014: more than 100000 data columns"},
       {"nan_banking", edit(ldfi, "0000\n  0.0000000000000000\n", "0000\n           *missing*\n"),
        "cross section 3 (u = 11): the reference line's banking is missing"},
   };

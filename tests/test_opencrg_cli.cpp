@@ -13,6 +13,7 @@
 #include "hydroride/studies/opencrg_file.hpp"
 #include "hydroride/studies/opencrg_road.hpp"
 #include "hydroride/studies/road_csv.hpp"
+#include "hydroride/studies/study.hpp"
 #include "scratch_dir.hpp"
 
 using namespace hydroride;
@@ -77,6 +78,41 @@ TEST_CASE("hydroride road --to-opencrg writes the tracks road.csv holds, KDBI bi
       }
     }
   }
+}
+
+TEST_CASE("a written road in a scenario is the CSV road less the tracks' mean at the start") {
+  const std::string options = " --road-class D --length-m 100 --road-dx-m 0.05 --x-start-m -30 --seed 2";
+  fixtures::run_expecting("road" + options + " --out " + (kDir / "same").string(), 0);
+  fixtures::run_expecting("road" + options + " --to-opencrg " + (kDir / "same" / "road.crg").string(), 0);
+  const std::string keys = "speed_kmh = 20\nduration_s = 3.0\nroad_dx_m = 0.01\n";
+  const std::string file = fixtures::write_text(
+      kDir / "same", "study.toml",
+      "[controller.passive]\n[scenario.csv]\nroad = \"csv\"\nroad_file = \"road.csv\"\n" + keys +
+          "[scenario.crg]\nroad = \"opencrg\"\nroad_file = \"road.crg\"\nroad_start_m = 0\n" + keys);
+  const studies::Study study = studies::load_study(studies::study_document(file, {}));
+  REQUIRE(study.scenarios.size() == 2);
+  const auto road = [&study](const std::string& name) -> const RoadProfile& {
+    for (const auto& scenario : study.scenarios)
+      if (scenario.name == name) return *scenario.road;
+    FAIL("no scenario " << name);
+    throw;
+  };
+  const RoadProfile& csv = road("csv");
+  const RoadProfile& crg = road("crg");
+  REQUIRE(crg.z_left_m.size() == csv.z_left_m.size());
+  CHECK(crg.x_start_m == csv.x_start_m);
+  const auto at_start = csv.at(0.0);
+  const double datum = 0.5 * (at_start.z_left_m + at_start.z_right_m);
+  CHECK(std::abs(datum) > 1e-3);  // the shift is there to be seen
+  // Past the 10 m blend-in both are the same linear interpolation of the same samples.
+  std::size_t compared = 0;
+  for (std::size_t k = 0; k < csv.z_left_m.size(); ++k) {
+    if (csv.x_start_m + static_cast<double>(k) * csv.dx_m < csv.x_start_m + 10.0) continue;
+    CHECK(crg.z_left_m[k] == Approx(csv.z_left_m[k] - datum).margin(1e-12));
+    CHECK(crg.z_right_m[k] == Approx(csv.z_right_m[k] - datum).margin(1e-12));
+    ++compared;
+  }
+  CHECK(compared > 1000);
 }
 
 TEST_CASE("hydroride road --to-opencrg refuses what it cannot write") {
