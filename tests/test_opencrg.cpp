@@ -236,6 +236,12 @@ TEST_CASE("a driving line off a curved reference line is shorter on the inside o
   std::vector<double> heights = crg_heights_along(s, 0.0);
   CHECK(heights.size() == 21);
   CHECK_THROWS_WITH(crg_distance_along(s, 60.0), Contains("arc.crg") && Contains("turns tighter"));
+  // A drive 2 m inside the turn: its road is 10 m (1 - 2 / 50) long.
+  CrgDrive drive;
+  drive.lateral_offset_m = 2.0;
+  drive.track_m = 2.0;
+  drive.start_u_m = 0.0;
+  CHECK(crg_drive_road(s, drive, -1.0, 12.0, 0.5).surface_end_x_m == Approx(9.6).margin(1e-12));
 }
 
 TEST_CASE("a drive's road: the tracks half the track either side, x from the start, heights from the start's") {
