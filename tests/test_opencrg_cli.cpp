@@ -54,7 +54,8 @@ std::string simulate(const std::string& surface_text, const std::string& study_t
 
 TEST_CASE("hydroride road --to-opencrg writes the tracks road.csv holds, KDBI bit for bit") {
   // The track width also sets the harmonic road's coherence: the same in both.
-  const std::string options = " --road-class D --length-m 300 --road-dx-m 0.05 --x-start-m -20 --seed 4 --road-track-m 4.8";
+  const std::string options =
+      " --road-class D --length-m 300 --road-dx-m 0.05 --x-start-m -20 --seed 4 --road-track-m 4.8";
   fixtures::run_expecting("road" + options + " --out " + (kDir / "csv").string(), 0);
   const RoadProfile csv = studies::read_road_csv(kDir / "csv" / "road.csv", 0.05);
   for (const char* format : {"kdbi", "ldfi"}) {

@@ -110,7 +110,8 @@ void Reader::open_block(const std::string& name) {
   else if (name == "ROAD_CRG_OPTS" || name == "ROAD_CRG_MODS" || name == "ROAD_CRG_MPRO") block_ = Block::ignored;
   else
     fail("unknown block $" + echoed(name) +
-         " (expected $CT, $ROAD_CRG, $ROAD_CRG_OPTS, $ROAD_CRG_MODS, $ROAD_CRG_FILE, $ROAD_CRG_MPRO or $KD_Definition)");
+         " (expected $CT, $ROAD_CRG, $ROAD_CRG_OPTS, $ROAD_CRG_MODS, $ROAD_CRG_FILE, $ROAD_CRG_MPRO"
+         " or $KD_Definition)");
 }
 
 void Reader::road_line(std::string_view record) {

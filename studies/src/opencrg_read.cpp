@@ -185,18 +185,19 @@ std::vector<double> binary_rows(const std::string& text, const Header& header, c
       throw InputError(s.source + ": REFERENCE_LINE_END_U = " + text_of(end_u) + " gives fewer than 2 cross sections");
     if (counted > static_cast<double>(rows))
       throw InputError(s.source + ": cut file: " + std::to_string(payload) + " bytes of data; REFERENCE_LINE_END_U = " +
-                       text_of(end_u) + " needs " + text_of(counted) + " cross sections of " + std::to_string(row_bytes) +
-                       " bytes");
+                       text_of(end_u) + " needs " + text_of(counted) + " cross sections of " +
+                       std::to_string(row_bytes) + " bytes");
     rows = static_cast<std::size_t>(counted);
   }
   const std::size_t used = rows * row_bytes;
   if ((payload - used) % size != 0 || (!std::isnan(end_u) && payload - used >= 80))
     throw InputError(s.source + ": " + std::to_string(payload) + " bytes of data: not " + std::to_string(rows) +
-                     " cross sections of " + std::to_string(row_bytes) + " bytes and NaN padding (a cut file or wrong counts)");
+                     " cross sections of " + std::to_string(row_bytes) +
+                     " bytes and NaN padding (a cut file or wrong counts)");
   for (std::size_t at = used; at < payload; at += size)
     if (!std::isnan(big_endian(data + at, real)))
       throw InputError(s.source + ": byte " + std::to_string(header.data_offset + at) +
-                       ": a number after the last cross section (the padding must be NaN; wrong counts?)");
+                       ": a number after the last cross section (the padding must be NaN: a cut file or wrong counts)");
   std::vector<double> values(rows * nc);
   for (std::size_t k = 0; k < values.size(); ++k) values[k] = big_endian(data + k * size, real);
   if (std::isnan(end_u))
@@ -212,7 +213,8 @@ std::vector<double> binary_rows(const std::string& text, const Header& header, c
 void fill_surface(const std::vector<double>& values, const Header& header, const std::vector<long>& slot,
                   std::size_t nc, CrgSurface& s) {
   s.n_u = values.size() / nc;
-  if (s.n_u < 2) throw InputError(s.source + ": " + std::to_string(s.n_u) + " cross sections; a surface needs at least 2");
+  if (s.n_u < 2)
+    throw InputError(s.source + ": " + std::to_string(s.n_u) + " cross sections; a surface needs at least 2");
   const std::size_t nv = s.v_m.size();
   s.z_m.assign(s.n_u * nv, 0.0);
   const double start_z = crg::road_value(header, "REFERENCE_LINE_START_Z", 0.0);

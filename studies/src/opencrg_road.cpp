@@ -85,7 +85,8 @@ std::vector<double> crg_distance_along(const CrgSurface& s, double v_m) {
     const double heading = 0.5 * (segment[i] + segment[i + 1]) - first;
     distance[i] = static_cast<double>(i) * s.du_m - v_m * heading;
     if (i > 0 && !(distance[i] > distance[i - 1]))
-      throw InputError(s.source + ": the line at v = " + text_of(v_m) + " m turns tighter than its offset between u = " +
+      throw InputError(s.source + ": the line at v = " + text_of(v_m) +
+                       " m turns tighter than its offset between u = " +
                        text_of(s.u_m(i - 1)) + " and " + text_of(s.u_m(i)) + " m (its length would not grow)");
   }
   return distance;
