@@ -11,6 +11,7 @@
 #include <boost/math/distributions/normal.hpp>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/integer_range.hpp"
 #include "hydroride/studies/table_reader.hpp"
 
 namespace hydroride::studies {
@@ -47,16 +48,11 @@ toml::array axis_values(TableReader& grid, const std::string& key) {
   const toml::node* node = grid.node(key);
   toml::array values;
   if (const auto* text = node->as_string()) {
-    const std::string s = text->get();
-    const auto dots = s.find("..");
-    long long first = 0, last = 0;
-    char rest = 0;
-    if (dots == std::string::npos ||
-        std::sscanf(s.c_str(), "%lld..%lld%c", &first, &last, &rest) != 2)
-      grid.fail(key, "expected a list, a range of integers \"a..b\" or { from, to, step }");
-    if (last < first) grid.fail(key, "a range with no members (a..b needs a <= b)");
-    if (last - first >= 100000) grid.fail(key, "a range of more than 100000 members");
-    for (long long v = first; v <= last; ++v) values.push_back(static_cast<std::int64_t>(v));
+    const std::optional<IntegerRange> range = integer_range(text->get());
+    if (!range) grid.fail(key, "expected a list, a range of integers \"a..b\" or { from, to, step }");
+    if (range->last < range->first) grid.fail(key, "a range with no members (a..b needs a <= b)");
+    if (range->count() > 100000) grid.fail(key, "a range of more than 100000 members");
+    for (long long v = range->first; v <= range->last; ++v) values.push_back(static_cast<std::int64_t>(v));
   } else if (const auto* list = node->as_array()) {
     if (list->empty()) grid.fail(key, "a list with no members");
     for (const auto& item : *list) {

@@ -11,6 +11,7 @@
 #include "hydroride/metrics.hpp"
 #include "hydroride/parameter_tables.hpp"
 #include "hydroride/studies/input_limits.hpp"
+#include "hydroride/studies/integer_range.hpp"
 #include "hydroride/studies/parameter_reader.hpp"
 #include "hydroride/studies/opencrg_file.hpp"
 #include "hydroride/studies/opencrg_road.hpp"
@@ -433,13 +434,11 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
     std::vector<std::int64_t> seeds;
     const toml::node* node = table.node("seeds");
     if (const auto* text = node->as_string()) {
-      long long first = 0, last = 0;
-      char rest = 0;
-      if (std::sscanf(text->get().c_str(), "%lld..%lld%c", &first, &last, &rest) != 2 || first < 0)
-        table.fail("seeds", "expected a range of road seeds \"a..b\" or a list of them");
-      if (last < first) table.fail("seeds", "a range with no members (a..b needs a <= b)");
-      if (last - first >= 10000) table.fail("seeds", "more than 10000 validation seeds");
-      for (long long v = first; v <= last; ++v) seeds.push_back(v);
+      const std::optional<IntegerRange> range = integer_range(text->get());
+      if (!range || range->first < 0) table.fail("seeds", "expected a range of road seeds \"a..b\" or a list of them");
+      if (range->last < range->first) table.fail("seeds", "a range with no members (a..b needs a <= b)");
+      if (range->count() > 10000) table.fail("seeds", "more than 10000 validation seeds");
+      for (long long v = range->first; v <= range->last; ++v) seeds.push_back(v);
     } else if (const auto* array = node->as_array(); array && !array->empty()) {
       for (const auto& item : *array) {
         const auto* i = item.as_integer();
