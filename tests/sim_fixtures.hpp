@@ -27,7 +27,8 @@ inline const hydroride::ControlLaw kAllLaws[] = {
     hydroride::ControlLaw::passive,       hydroride::ControlLaw::skyhook,
     hydroride::ControlLaw::skyhook_onoff, hydroride::ControlLaw::groundhook,
     hydroride::ControlLaw::hybrid,        hydroride::ControlLaw::modal_skyhook,
-    hydroride::ControlLaw::compensated_skyhook};
+    hydroride::ControlLaw::compensated_skyhook, hydroride::ControlLaw::add,
+    hydroride::ControlLaw::sh_add,        hydroride::ControlLaw::clipped_lq};
 
 inline hydroride::Scenario flat_scenario(double duration_s, double dt_s = 1e-3) {
   hydroride::Scenario s;

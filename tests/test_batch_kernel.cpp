@@ -18,7 +18,7 @@ namespace {
 std::vector<Candidate> spread(const TruckParams& truck, int count) {
   std::vector<Candidate> batch;
   for (int k = 0; k < count; ++k) {
-    ControllerParams p = fixtures::controller(fixtures::kAllLaws[k % 7]);
+    ControllerParams p = fixtures::controller(fixtures::kAllLaws[k % std::size(fixtures::kAllLaws)]);
     p.c_sky_front_Nspm = 1.0e5 + 2.0e4 * k;
     p.c_sky_rear_Nspm = 3.0e5 + 1.0e4 * k;
     p.k_pitch = 0.4 + 0.05 * k;

@@ -110,7 +110,7 @@ TEST_CASE("batch results equal lone runs bit for bit at any thread count and pos
   const Scenario scenario = fixtures::iso_scenario('C', 50 / 3.6, 4.0, 1.0, 7);
   std::vector<Candidate> batch;
   for (int k = 0; k < 11; ++k) {  // more than one block, the last one partial
-    ControllerParams p = fixtures::controller(fixtures::kAllLaws[k % 7]);
+    ControllerParams p = fixtures::controller(fixtures::kAllLaws[k % std::size(fixtures::kAllLaws)]);
     p.c_sky_front_Nspm = 1.0e5 + 4.0e4 * k;
     p.k_pitch = 0.5 + 0.1 * k;
     batch.push_back({truck, p});

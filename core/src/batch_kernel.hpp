@@ -62,6 +62,7 @@ class BlockKernel {
         x_cmd_[i][l] = lane.x_cmd[i];
       }
       all_wanted_force_ = all_wanted_force_ && c.gains.mode == ControlGains::wanted_force;
+      lane_by_lane_ = lane_by_lane_ || c.gains.mode >= ControlGains::acceleration_on_off;
       for (int k = 0; k < kDof; ++k) {
         state_.q[k][l] = lane.state.q[k];
         state_.qd[k][l] = lane.state.qd[k];
@@ -198,20 +199,30 @@ class BlockKernel {
   // The control law for every lane at once (fast struts only), with the valves' rates k1.xed
   // that follow from their commands and the valve states of the next stage at h_next.
   // A block whose lanes all ask for a damper force (ControlGains::wanted_force: every law
-  // but passive and on/off skyhook) skips the other modes' commands and selects.
-  void control_lanes(const BlockForces<W>& f, const Drive& d, BlockRate<W>& __restrict k1,
-                     double h_next, BlockState<W>& __restrict next) {
-    if (all_wanted_force_) {
-      control_pass<true>(f, d, k1, h_next, next);
+  // but passive and the switching ones) skips the other modes' commands and selects. The
+  // laws that read the body's acceleration or the whole state (ADD, SH-ADD, clipped LQ)
+  // are worked out lane by lane (control_lane_by_lane()) in a pass of their own, which
+  // blocks without them never take.
+  void control_lanes(const BlockForces<W>& f, const Drive& d, const CornerRoad& road,
+                     BlockRate<W>& __restrict k1, double h_next, BlockState<W>& __restrict next) {
+    if (lane_by_lane_) {
+      control_pass<false, true>(f, d, road, k1, h_next, next);
+    } else if (all_wanted_force_) {
+      control_pass<true, false>(f, d, road, k1, h_next, next);
     } else {
-      control_pass<false>(f, d, k1, h_next, next);
+      control_pass<false, false>(f, d, road, k1, h_next, next);
     }
   }
-  template <bool kAllWantedForce>
-  void control_pass(const BlockForces<W>& f, const Drive& d, BlockRate<W>& __restrict k1,
-                    double h_next, BlockState<W>& __restrict next);
+  template <bool kAllWantedForce, bool kLaneByLane>
+  void control_pass(const BlockForces<W>& f, const Drive& d, const CornerRoad& road,
+                    BlockRate<W>& __restrict k1, double h_next, BlockState<W>& __restrict next);
+  // The command of corner i of lane l under ADD, SH-ADD or clipped LQ (fast struts), the
+  // formulas of control() in the kernel's arithmetic.
+  double lane_by_lane_command(int i, int l, const BlockForces<W>& f, const BlockRate<W>& k1,
+                              const FeedbackSignals& signals) const;
   // The control law of one lane through StrutModel (struts of any kind).
-  void control_lane(int l, const BlockForces<W>& forces, const Drive& d);
+  void control_lane(int l, const BlockForces<W>& forces, const Drive& d, const BlockRate<W>& k1,
+                    const CornerRoad& road);
   // One row of the time series (lane 0).
   void record(TimeSeries& series, double t, const Drive& d, const BlockRate<W>& k1,
               const BlockForces<W>& f, const CornerRoad& road) const;
@@ -226,6 +237,7 @@ class BlockKernel {
   double wheelbase_ = 0.0;
   bool has_points_ = false;
   bool all_wanted_force_ = true;  // see control_lanes()
+  bool lane_by_lane_ = false;      // some lane's law is ADD, SH-ADD or clipped LQ (control_lanes())
   int stop_steps_ = 0;  // steps left in which the stages keep the stops (run_stage())
 };
 
@@ -453,14 +465,32 @@ void BlockKernel<W, kFast>::add_scaled(const BlockState<W>& s, const BlockRate<W
 }
 
 template <int W, bool kFast>
-template <bool kAllWantedForce>
-void BlockKernel<W, kFast>::control_pass(const BlockForces<W>& f, const Drive& d,
+template <bool kAllWantedForce, bool kLaneByLane>
+void BlockKernel<W, kFast>::control_pass(const BlockForces<W>& f, const Drive& d, const CornerRoad& road,
                                          BlockRate<W>& __restrict k1, double h_next,
                                          BlockState<W>& __restrict next) {
   const BlockState<W>& s = state_;
   // One pass over the lanes with the four corners inside, so their division and root
   // chains overlap.
   for (int l = 0; l < W; ++l) {
+    if constexpr (kLaneByLane) {
+      if (a_.mode[l] >= double(ControlGains::acceleration_on_off)) {
+        double q[kDof], qd[kDof];
+        for (int k = 0; k < kDof; ++k) {
+          q[k] = s.q[k][l];
+          qd[k] = s.qd[k][l];
+        }
+        const FeedbackSignals signals = feedback_signals(q, qd, road.height, road.rate);
+        for (int i = 0; i < kCorners; ++i) {
+          const double command = lane_by_lane_command(i, l, f, k1, signals);
+          x_cmd_[i][l] = command;
+          const double xed = valve_rate(command, s.xe[i][l], a_.inv_tau[i][l]);
+          k1.xed[i][l] = xed;
+          next.xe[i][l] = stage_value<true>(s.xe[i][l], xed, h_next);
+        }
+        continue;
+      }
+    }
     double x[kCorners], y[kCorners], spring_dev[kCorners];
 #pragma GCC unroll 4
     for (int i = 0; i < kCorners; ++i) {
@@ -501,6 +531,27 @@ void BlockKernel<W, kFast>::control_pass(const BlockForces<W>& f, const Drive& d
       next.xe[i][l] = stage_value<true>(s.xe[i][l], xed, h_next);
     }
   }
+}
+
+template <int W, bool kFast>
+double BlockKernel<W, kFast>::lane_by_lane_command(int i, int l, const BlockForces<W>& f, const BlockRate<W>& k1,
+                                                   const FeedbackSignals& signals) const {
+  const BlockState<W>& s = state_;
+  const ControlGains& g = model_[l]->gains;
+  const double x = a_.axle_x[i >> 1][l], y = a_.y[i][l];
+  const double v = f.velocity[i][l];
+  const double hold = x_cmd_[i][l];
+  if (g.mode == ControlGains::state_feedback) {
+    const double wanted = state_feedback_force_N(g.feedback[i], signals);
+    const double other = a_.laminar[i][l] * v + 0.0;  // as in control_pass()
+    return strut_law::valve_opening<true>(wanted, v, hold, a_.hold_velocity[i][l], other, a_.half_rho_A2[i][l],
+                                          a_.annulus[i][l], 2.0, a_.fixed_area[i][l], a_.check_area[i][l],
+                                          a_.inv_valve_area[i][l], a_.min_opening[i][l]);
+  }
+  const double zsd = body_at_corner<true>(x, y, s.qd[0][l], s.qd[1][l], s.qd[2][l]);
+  const double zsdd = body_at_corner<true>(x, y, k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]);
+  const double signal = switch_signal(g.mode, zsd, zsdd, g.mix_alpha_radps);
+  return strut_law::onoff_opening(signal, v, hold, a_.hold_velocity[i][l], a_.min_opening[i][l]);
 }
 
 template <int W, bool kFast>
@@ -545,9 +596,9 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
       }
     }
     if constexpr (kFast) {
-      control_lanes(forces, d[0], k1, dt / 2, stage);  // a lone run's stages set their own
+      control_lanes(forces, d[0], roads[0], k1, dt / 2, stage);  // a lone run's stages set their own
     } else {
-      for (int l = 0; l < count_; ++l) control_lane(l, forces, d[0]);
+      for (int l = 0; l < count_; ++l) control_lane(l, forces, d[0], k1, roads[0]);
       for (int i = 0; i < kCorners; ++i) {
         for (int l = 0; l < W; ++l) {
           k1.xed[i][l] = valve_rate(x_cmd_[i][l], state_.xe[i][l], a_.inv_tau[i][l]);
@@ -603,7 +654,8 @@ void BlockKernel<W, kFast>::run(const Scenario& scenario, TimeSeries* series) {
 }
 
 template <int W, bool kFast>
-void BlockKernel<W, kFast>::control_lane(int l, const BlockForces<W>& forces, const Drive& d) {
+void BlockKernel<W, kFast>::control_lane(int l, const BlockForces<W>& forces, const Drive& d,
+                                         const BlockRate<W>& k1, const CornerRoad& road) {
   if (!lanes_[l].running) return;
   CornerForces f;
   LaneState s;
@@ -618,7 +670,7 @@ void BlockKernel<W, kFast>::control_lane(int l, const BlockForces<W>& forces, co
     s.q[k] = state_.q[k][l];
     s.qd[k] = state_.qd[k][l];
   }
-  control(lanes_[l].config, s, f, d, command);
+  control(lanes_[l].config, s, f, d, {k1.qdd[0][l], k1.qdd[1][l], k1.qdd[2][l]}, road, command);
   for (int i = 0; i < kCorners; ++i) x_cmd_[i][l] = command[i];
 }
 

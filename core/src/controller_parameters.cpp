@@ -14,6 +14,9 @@ constexpr bool kOptional = false;
 // breaks the linear model's eigensolver and overflows the kernel's forces.
 constexpr ParamBounds kGain = closed(0.0, 1e8);
 constexpr ParamBounds kModalGain = closed(0.0, 1e10);
+// The LQ cost's scales (weight 1 / scale^2): positive (a zero scale is an infinite
+// weight), and at most 1e9 in their SI units (a weight of 1e-18, nothing beside the others).
+constexpr ParamBounds kScale = open_closed(0.0, 1e9);
 
 // A modal gain whose default -1 means "derive it from the corner c_sky" (controller.hpp).
 constexpr Param<C> modal(std::string_view key, double C::*member, std::string_view unit, std::string_view meaning) {
@@ -36,6 +39,19 @@ constexpr Param<C> kController[] = {
     modal("c_roll_Nmspr", &C::c_roll_Nmspr, "N m s/rad", "modal skyhook roll gain (default: sum of c_sky y_i^2)"),
     real_param("k_pitch", &C::k_pitch, "-", closed(0.0, 10.0), kOptional, "pitch torque compensation gain (1: the paper's balance)"),
     real_param("k_roll", &C::k_roll, "-", closed(0.0, 10.0), kOptional, "roll torque compensation gain (1: the paper's balance)"),
+    real_param("sh_add_alpha_radps", &C::sh_add_alpha_radps, "rad/s", closed(0.0, 1e3), kOptional,
+               "sh_add: crossing frequency, skyhook's rule where |zs''| <= alpha |zs'|"),
+    real_param("lq_heave_acc_mps2", &C::lq_heave_acc_mps2, "m/s^2", kScale, kOptional,
+               "clipped_lq: heave acceleration that costs as much as lq_force_N"),
+    real_param("lq_pitch_acc_radps2", &C::lq_pitch_acc_radps2, "rad/s^2", kScale, kOptional,
+               "clipped_lq: pitch acceleration that costs as much as lq_force_N"),
+    real_param("lq_roll_acc_radps2", &C::lq_roll_acc_radps2, "rad/s^2", kScale, kOptional,
+               "clipped_lq: roll acceleration that costs as much as lq_force_N"),
+    real_param("lq_travel_m", &C::lq_travel_m, "m", kScale, kOptional,
+               "clipped_lq: strut travel from static that costs as much as lq_force_N"),
+    real_param("lq_tyre_load_N", &C::lq_tyre_load_N, "N", kScale, kOptional,
+               "clipped_lq: tyre load change that costs as much as lq_force_N"),
+    real_param("lq_force_N", &C::lq_force_N, "N", kScale, kOptional, "clipped_lq: the force scale of the cost"),
 };
 // The name is the controller's table key, not a parameter.
 static_assert(member_count<ControllerParams>() == sizeof kController / sizeof kController[0] + 1,

@@ -117,6 +117,12 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
     if (p.c_roll_Nmspr < 0) c.c_roll = roll;
   }
   c.gains = control_gains(c);  // control_law.cpp
+  if (!c.gains.solved) {
+    lane.result.status = RunStatus::infeasible;
+    lane.result.reason = "controller " + c.control.name + ": the LQ design's Riccati equation has no stabilising solution";
+    lane.running = false;
+    return lane;
+  }
   for (const auto& point : truck.points) {
     c.points.push_back({a - point.x_behind_front_axle_m, point.y_left_m - y_cg,
                         point.height_m - (load->cg_height_m)});

@@ -26,14 +26,27 @@ struct PointGeometry {  // from the CG: x forward, y left, h up
   double x_m, y_m, h_m;
 };
 
+// The signals the clipped LQ law feeds back (lane_maths.hpp, state_feedback_force_N()):
+// q, q', the road heights and their rates under the four tyres.
+constexpr int kFeedbackSignals = 2 * kDof + 2 * kCorners;
+
 // A control law reduced to per-corner gains (docs/model.md 5): every continuous law asks for
 // the wanted force of lane_maths.hpp (wanted_force_N()), realised through the inverse
-// valve map; passive holds a fixed opening and on/off switches between the valve's ends.
+// valve map; passive holds a fixed opening and the switching laws (skyhook_onoff, add,
+// sh_add) switch between the valve's ends on the sign of their signal (switch_signal());
+// the clipped LQ law asks for its state feedback's force through the same valve map.
 struct ControlGains {
-  enum Mode { wanted_force = 0, fixed_opening = 1, on_off = 2 };
+  enum Mode {
+    wanted_force = 0, fixed_opening = 1, on_off = 2,
+    // The laws whose commands the kernel's blocks work out lane by lane (its extended pass).
+    acceleration_on_off = 3, mixed_on_off = 4, state_feedback = 5
+  };
   int mode = wanted_force;
   std::array<double, kCorners> opening{};  // fixed_opening mode
   std::array<double, kCorners> body{}, wheel{}, heave{}, pitch{}, roll{}, net_pitch{}, net_roll{};
+  double mix_alpha_radps = 0;  // mixed_on_off
+  std::array<std::array<double, kFeedbackSignals>, kCorners> feedback{};  // state_feedback
+  bool solved = true;  // false: the LQ design's Riccati equation has no stabilising solution
 };
 
 // Everything one lane needs, derived once from its candidate and the scenario.

@@ -19,11 +19,13 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hydroride/vehicle.hpp"
 
 #include "kernel_isa.hpp"
+#include "lane.hpp"
 
 namespace hydroride::detail {
 inline namespace HYDRORIDE_KERNEL_ISA {
@@ -173,6 +175,62 @@ template <bool kFused>
   force = multiply_add<kFused>(k.roll, roll_rate, force);
   force = multiply_add<kFused>(k.net_pitch, net.pitch_Nm, force);
   return multiply_add<kFused>(k.net_roll, net.roll_Nm, force);
+}
+
+// The signal whose sign the switching laws read (docs/model.md 5.1, 5.2): the valve is at its
+// hardest when -signal v > 0 (strut_law::onoff_opening()). On/off skyhook reads the body's
+// velocity at the corner zs', ADD its acceleration zs''; mixed SH-ADD reads zs' where
+// zs''^2 <= alpha^2 zs'^2 (below the crossing frequency alpha, where skyhook is the better
+// filter) and zs'' above it. The same plain arithmetic in both paths.
+[[gnu::always_inline]] inline double switch_signal(int mode, double body_velocity, double body_acceleration,
+                                                   double alpha_radps) {
+  if (mode == ControlGains::acceleration_on_off) return body_acceleration;
+  if (mode == ControlGains::mixed_on_off) {
+    const double scaled = alpha_radps * body_velocity;
+    return body_acceleration * body_acceleration - scaled * scaled <= 0.0 ? body_velocity : body_acceleration;
+  }
+  return body_velocity;
+}
+
+// The clipped LQ law's wanted force of a corner (docs/model.md 5.3): sum_k G_k s_k over the
+// signals s = (q, q', w, w') (ControlGains::feedback, kFeedbackSignals of them), in plain
+// arithmetic in both paths (its terms of either sign nearly cancel near rest, where a
+// fused sum would part from the plain one by more than the other laws' round-off). The
+// two wheels of an axle (and their roads) are added as a pair before joining the sum, so
+// a mirror-symmetric gain (lq_gain.cpp) gives the left and right struts the same force to
+// the bit on a state symmetric about the truck's centre plane: no roll on a symmetric road.
+struct FeedbackSignals {
+  double s[kFeedbackSignals];
+};
+[[gnu::always_inline]] inline FeedbackSignals feedback_signals(const double (&q)[kDof], const double (&qd)[kDof],
+                                                               const double (&height)[kCorners],
+                                                               const double (&rate)[kCorners]) {
+  FeedbackSignals f;
+  for (int k = 0; k < kDof; ++k) {
+    f.s[k] = q[k];
+    f.s[kDof + k] = qd[k];
+  }
+  for (int i = 0; i < kCorners; ++i) {
+    f.s[2 * kDof + i] = height[i];
+    f.s[2 * kDof + kCorners + i] = rate[i];
+  }
+  return f;
+}
+[[gnu::always_inline]] inline double state_feedback_force_N(const std::array<double, kFeedbackSignals>& gains,
+                                                            const FeedbackSignals& signals) {
+  double force = 0.0;
+  for (int k = 0; k < kFeedbackSignals;) {
+    // q and q' open with z, theta, phi; every other signal is one of a left-right pair.
+    const int in_block = k < 2 * kDof ? k % kDof : kCorners;
+    if (in_block < 3) {
+      force += gains[k] * signals.s[k];
+      k += 1;
+    } else {
+      force += gains[k] * signals.s[k] + gains[k + 1] * signals.s[k + 1];
+      k += 2;
+    }
+  }
+  return force;
 }
 
 // The valve's first-order lag (docs/model.md 3.2, 6): x_e' = (x_cmd - x_e) / tau, with 1 / tau

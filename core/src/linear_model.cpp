@@ -12,6 +12,7 @@
 
 #include "hydroride/constants.hpp"
 #include "lane.hpp"
+#include "linear_mechanics.hpp"
 
 namespace hydroride {
 
@@ -37,12 +38,36 @@ const char* damper_linearisation_name(DamperLinearisation d) {
   return "?";
 }
 
+void detail::fill_linear_mechanics(const detail::LaneConfig& c, LinearTruck& t) {
+  t.sprung_kg = c.sprung_kg;
+  t.pitch_inertia_kgm2 = c.pitch_inertia;
+  t.roll_inertia_kgm2 = c.roll_inertia;
+  t.wheelbase_m = c.wheelbase_m;
+  t.gravity_pitch_Nm_per_rad = c.weight_h_pitch;
+  t.gravity_roll_Nm_per_rad = c.weight_h_roll;
+  t.struts = c.strut;
+  for (int i = 0; i < kCorners; ++i) {
+    const StrutModel& strut = c.strut[i];
+    t.x_m[i] = c.x[i];
+    t.y_m[i] = c.y[i];
+    t.unsprung_kg[i] = c.unsprung_kg[i];
+    t.tyre_k_Npm[i] = c.tyre_k[i];
+    t.tyre_c_Nspm[i] = c.tyre_c[i];
+    t.tyre_static_N[i] = c.tyre_static_N[i];
+    t.static_stroke_m[i] = strut.static_stroke_m();
+    t.spring_rate_Npm[i] = strut.spring_rate_Npm(strut.static_stroke_m());
+  }
+}
+
 LinearTruck linear_truck(const Candidate& candidate, const std::string& load_case,
                          double gas_temperature_K) {
-  if (candidate.controller.law == ControlLaw::skyhook_onoff)
-    throw std::invalid_argument(
-        "controller '" + candidate.controller.name +
-        "': skyhook_onoff switches the valve between its ends and has no linear counterpart");
+  if (!has_linear_form(candidate.controller.law)) {
+    const ControlLaw law = candidate.controller.law;
+    const std::string why = law == ControlLaw::clipped_lq ? " is not carried by the linear model"
+                                                          : " switches the valve between its ends";
+    throw std::invalid_argument("controller '" + candidate.controller.name + "': " + control_law_name(law) +
+                                why + " and has no linear counterpart");
+  }
   // The simulator's preparation needs a scenario; only the load case and the gas
   // temperature matter to it here, and the road is never read.
   Scenario scenario;
@@ -59,24 +84,10 @@ LinearTruck linear_truck(const Candidate& candidate, const std::string& load_cas
     return t;
   }
   const detail::LaneConfig& c = lane.config;
-  t.sprung_kg = c.sprung_kg;
-  t.pitch_inertia_kgm2 = c.pitch_inertia;
-  t.roll_inertia_kgm2 = c.roll_inertia;
-  t.wheelbase_m = c.wheelbase_m;
-  t.gravity_pitch_Nm_per_rad = c.weight_h_pitch;
-  t.gravity_roll_Nm_per_rad = c.weight_h_roll;
-  t.struts = c.strut;
+  detail::fill_linear_mechanics(c, t);
   const detail::ControlGains& g = c.gains;
   for (int i = 0; i < kCorners; ++i) {
     const StrutModel& strut = c.strut[i];
-    t.x_m[i] = c.x[i];
-    t.y_m[i] = c.y[i];
-    t.unsprung_kg[i] = c.unsprung_kg[i];
-    t.tyre_k_Npm[i] = c.tyre_k[i];
-    t.tyre_c_Nspm[i] = c.tyre_c[i];
-    t.tyre_static_N[i] = c.tyre_static_N[i];
-    t.static_stroke_m[i] = strut.static_stroke_m();
-    t.spring_rate_Npm[i] = strut.spring_rate_Npm(strut.static_stroke_m());
     t.valve_opening[i] = g.opening[i];
     if (strut.type() == StrutType::linear) {
       // A linear strut has no valve: c v whatever the law asks (StrutModel).

@@ -93,7 +93,7 @@ RunResult simulate_reference(const Scenario& scenario, const Candidate& candidat
       if (c.strut[i].gas_locked(forces.stroke[i])) end_locked(lane, i, t);
     }
     if (!lane.running) break;
-    control(c, lane.state, forces, d[0], lane.x_cmd);
+    control(c, lane.state, forces, d[0], {k1.qdd[0], k1.qdd[1], k1.qdd[2]}, roads[0], lane.x_cmd);
     for (int i = 0; i < kCorners; ++i) k1.xed[i] = valve_rate(lane.x_cmd[i], lane.state.xe[i], c.inv_valve_tau[i]);
     const bool in_window = t >= scenario.warmup_s - 1e-12;
     accumulate(lane, {k1.qdd[0], k1.qdd[1], k1.qdd[2]}, forces, wk, dt, in_window);

@@ -41,7 +41,7 @@ ControllerParams read_controller(TableReader table, const std::string& name) {
   if (!parse_control_law(law, p.law)) {
     const std::string expected = "unknown control law '" + law +
                                  "' (expected passive, skyhook, skyhook_onoff, groundhook, hybrid, "
-                                 "modal_skyhook or compensated_skyhook)";
+                                 "modal_skyhook, compensated_skyhook, add, sh_add or clipped_lq)";
     if (table.has("law")) table.fail("law", expected);
     table.fail_table(expected + "; name the law with law = \"...\"");
   }

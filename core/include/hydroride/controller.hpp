@@ -16,15 +16,23 @@ enum class ControlLaw {
   hybrid,               // alpha skyhook + (1 - alpha) groundhook
   modal_skyhook,        // heave, pitch and roll skyhook forces distributed to the struts
   compensated_skyhook,  // skyhook plus the paper's torque compensation (eqs. 19-22)
+  add,                  // acceleration-driven damper: hardest when -zs'' v > 0, else softest
+  sh_add,               // mixed skyhook-ADD: skyhook's rule where zs''^2 <= alpha^2 zs'^2, else ADD's
+  clipped_lq,           // LQ state feedback on the linear model, clipped by the inverse valve map
 };
 
 // The laws' names in files, in the enum's order.
 inline constexpr std::string_view kControlLawNames[] = {
-    "passive", "skyhook", "skyhook_onoff", "groundhook", "hybrid", "modal_skyhook", "compensated_skyhook"};
+    "passive",       "skyhook",           "skyhook_onoff", "groundhook", "hybrid",
+    "modal_skyhook", "compensated_skyhook", "add",          "sh_add",     "clipped_lq"};
 
 const char* control_law_name(ControlLaw law);
 // Parses a law name; false when unknown.
 bool parse_control_law(const std::string& name, ControlLaw& law);
+// False for the laws that switch the valve between its ends (skyhook_onoff, add, sh_add)
+// and for clipped_lq, whose linear form the linear model does not carry yet: the modes and
+// the spectral evaluation refuse them.
+bool has_linear_form(ControlLaw law);
 
 struct ControllerParams {
   std::string name = "passive";  // how results are labelled
@@ -43,6 +51,16 @@ struct ControllerParams {
   // Torque compensation gains (1: the paper's exact balance).
   double k_pitch = 1.0;
   double k_roll = 1.0;
+  // Mixed skyhook-ADD: the crossing frequency of the two laws (docs/model.md 5.2).
+  double sh_add_alpha_radps = 6.0;
+  // Clipped-optimal LQ (docs/model.md 5.3): each output's scale, the value that costs as
+  // much as the force scale does (Bryson's rule: weight = 1 / scale^2).
+  double lq_heave_acc_mps2 = 1.0;
+  double lq_pitch_acc_radps2 = 0.2;
+  double lq_roll_acc_radps2 = 0.2;
+  double lq_travel_m = 0.05;
+  double lq_tyre_load_N = 5.0e4;
+  double lq_force_N = 1.0e5;
 };
 
 }  // namespace hydroride
