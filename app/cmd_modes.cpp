@@ -112,9 +112,9 @@ void run_modes(const ModesOptions& options) {
       throw InputError("scenario." + scenario->name + ": speed 0: the road spectrum needs a moving truck");
     for (const Candidate& candidate : candidates) {
       const ControllerParams& controller = candidate.controller;
-      if (controller.law == ControlLaw::skyhook_onoff) {
-        notes.push_back("Controller " + controller.name +
-                        " skipped: skyhook_onoff switches the valve between its ends and has no linear form.");
+      if (!has_linear_form(controller.law)) {
+        notes.push_back("Controller " + controller.name + " skipped: " + control_law_name(controller.law) +
+                        " has no linear form (docs/model.md 13).");
         continue;
       }
       OperatingPoint p;

@@ -22,7 +22,7 @@ Fidelity parse_fidelity(TableReader& table, Fidelity fallback) {
 }
 
 // Fails on `fidelity` unless each scenario has a road spectrum and each controller a
-// linear form (skyhook_onoff switches the valve between its ends: it has none).
+// linear form (has_linear_form(): the switching laws and clipped_lq have none).
 void check_spectral(TableReader& table, const EvaluatedScenarios& evaluated, const std::vector<int>& scenarios,
                     const std::vector<const ControllerParams*>& controllers) {
   for (const int s : scenarios) {
@@ -32,9 +32,8 @@ void check_spectral(TableReader& table, const EvaluatedScenarios& evaluated, con
                              "a road spectrum; evaluate it with fidelity = \"time\"");
   }
   for (const ControllerParams* c : controllers) {
-    if (c && c->law == ControlLaw::skyhook_onoff)
-      table.fail("fidelity", "controller " + c->name + " (skyhook_onoff) switches the valve between its ends and has "
-                             "no linear form");
+    if (c && !has_linear_form(c->law))
+      table.fail("fidelity", "controller " + c->name + " (" + control_law_name(c->law) + ") has no linear form");
   }
 }
 

@@ -84,8 +84,9 @@ Objective read_objective_table(const StudyDocument& document, TableReader& table
   for (const auto& c : study.controllers) {
     if (c.name == objective.reference) reference = &c;
   }
-  if (metrics.fidelity == Fidelity::spectral && reference->law == ControlLaw::skyhook_onoff)
-    table.fail("reference", "skyhook_onoff has no linear form, so a spectral study cannot evaluate it");
+  if (metrics.fidelity == Fidelity::spectral && !has_linear_form(reference->law))
+    table.fail("reference", std::string(control_law_name(reference->law)) +
+                                " has no linear form, so a spectral study cannot evaluate it");
   if (!table.has("terms")) table.fail("terms", "missing (a list of {metric, weight} is required)");
   for_each_table(document, table, "terms", [&](TableReader term_table) {
     ObjectiveTerm term;

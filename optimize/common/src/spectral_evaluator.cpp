@@ -28,9 +28,10 @@ Cell spectral_cell(const Candidate& candidate, const Scenario& scenario, const R
   Cell cell;
   // The readers refuse such a law where it is designed or scores; a marker beside a
   // spectral term may still bring one, and gets no spectral figure rather than an abort.
-  if (candidate.controller.law == ControlLaw::skyhook_onoff) {
+  if (!has_linear_form(candidate.controller.law)) {
     cell.status = RunStatus::infeasible;
-    cell.reason = "controller " + candidate.controller.name + ": skyhook_onoff has no linear form";
+    cell.reason = "controller " + candidate.controller.name + ": " + control_law_name(candidate.controller.law) +
+                  " has no linear form";
     return cell;
   }
   const LinearTruck truck = linear_truck(candidate, scenario.load_case, scenario.gas_temperature_K);

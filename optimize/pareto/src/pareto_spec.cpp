@@ -102,10 +102,11 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
     evaluated_designs.push_back(spec.reference);
     for (const auto& name : evaluated_designs) {
       for (const auto& c : study.controllers) {
-        if (c.name == name && c.law == ControlLaw::skyhook_onoff)
+        if (c.name == name && !has_linear_form(c.law))
           table->fail(table->has("markers") ? "markers" : "fidelity",
-                      "controller " + name + " (skyhook_onoff) has no linear form, so a spectral study cannot "
-                      "evaluate it; leave it out of pareto.markers (and reference)");
+                      "controller " + name + " (" + control_law_name(c.law) +
+                          ") has no linear form, so a spectral study cannot "
+                          "evaluate it; leave it out of pareto.markers (and reference)");
       }
     }
   }
@@ -131,10 +132,11 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
   {
     std::vector<Objective*> objectives;
     for (auto& o : spec.objectives) objectives.push_back(&o.objective);
-    // The markers are evaluated too: an on-off law among them keeps the study simulated.
+    // The markers are evaluated too: a law without a linear form among them keeps the study
+    // simulated.
     bool linear_markers = true;
     for (const auto& name : spec.markers) {
-      for (const auto& c : study.controllers) linear_markers = linear_markers && !(c.name == name && c.law == ControlLaw::skyhook_onoff);
+      for (const auto& c : study.controllers) linear_markers = linear_markers && !(c.name == name && !has_linear_form(c.law));
     }
     if (linear_markers) detail::promote_all_spectral(design, objectives);
   }

@@ -9,7 +9,7 @@
 //   the road's two-track spectrum: the expectation over every road realization, so the
 //   road seed plays no part. Passive and linear struts are linearised; skyhook-type laws
 //   enter as their ideal linear (active) counterpart, not as the semi-active law (the
-//   study readers refuse skyhook_onoff, which has none). A candidate that cannot stand is
+//   study readers refuse the laws without one, has_linear_form()). A candidate that cannot stand is
 //   infeasible with the simulator's reason; a linearisation that does not reach its fixed
 //   point is `diverged`. Each cell depends on its candidate and scenario alone, so the
 //   numbers are the same at any thread count and batch. Scenarios that differ only in
