@@ -27,6 +27,19 @@ TEST_CASE("the shipped studies read and validate") {
   }
 }
 
+TEST_CASE("the shipped studies of the ADD, SH-ADD and clipped LQ laws read and validate") {
+  const auto dir = std::filesystem::path(HYDRORIDE_SOURCE_DIR) / "studies";
+  const std::pair<const char*, ControlLaw> laws[] = {
+      {"add", ControlLaw::add}, {"sh_add", ControlLaw::sh_add}, {"clipped_lq", ControlLaw::clipped_lq}};
+  for (const auto& [name, law] : laws) {
+    INFO(name);
+    const studies::Study study = studies::load_study(studies::study_document(dir / ("law_" + std::string(name) + ".toml"), {}));
+    REQUIRE(study.controllers.size() == 3);
+    CHECK(study.controllers[2].law == law);
+    CHECK(study.scenarios.size() == 2);
+  }
+}
+
 TEST_CASE("the shipped Pareto study reads and validates") {
   const auto file = std::filesystem::path(HYDRORIDE_SOURCE_DIR) / "studies" / "pareto_ride_attitude.toml";
   const auto document = studies::study_document(file, {});
