@@ -201,7 +201,7 @@ class BlockKernel {
   // A block whose lanes all ask for a damper force (ControlGains::wanted_force: every law
   // but passive and the switching ones) skips the other modes' commands and selects. The
   // laws that read the body's acceleration or the whole state (ADD, SH-ADD, clipped LQ)
-  // are worked out lane by lane (control_lane_by_lane()) in a pass of their own, which
+  // are worked out lane by lane (lane_by_lane_command()) in a pass of their own, which
   // blocks without them never take.
   void control_lanes(const BlockForces<W>& f, const Drive& d, const CornerRoad& road,
                      BlockRate<W>& __restrict k1, double h_next, BlockState<W>& __restrict next) {
