@@ -12,6 +12,7 @@
 #include "../core/src/lane.hpp"
 #include "../core/src/lane_maths.hpp"
 #include "../core/src/lq_gain.hpp"
+#include "hydroride/linear_model.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace hydroride;
@@ -208,4 +209,26 @@ TEST_CASE("the LQ gain's Riccati solution is the matrix sign function's, and it 
     const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(p.a - p.b * k).eigenvalues();
     CHECK(poles.real().maxCoeff() < 0.0);
   }
+}
+
+TEST_CASE("clipped LQ's linear form is the design's closed loop, with the passive static pose") {
+  const Candidate candidate{fixtures::reference_truck(), fixtures::controller(ControlLaw::clipped_lq)};
+  const LinearTruck truck = linear_truck(candidate, "loaded");
+  REQUIRE(truck.feasible);
+  const LinearSystem system = assemble_linear_system(truck, {});
+  const Lane lane = prepared(ControlLaw::clipped_lq);
+  const LqProblem p = lq_problem(lane.config);
+  Eigen::MatrixXd riccati;
+  REQUIRE(solve_riccati(p, riccati));
+  const Eigen::MatrixXd closed = p.a - p.b * lq_gain(p, riccati);
+  Eigen::MatrixXd assembled = Eigen::MatrixXd::Zero(2 * kDof, 2 * kDof);
+  const Eigen::MatrixXd inv_mass = system.mass.inverse();
+  assembled.topRightCorner(kDof, kDof).setIdentity();
+  assembled.bottomLeftCorner(kDof, kDof) = -inv_mass * system.stiffness;
+  assembled.bottomRightCorner(kDof, kDof) = -inv_mass * system.damping;
+  CHECK((assembled - closed).norm() <= 1e-7 * closed.norm());
+  // At rest on road heights w the law asks for nothing at q = S w, so the closed loop's
+  // static pose is the passive one: K_cl S = K_r,cl.
+  const Eigen::MatrixXd pose = Eigen::MatrixXd(system.stiffness) * p.road_pose;
+  CHECK((pose - Eigen::MatrixXd(system.road_stiffness)).norm() <= 1e-7 * Eigen::MatrixXd(system.road_stiffness).norm());
 }

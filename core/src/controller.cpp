@@ -13,8 +13,7 @@ const char* control_law_name(ControlLaw law) {
 }
 
 bool has_linear_form(ControlLaw law) {
-  return law != ControlLaw::skyhook_onoff && law != ControlLaw::add && law != ControlLaw::sh_add &&
-         law != ControlLaw::clipped_lq;
+  return law != ControlLaw::skyhook_onoff && law != ControlLaw::add && law != ControlLaw::sh_add;
 }
 
 bool parse_control_law(const std::string& name, ControlLaw& law) {

@@ -62,11 +62,9 @@ void detail::fill_linear_mechanics(const detail::LaneConfig& c, LinearTruck& t) 
 LinearTruck linear_truck(const Candidate& candidate, const std::string& load_case,
                          double gas_temperature_K) {
   if (!has_linear_form(candidate.controller.law)) {
-    const ControlLaw law = candidate.controller.law;
-    const std::string why = law == ControlLaw::clipped_lq ? " is not carried by the linear model"
-                                                          : " switches the valve between its ends";
-    throw std::invalid_argument("controller '" + candidate.controller.name + "': " + control_law_name(law) +
-                                why + " and has no linear counterpart");
+    throw std::invalid_argument("controller '" + candidate.controller.name + "': " +
+                                control_law_name(candidate.controller.law) +
+                                " switches the valve between its ends and has no linear counterpart");
   }
   // The simulator's preparation needs a scenario; only the load case and the gas
   // temperature matter to it here, and the road is never read.
@@ -104,6 +102,17 @@ LinearTruck linear_truck(const Candidate& candidate, const std::string& load_cas
       t.k_roll[i] = g.roll[i];
       t.k_net_pitch[i] = g.net_pitch[i];
       t.k_net_roll[i] = g.net_roll[i];
+      if (g.mode == detail::ControlGains::state_feedback) {
+        const auto& k = g.feedback[i];  // (q, q', w, w'), lane.hpp
+        for (int j = 0; j < kLinearDof; ++j) {
+          t.feedback_q[i][j] = k[j];
+          t.feedback_qd[i][j] = k[kLinearDof + j];
+        }
+        for (int j = 0; j < kCorners; ++j) {
+          t.feedback_road[i][j] = k[2 * kLinearDof + j];
+          t.feedback_road_rate[i][j] = k[2 * kLinearDof + kCorners + j];
+        }
+      }
     }
   }
   for (std::size_t p = 0; p < c.points.size(); ++p)
@@ -158,9 +167,18 @@ LinearSystem assemble_linear_system(const LinearTruck& truck,
     a[1] = -truck.x_m[i] * truck.k_body[i] + truck.k_pitch[i];
     a[2] = truck.y_m[i] * truck.k_body[i] + truck.k_roll[i];
     a[3 + i] = truck.k_wheel[i];
-    const Vector7 b = truck.k_net_pitch[i] * net_pitch + truck.k_net_roll[i] * net_roll;
+    Vector7 b = truck.k_net_pitch[i] * net_pitch + truck.k_net_roll[i] * net_roll;
+    for (int j = 0; j < kLinearDof; ++j) {
+      a[j] += truck.feedback_qd[i][j];
+      b[j] += truck.feedback_q[i][j];
+    }
     s.damping += grad[i] * a.transpose();
     s.stiffness += grad[i] * b.transpose();
+    // The law's road terms c^T w + d^T w' act through -g_i as well, on the right-hand side.
+    for (int j = 0; j < kCorners; ++j) {
+      s.road_stiffness.col(j) -= truck.feedback_road[i][j] * grad[i];
+      s.road_damping.col(j) -= truck.feedback_road_rate[i][j] * grad[i];
+    }
   }
   return s;
 }

@@ -29,9 +29,9 @@ inline constexpr std::string_view kControlLawNames[] = {
 const char* control_law_name(ControlLaw law);
 // Parses a law name; false when unknown.
 bool parse_control_law(const std::string& name, ControlLaw& law);
-// False for the laws that switch the valve between its ends (skyhook_onoff, add, sh_add)
-// and for clipped_lq, whose linear form the linear model does not carry yet: the modes and
-// the spectral evaluation refuse them.
+// False for the laws that switch the valve between its ends (skyhook_onoff, add, sh_add):
+// the modes and the spectral evaluation refuse them. (clipped_lq's linear form is its
+// unclipped state feedback, docs/model.md 13.)
 bool has_linear_form(ControlLaw law);
 
 struct ControllerParams {

@@ -21,7 +21,9 @@
 //   (statistical linearisation, spectral.hpp); a skyhook-type law (any law that asks for a
 //   force) as that force itself, acting like an ideal linear actuator. The semi-active
 //   damper realises only the dissipative part of that force and adds its fully-open
-//   orifice force, so this is the active counterpart of the law, not the law.
+//   orifice force, so this is the active counterpart of the law, not the law. Clipped LQ
+//   enters the same way, as its unclipped state feedback (the road's terms enter the road
+//   matrices).
 #pragma once
 
 #include <Eigen/Dense>
@@ -66,6 +68,10 @@ struct LinearTruck {
   // + net_pitch M_net,y + net_roll M_net,x.
   std::array<double, kCorners> k_body{}, k_wheel{}, k_heave{}, k_pitch{}, k_roll{},
       k_net_pitch{}, k_net_roll{};
+  // The clipped LQ law's state feedback (docs/model.md 5.3), added to the above: F*_i +=
+  // feedback_q_i^T q + feedback_qd_i^T q' + feedback_road_i^T w + feedback_road_rate_i^T w'.
+  std::array<std::array<double, kLinearDof>, kCorners> feedback_q{}, feedback_qd{};
+  std::array<std::array<double, kCorners>, kCorners> feedback_road{}, feedback_road_rate{};
   struct Point {
     std::string name;
     double x_m, y_m, h_m;  // from the CG: forward, left, up
@@ -76,8 +82,9 @@ struct LinearTruck {
 
 // The truck of `candidate` under `load_case` at gas temperature T (<= 0: the precharge
 // temperature). Infeasible (feasible = false, reason) when a static stroke does not
-// exist; throws std::invalid_argument for a law without a linear counterpart
-// (skyhook_onoff switches between the valve's ends).
+// exist (or, for clipped_lq, when its Riccati equation has no stabilising solution);
+// throws std::invalid_argument for a law without a linear counterpart (has_linear_form():
+// skyhook_onoff, add and sh_add switch between the valve's ends).
 LinearTruck linear_truck(const Candidate& candidate, const std::string& load_case,
                          double gas_temperature_K = 0.0);
 
