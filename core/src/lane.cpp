@@ -119,7 +119,9 @@ Lane prepare_lane(const Scenario& scenario, const Candidate& candidate) {
   c.gains = control_gains(c);  // control_law.cpp
   if (!c.gains.solved) {
     lane.result.status = RunStatus::infeasible;
-    lane.result.reason = "controller " + c.control.name + ": the LQ design's Riccati equation has no stabilising solution";
+    lane.result.reason = "controller " + c.control.name +
+                         ": the LQ design's Riccati equation was not solved (no stabilising solution, or the "
+                         "lq_ scales too far apart for an accurate one, docs/model.md 5.3)";
     lane.running = false;
     return lane;
   }

@@ -46,7 +46,7 @@ struct ControlGains {
   std::array<double, kCorners> body{}, wheel{}, heave{}, pitch{}, roll{}, net_pitch{}, net_roll{};
   double mix_alpha_radps = 0;  // mixed_on_off
   std::array<std::array<double, kFeedbackSignals>, kCorners> feedback{};  // state_feedback
-  bool solved = true;  // false: the LQ design's Riccati equation has no stabilising solution
+  bool solved = true;  // false: the LQ design's Riccati equation was not solved (lq_gain.hpp)
 };
 
 // Everything one lane needs, derived once from its candidate and the scenario.

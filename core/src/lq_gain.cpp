@@ -79,7 +79,12 @@ bool solve_riccati(const LqProblem& p, Eigen::MatrixXd& riccati) {
   const Eigen::MatrixXd solution = u1.solve(basis.bottomRows(kStates).transpose()).transpose().real();
   if (!solution.allFinite()) return false;
   riccati = 0.5 * (solution + solution.transpose());
-  return true;
+  // A badly conditioned problem (scales decades apart) can give a basis whose P misses
+  // the equation: such a gain is no optimum, and the design is refused rather than run.
+  const Eigen::MatrixXd cross = riccati * p.b + p.n;
+  const Eigen::MatrixXd lyapunov = p.a.transpose() * riccati;
+  const Eigen::MatrixXd residual = lyapunov + lyapunov.transpose() - cross * r.solve(cross.transpose()) + p.q;
+  return residual.norm() <= 1e-6 * (lyapunov.norm() + p.q.norm());
 }
 
 Eigen::MatrixXd lq_gain(const LqProblem& p, const Eigen::MatrixXd& riccati) {
