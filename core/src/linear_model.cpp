@@ -12,6 +12,7 @@
 
 #include "hydroride/constants.hpp"
 #include "lane.hpp"
+#include "linear_mechanics.hpp"
 
 namespace hydroride {
 
@@ -37,12 +38,34 @@ const char* damper_linearisation_name(DamperLinearisation d) {
   return "?";
 }
 
+void detail::fill_linear_mechanics(const detail::LaneConfig& c, LinearTruck& t) {
+  t.sprung_kg = c.sprung_kg;
+  t.pitch_inertia_kgm2 = c.pitch_inertia;
+  t.roll_inertia_kgm2 = c.roll_inertia;
+  t.wheelbase_m = c.wheelbase_m;
+  t.gravity_pitch_Nm_per_rad = c.weight_h_pitch;
+  t.gravity_roll_Nm_per_rad = c.weight_h_roll;
+  t.struts = c.strut;
+  for (int i = 0; i < kCorners; ++i) {
+    const StrutModel& strut = c.strut[i];
+    t.x_m[i] = c.x[i];
+    t.y_m[i] = c.y[i];
+    t.unsprung_kg[i] = c.unsprung_kg[i];
+    t.tyre_k_Npm[i] = c.tyre_k[i];
+    t.tyre_c_Nspm[i] = c.tyre_c[i];
+    t.tyre_static_N[i] = c.tyre_static_N[i];
+    t.static_stroke_m[i] = strut.static_stroke_m();
+    t.spring_rate_Npm[i] = strut.spring_rate_Npm(strut.static_stroke_m());
+  }
+}
+
 LinearTruck linear_truck(const Candidate& candidate, const std::string& load_case,
                          double gas_temperature_K) {
-  if (candidate.controller.law == ControlLaw::skyhook_onoff)
-    throw std::invalid_argument(
-        "controller '" + candidate.controller.name +
-        "': skyhook_onoff switches the valve between its ends and has no linear counterpart");
+  if (!has_linear_form(candidate.controller.law)) {
+    throw std::invalid_argument("controller '" + candidate.controller.name + "': " +
+                                control_law_name(candidate.controller.law) +
+                                " switches the valve between its ends and has no linear counterpart");
+  }
   // The simulator's preparation needs a scenario; only the load case and the gas
   // temperature matter to it here, and the road is never read.
   Scenario scenario;
@@ -59,24 +82,10 @@ LinearTruck linear_truck(const Candidate& candidate, const std::string& load_cas
     return t;
   }
   const detail::LaneConfig& c = lane.config;
-  t.sprung_kg = c.sprung_kg;
-  t.pitch_inertia_kgm2 = c.pitch_inertia;
-  t.roll_inertia_kgm2 = c.roll_inertia;
-  t.wheelbase_m = c.wheelbase_m;
-  t.gravity_pitch_Nm_per_rad = c.weight_h_pitch;
-  t.gravity_roll_Nm_per_rad = c.weight_h_roll;
-  t.struts = c.strut;
+  detail::fill_linear_mechanics(c, t);
   const detail::ControlGains& g = c.gains;
   for (int i = 0; i < kCorners; ++i) {
     const StrutModel& strut = c.strut[i];
-    t.x_m[i] = c.x[i];
-    t.y_m[i] = c.y[i];
-    t.unsprung_kg[i] = c.unsprung_kg[i];
-    t.tyre_k_Npm[i] = c.tyre_k[i];
-    t.tyre_c_Nspm[i] = c.tyre_c[i];
-    t.tyre_static_N[i] = c.tyre_static_N[i];
-    t.static_stroke_m[i] = strut.static_stroke_m();
-    t.spring_rate_Npm[i] = strut.spring_rate_Npm(strut.static_stroke_m());
     t.valve_opening[i] = g.opening[i];
     if (strut.type() == StrutType::linear) {
       // A linear strut has no valve: c v whatever the law asks (StrutModel).
@@ -93,6 +102,17 @@ LinearTruck linear_truck(const Candidate& candidate, const std::string& load_cas
       t.k_roll[i] = g.roll[i];
       t.k_net_pitch[i] = g.net_pitch[i];
       t.k_net_roll[i] = g.net_roll[i];
+      if (g.mode == detail::ControlGains::state_feedback) {
+        const auto& k = g.feedback[i];  // (q, q', w, w'), lane.hpp
+        for (int j = 0; j < kLinearDof; ++j) {
+          t.feedback_q[i][j] = k[j];
+          t.feedback_qd[i][j] = k[kLinearDof + j];
+        }
+        for (int j = 0; j < kCorners; ++j) {
+          t.feedback_road[i][j] = k[2 * kLinearDof + j];
+          t.feedback_road_rate[i][j] = k[2 * kLinearDof + kCorners + j];
+        }
+      }
     }
   }
   for (std::size_t p = 0; p < c.points.size(); ++p)
@@ -147,9 +167,18 @@ LinearSystem assemble_linear_system(const LinearTruck& truck,
     a[1] = -truck.x_m[i] * truck.k_body[i] + truck.k_pitch[i];
     a[2] = truck.y_m[i] * truck.k_body[i] + truck.k_roll[i];
     a[3 + i] = truck.k_wheel[i];
-    const Vector7 b = truck.k_net_pitch[i] * net_pitch + truck.k_net_roll[i] * net_roll;
+    Vector7 b = truck.k_net_pitch[i] * net_pitch + truck.k_net_roll[i] * net_roll;
+    for (int j = 0; j < kLinearDof; ++j) {
+      a[j] += truck.feedback_qd[i][j];
+      b[j] += truck.feedback_q[i][j];
+    }
     s.damping += grad[i] * a.transpose();
     s.stiffness += grad[i] * b.transpose();
+    // The law's road terms c^T w + d^T w' act through -g_i as well, on the right-hand side.
+    for (int j = 0; j < kCorners; ++j) {
+      s.road_stiffness.col(j) -= truck.feedback_road[i][j] * grad[i];
+      s.road_damping.col(j) -= truck.feedback_road_rate[i][j] * grad[i];
+    }
   }
   return s;
 }

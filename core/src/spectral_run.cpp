@@ -14,9 +14,10 @@ RunResult spectral_run(const Scenario& scenario, const RoadSpectrum& road, const
   RunResult run;
   // The readers refuse such a law where it is designed or scores; a marker beside a
   // spectral term may still bring one, and gets no spectral figure rather than an abort.
-  if (candidate.controller.law == ControlLaw::skyhook_onoff) {
+  if (!has_linear_form(candidate.controller.law)) {
     run.status = RunStatus::infeasible;
-    run.reason = "controller " + candidate.controller.name + ": skyhook_onoff has no linear form";
+    run.reason = "controller " + candidate.controller.name + ": " + control_law_name(candidate.controller.law) +
+                 " has no linear form";
     return run;
   }
   const LinearTruck truck = linear_truck(candidate, scenario.load_case, scenario.gas_temperature_K);

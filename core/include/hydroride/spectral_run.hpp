@@ -6,8 +6,9 @@
 //
 // The truck is linearised about its static state under the scenario's load case and gas
 // temperature, its orifice dampers statistically linearised on the road spectrum at the
-// scenario's speed; skyhook-type laws enter as their ideal linear counterpart;
-// skyhook_onoff has no linear form and is infeasible here. Each run depends on its
+// scenario's speed; skyhook-type laws enter as their ideal linear counterpart (clipped_lq
+// as its unclipped state feedback); a law without a linear form (has_linear_form():
+// skyhook_onoff, add, sh_add) is infeasible here. Each run depends on its
 // candidate, scenario and spectrum alone: the same bits at any thread count or rank.
 #pragma once
 
