@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include "hydroride/input_error.hpp"
 #include "hydroride/simulate.hpp"
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/study.hpp"
 
 namespace hydroride::app {
@@ -19,12 +19,7 @@ namespace hydroride::app {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::string number(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
+using studies::number_text;
 
 // The operating point's truck with linear struts: the gas rate at static and the
 // equivalent damping of the converged linearisation, per axle.
@@ -152,8 +147,9 @@ std::string compare_with_simulation(const std::string& study_file, const std::ve
                       {"runs_with_wheel_lift", c.runs_with_lift},
                       {"runs_failed", c.failed}});
       md << "| " << c.point->scenario << " | " << c.point->controller << " | " << c.dampers << " | `" << key
-         << "` | " << number("%.4g", spectral) << " | " << number("%.4g", rms) << " | "
-         << number("%.4g", lo) << " - " << number("%.4g", hi) << " | " << number("%+.1f", difference_pct)
+         << "` | " << number_text("%.4g", spectral) << " | " << number_text("%.4g", rms) << " | "
+         << number_text("%.4g", lo) << " - " << number_text("%.4g", hi) << " | "
+         << number_text("%+.1f", difference_pct)
          << "% | " << (inside ? "yes" : "no") << " |\n";
     }
     if (c.runs_with_hits || c.runs_with_lift || c.failed)

@@ -1,31 +1,26 @@
 #include "modes_report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/number_text.hpp"
 
 namespace hydroride::app {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::string number(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
+using studies::number_text;
 
 std::string damper_note(const OperatingPoint& p, int corner) {
   switch (p.truck.damper[corner]) {
     case DamperLinearisation::linear: return "linear strut (exact)";
     case DamperLinearisation::statistical:
-      return "orifice damper at opening " + number("%g", p.truck.valve_opening[corner]) +
+      return "orifice damper at opening " + number_text("%g", p.truck.valve_opening[corner]) +
              ", statistical linearisation";
     case DamperLinearisation::ideal_active:
       return "ideal linear (active) counterpart of the " + p.truck.law + " law";
@@ -114,22 +109,22 @@ std::string modes_markdown(const std::string& study, const std::vector<Operating
      << "each coordinate, in percent. Real eigenvalues (no oscillation) show zeta = 1.\n";
   for (const auto& p : points) {
     md << "\n## " << p.scenario << " / " << p.controller << " (" << p.truck.load_case << ", "
-       << p.road << ", " << number("%.4g", p.speed_mps * 3.6) << " km/h)\n\n";
+       << p.road << ", " << number_text("%.4g", p.speed_mps * 3.6) << " km/h)\n\n";
     for (int i = 0; i < kCorners; ++i)
-      md << "- " << corner_name(i) << ": k = " << number("%.4g", p.truck.spring_rate_Npm[i] / 1e3)
-         << " kN/m, c = " << number("%.4g", p.linear.damper_Nspm[i] / 1e3) << " kN s/m ("
+      md << "- " << corner_name(i) << ": k = " << number_text("%.4g", p.truck.spring_rate_Npm[i] / 1e3)
+         << " kN/m, c = " << number_text("%.4g", p.linear.damper_Nspm[i] / 1e3) << " kN s/m ("
          << damper_note(p, i) << "), RMS stroke velocity "
-         << number("%.3g", p.linear.rms.travel_rate_mps[i]) << " m/s\n";
+         << number_text("%.3g", p.linear.rms.travel_rate_mps[i]) << " m/s\n";
     if (p.linear.iterations > 0)
       md << "- statistical linearisation: " << p.linear.iterations << " iterations to a relative change of "
-         << number("%.2g", p.linear.last_change) << " (tolerance " << number("%.0e", kLinearisationTolerance)
+         << number_text("%.2g", p.linear.last_change) << " (tolerance " << number_text("%.0e", kLinearisationTolerance)
          << ")" << (p.linear.converged ? "" : ", NOT converged") << "\n";
     md << "\n| mode | f (Hz) | zeta | heave | pitch | roll | FL | FR | RL | RR |\n"
        << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& m : p.modes) {
-      md << "| " << m.name << " | " << number("%.3f", m.frequency_Hz) << " | "
-         << number("%.3f", m.damping_ratio);
-      for (int k = 0; k < kLinearDof; ++k) md << " | " << number("%.0f", 100.0 * m.share[k]);
+      md << "| " << m.name << " | " << number_text("%.3f", m.frequency_Hz) << " | "
+         << number_text("%.3f", m.damping_ratio);
+      for (int k = 0; k < kLinearDof; ++k) md << " | " << number_text("%.0f", 100.0 * m.share[k]);
       md << " |\n";
     }
   }
@@ -181,9 +176,10 @@ void write_frequency_response_csv(const std::filesystem::path& file,
       for (const auto& r : responses) {
         const double f = r.frequency_Hz;
         auto mag = [&](const WheelResponse& h) {
-          return number("%.8g", std::abs(pattern_response(h, pattern.weight, pattern.road_delay ? delay_s : 0.0, f)));
+          const double delay = pattern.road_delay ? delay_s : 0.0;
+          return number_text("%.8g", std::abs(pattern_response(h, pattern.weight, delay, f)));
         };
-        csv << p.scenario << "," << p.controller << "," << pattern.name << "," << number("%.8g", f) << ","
+        csv << p.scenario << "," << p.controller << "," << pattern.name << "," << number_text("%.8g", f) << ","
             << mag(r.heave_acc) << "," << mag(r.pitch_acc) << "," << mag(r.roll_acc);
         for (const auto& point : r.point_acc) csv << "," << mag(point[0]) << "," << mag(point[1]) << "," << mag(point[2]);
         for (int i = 0; i < kCorners; ++i) csv << "," << mag(r.travel[i]);

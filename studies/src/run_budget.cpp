@@ -2,9 +2,9 @@
 #include "hydroride/studies/run_budget.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/scenario_limits.hpp"
 #include "hydroride/studies/study.hpp"
 
@@ -12,11 +12,8 @@ namespace hydroride::studies {
 
 namespace {
 
-std::string text(double value) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  return buffer;
-}
+// Budgets and amounts to three figures: enough to see how far past the limit a run is.
+std::string text(double value) { return number_text("%.3g", value); }
 
 }  // namespace
 

@@ -3,11 +3,11 @@
 #include "hydroride/studies/strut_curves.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "hydroride/constants.hpp"
 #include "hydroride/input_error.hpp"
 #include "hydroride/strut.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/study_document.hpp"
 #include "hydroride/studies/truck_loader.hpp"
 #include "hydroride/vehicle.hpp"
@@ -15,12 +15,6 @@
 namespace hydroride::studies {
 
 namespace {
-
-std::string number_text(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
 
 StrutCurve force_velocity(const StrutModel& strut, const StrutRequest& request) {
   StrutCurve curve;

@@ -4,23 +4,17 @@
 // law (a solvable precharge, no lock before the bump stop). Each bad value throws an
 // InputError naming the file, the key, the value and what was expected. The caller's
 // finish() rejects keys read by no one.
-#include <cstdio>
 #include <exception>
 #include <string>
 
 #include "hydroride/parameter_tables.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/parameter_reader.hpp"
 #include "hydroride/studies/truck_loader.hpp"
 
 namespace hydroride::studies {
 
 namespace {
-
-std::string number_text(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 // A key of the other strut kind is a mistake worth naming.
 [[noreturn]] void fail_other_kind(const TableReader& table, std::string_view key, unsigned kind) {
@@ -35,16 +29,16 @@ void check_gas_state(const TableReader& table, const StrutParams& p) {
     moles = vdw_moles(p.gas_constants, p.precharge_Pa, p.gas_volume_m3, p.precharge_temperature_K);
   } catch (const std::exception&) {
     table.fail("vdw_a_Pa_m6_per_mol2", "no van der Waals gas amount solves the precharge state with a = " +
-                                           number_text(p.gas_constants.a_Pa_m6_per_mol2) + " and b = " +
-                                           number_text(p.gas_constants.b_m3_per_mol));
+                                           number_text("%.6g", p.gas_constants.a_Pa_m6_per_mol2) + " and b = " +
+                                           number_text("%.6g", p.gas_constants.b_m3_per_mol));
   }
   // The charge must not reach its co-volume before the bump stop, whatever the load.
   const double covolume_m3 = moles * p.gas_constants.b_m3_per_mol;
   const double compressed_m3 = p.gas_volume_m3 - gas_piston_area_m2(p) * p.stroke_m;
   if (!(compressed_m3 > covolume_m3))
     table.fail("gas_volume_m3", "too small: at full compression the gas volume " +
-                                    number_text(compressed_m3 * 1e3) + " L is not above its co-volume n b = " +
-                                    number_text(covolume_m3 * 1e3) + " L (the strut would lock)");
+                                    number_text("%.6g", compressed_m3 * 1e3) + " L is not above its co-volume n b = " +
+                                    number_text("%.6g", covolume_m3 * 1e3) + " L (the strut would lock)");
 }
 
 }  // namespace

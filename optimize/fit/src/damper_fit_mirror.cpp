@@ -2,22 +2,14 @@
 // mirrored. A table recorded rebound-positive and read as compression-positive puts the
 // check valves' soft side where the model has the stiff one, and fits far worse than its
 // mirror image (R^2 0.73 against 0.99 for a production damper).
-#include <cstdio>
 
 #include "hydroride/input_error.hpp"
 #include "hydroride/optimize/fit/damper_fit.hpp"
+#include "hydroride/studies/number_text.hpp"
 
 namespace hydroride::optimize {
 
-namespace {
-
-std::string text(const char* format, double value) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
-
-}  // namespace
+using studies::number_text;
 
 void check_sign_convention(const StrutParams& strut, const BenchData& data, const FitOptions& options,
                            DamperFit& fit) {
@@ -35,9 +27,10 @@ void check_sign_convention(const StrutParams& strut, const BenchData& data, cons
   const char* other_name = sign_convention_name(data.convention == SignConvention::rebound_positive
                                                     ? SignConvention::compression_positive
                                                     : SignConvention::rebound_positive);
-  fit.warnings.push_back("the data fit R^2 " + text("%.3f", other.r2) + " mirrored (velocity and force negated) "
-                         "against R^2 " + text("%.3f", fit.r2) + " as read (" + fit.convention + "): is the table " +
-                         other_name + "? If so, fit it with --convention " + other_name);
+  fit.warnings.push_back("the data fit R^2 " + number_text("%.3f", other.r2) +
+                         " mirrored (velocity and force negated) against R^2 " + number_text("%.3f", fit.r2) +
+                         " as read (" + fit.convention + "): is the table " + other_name +
+                         "? If so, fit it with --convention " + other_name);
 }
 
 }  // namespace hydroride::optimize

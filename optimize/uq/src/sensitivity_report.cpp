@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/version.hpp"
 
 namespace hydroride::optimize::uq {
@@ -21,17 +22,10 @@ std::string fixed(double value, int digits = 3) {
   return text;
 }
 
-std::string general(double value) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
+std::string general(double value) { return studies::number_text("%.4g", value); }
 
-std::string exact(double value) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+// Every digit a double needs to be read back the same.
+std::string exact(double value) { return studies::number_text("%.17g", value); }
 
 json index_json(const IndexEstimate& e) {
   return {{"value", e.value}, {"low", e.low}, {"high", e.high}, {"resolved", e.resolved}};

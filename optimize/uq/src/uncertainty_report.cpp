@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/version.hpp"
 
 namespace hydroride::optimize::uq {
@@ -14,18 +15,10 @@ namespace {
 
 using nlohmann::json;
 
-std::string general(double value) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
+std::string general(double value) { return studies::number_text("%.4g", value); }
 
-std::string exact(double value) {
-  if (std::isnan(value)) return "";
-  char text[48];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+// Every digit a double needs to be read back the same; empty for a sample not drawn.
+std::string exact(double value) { return std::isnan(value) ? "" : studies::number_text("%.17g", value); }
 
 std::string with_interval(double value, double low, double high) {
   return general(value) + " [" + general(low) + ", " + general(high) + "]";
