@@ -1,6 +1,7 @@
 // What every command's options share: the check of an input file (one line naming it),
 // the old spellings of renamed options (accepted with one deprecation line on stderr),
-// and the default output directory runs/<command>/<name>/.
+// the options of the strut commands (strut, fit, bench-data), and the default output
+// directory runs/<command>/<name>/.
 #pragma once
 
 #include <filesystem>
@@ -45,6 +46,23 @@ CLI::Option* add_deprecated_option(CLI::App* command, const std::string& old_nam
         *warned = true;
         warn_deprecated(old_name, new_name);
       });
+}
+
+// --axle of the commands that work on one axle's strut: required, front or rear.
+inline void add_axle_option(CLI::App* command, std::string& axle) {
+  command->add_option("--axle", axle, "Which axle's strut: front or rear")
+      ->required()
+      ->check(CLI::IsMember({"front", "rear"}));
+}
+
+// --truck of fit and bench-data (a truck or strut file layered over the reference truck),
+// with its old spelling --strut.
+inline void add_strut_file_option(CLI::App* command, std::string& file) {
+  command->add_option("--truck", file,
+                      "Truck or strut file (TOML, layered over the embedded reference truck), as "
+                      "strut --truck; default: the reference truck")
+      ->check(existing_file());
+  add_deprecated_option(command, "--strut", "--truck", file)->check(existing_file());
 }
 
 // DIR of a command: --out when given, else runs/<command>/<name> under the current

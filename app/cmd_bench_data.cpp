@@ -97,16 +97,10 @@ either sign, 10-30% of the largest force. The strut's coefficients head the file
 with a `# convention = rebound-positive` line that `fit` reads. The file is
 DIR/bench.csv (DIR is --out, by default runs/bench-data/bench-data), written whole or
 not at all (a temporary file renamed over the old one).)");
-  command->add_option("--truck", options->strut_file,
-                      "Truck or strut file (TOML, layered over the embedded reference truck), as "
-                      "strut --truck; default: the reference truck")
-      ->check(existing_file());
-  add_deprecated_option(command, "--strut", "--truck", options->strut_file)->check(existing_file());
+  add_strut_file_option(command, options->strut_file);
   command->add_option("--set", options->overrides,
                       "Override a strut value, e.g. strut.front.orifice_discharge_coeff=0.68 (repeatable)");
-  command->add_option("--axle", options->axle, "Which axle's strut: front or rear")
-      ->required()
-      ->check(CLI::IsMember({"front", "rear"}));
+  add_axle_option(command, options->axle);
   command->add_option("--openings", options->sweep.openings, "Valve openings x_e, comma separated, each in [0, 1]")
       ->delimiter(',')
       ->capture_default_str();

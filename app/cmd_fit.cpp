@@ -200,17 +200,11 @@ is held while the fit runs: a second command on DIR stops at once (exit code 2).
   command->add_option("bench", options->benches, "Bench CSV files, fitted together")
       ->required()
       ->check(existing_file());
-  command->add_option("--truck", options->strut_file,
-                      "Truck or strut file (TOML, layered over the embedded reference truck), as "
-                      "strut --truck; default: the reference truck")
-      ->check(existing_file());
-  add_deprecated_option(command, "--strut", "--truck", options->strut_file)->check(existing_file());
+  add_strut_file_option(command, options->strut_file);
   command->add_option("--set", options->overrides,
                       "Override a value of the strut file, e.g. strut.front.orifice_diameter_m=0.0042 "
                       "(repeatable)");
-  command->add_option("--axle", options->axle, "Which axle's strut: front or rear")
-      ->required()
-      ->check(CLI::IsMember({"front", "rear"}));
+  add_axle_option(command, options->axle);
   command->add_option("--model", options->model, "orifice or full")->capture_default_str();
   command->add_option("--free", options->free, "Also fit these coefficients (comma separated keys)")
       ->delimiter(',');

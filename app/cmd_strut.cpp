@@ -99,9 +99,7 @@ old one); a failed write names the file and the reason, exit code 2.)");
   command->add_option("--set", options->overrides,
                       "Override a value of the truck file, e.g. strut.front.precharge_Pa=3.2e6 "
                       "(repeatable)");
-  command->add_option("--axle", options->axle, "Which axle's strut: front or rear")
-      ->required()
-      ->check(CLI::IsMember({"front", "rear"}));
+  add_axle_option(command, options->axle);
   command->add_option("--curve", options->curve, "force-velocity or force-stroke")
       ->required()
       ->check(CLI::IsMember({"force-velocity", "force-stroke"}));
