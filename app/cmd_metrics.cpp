@@ -182,11 +182,7 @@ std::string metrics_markdown() {
 void register_metrics_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto* command =
       app.add_subcommand("metrics", "List every metric a run reports: key, unit, meaning, whether it has a spectral form");
-  auto format = std::make_shared<std::string>("text");
-  command->add_option("--format", *format, "text or markdown (docs/reference/metrics.md)")
-      ->check(CLI::IsMember({"text", "markdown"}))
-      ->capture_default_str();
-  command->callback([format] { std::cout << (*format == "markdown" ? metrics_markdown() : metrics_text()); });
+  add_reference_format(command, "metrics.md", metrics_text, metrics_markdown);
 }
 
 }  // namespace hydroride::app

@@ -48,11 +48,7 @@ std::string params_markdown() {
 void register_params_command(CLI::App& app, cluster::CellExecutor& /*executor: evaluates nothing*/) {
   auto* command = app.add_subcommand(
       "params", "List every strut, truck, axle, load-case and controller parameter: unit, default, bounds, meaning");
-  auto format = std::make_shared<std::string>("text");
-  command->add_option("--format", *format, "text or markdown (docs/reference/params.md)")
-      ->check(CLI::IsMember({"text", "markdown"}))
-      ->capture_default_str();
-  command->callback([format] { std::cout << (*format == "markdown" ? params_markdown() : parameter_reference()); });
+  add_reference_format(command, "params.md", parameter_reference, params_markdown);
 }
 
 }  // namespace hydroride::app
