@@ -214,8 +214,7 @@ void run_bench(const BenchOptions& options) {
       {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu_model", cpu_model()}}},
   };
   const auto file = std::filesystem::path(options.out) / "bench.json";
-  studies::stamp_version(result);
-  studies::write_file_atomically(file, result.dump(2) + "\n");
+  studies::write_stamped_json(file, result);
   std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
 }
 
@@ -305,8 +304,7 @@ void run_frame_cost(const BenchOptions& options) {
                    {"load_average_1min_before", load_before}, {"load_average_1min_after", load_average()}}},
   };
   const auto file = std::filesystem::path(options.out) / "bench_frame_metrics.json";
-  studies::stamp_version(result);
-  studies::write_file_atomically(file, result.dump(2) + "\n");
+  studies::write_stamped_json(file, result);
   std::cout << result.dump(2) << "\nWrote " << file.string() << "\n";
 }
 

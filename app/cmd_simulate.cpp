@@ -158,8 +158,7 @@ void write_run_json(const std::filesystem::path& file, const studies::Study& stu
   run["scenarios"] = std::move(scenarios);
   run["set"] = options.overrides;
   run["design"] = options.design;
-  studies::stamp_version(run);
-  studies::write_file_atomically(file, run.dump(2) + "\n");
+  studies::write_stamped_json(file, run);
 }
 
 void run_simulate(const SimulateOptions& options, cluster::CellExecutor& executor) {

@@ -25,8 +25,7 @@ std::uint64_t fnv1a(const std::string& text) {
 
 void write_run_json(const std::filesystem::path& file, const std::string& fingerprint, const std::string& study) {
   nlohmann::ordered_json run = {{"study", study}, {"fingerprint", fingerprint}, {"kernel_path", kernel_path()}};
-  studies::stamp_version(run);
-  studies::write_file_atomically(file, run.dump(2) + "\n");
+  studies::write_stamped_json(file, run);
 }
 
 void check_run_json(const std::filesystem::path& file, const std::string& fingerprint) {

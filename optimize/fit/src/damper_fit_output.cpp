@@ -131,8 +131,7 @@ void write_fit_json(const std::filesystem::path& file, const DamperFit& fit, con
                      {"opening", number_or_null(bench.opening)},
                      {"temperature_K", number_or_null(bench.temperature_K)}});
   root["bench_files"] = files;
-  studies::stamp_version(root);
-  studies::write_file_atomically(file, root.dump(2) + "\n");
+  studies::write_stamped_json(file, root);
 }
 
 std::string strut_toml(const StrutParams& p) {

@@ -436,8 +436,7 @@ void write_best_json(const std::filesystem::path& file, const studies::Study& st
     validation["baseline_metrics"] = metrics_json(vnames, vbase);
     root["validation"] = std::move(validation);
   }
-  studies::stamp_version(root);
-  write_file_atomically(file, root.dump(2) + "\n");
+  studies::write_stamped_json(file, root);
 }
 
 std::string summary_markdown(const studies::Study& study, const OptimizeSpec& spec, const OptimizeRun& run) {

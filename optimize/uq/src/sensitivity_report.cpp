@@ -153,8 +153,7 @@ std::string summary_markdown(const SensitivityRun& run) {
 
 void write_sensitivity_outputs(const std::filesystem::path& dir, const SensitivityRun& run) {
   json root = to_json(run);
-  studies::stamp_version(root);
-  studies::write_file_atomically(dir / "sensitivity.json", root.dump(2) + "\n");
+  studies::write_stamped_json(dir / "sensitivity.json", root);
   studies::write_file_atomically(dir / "summary.md", summary_markdown(run));
   if (run.sobol) {
     studies::AtomicFile file(dir / "sobol_indices.csv");

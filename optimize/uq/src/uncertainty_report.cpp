@@ -142,8 +142,7 @@ std::string summary_markdown(const UncertaintyRun& run) {
 
 void write_uncertainty_outputs(const std::filesystem::path& dir, const UncertaintyRun& run) {
   json root = to_json(run);
-  studies::stamp_version(root);
-  studies::write_file_atomically(dir / "uncertainty.json", root.dump(2) + "\n");
+  studies::write_stamped_json(dir / "uncertainty.json", root);
   studies::write_file_atomically(dir / "summary.md", summary_markdown(run));
   studies::AtomicFile file(dir / "samples.csv");
   auto& out = file.stream();

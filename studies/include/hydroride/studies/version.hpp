@@ -3,6 +3,10 @@
 // JSON result that describes a run carries them as "version" and "commit".
 #pragma once
 
+#include <filesystem>
+
+#include "hydroride/studies/atomic_file.hpp"
+
 namespace hydroride::studies {
 
 const char* project_version();
@@ -14,6 +18,14 @@ template <typename Json>
 void stamp_version(Json& root) {
   root["version"] = project_version();
   root["commit"] = build_commit();
+}
+
+// A run's JSON record: `root` stamped (stamp_version), then written to `file` whole or not
+// at all, indented by two with a newline at the end, as every record of a run is.
+template <typename Json>
+void write_stamped_json(const std::filesystem::path& file, Json& root) {
+  stamp_version(root);
+  write_file_atomically(file, root.dump(2) + "\n");
 }
 
 }  // namespace hydroride::studies
