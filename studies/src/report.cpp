@@ -144,17 +144,23 @@ SetFigure set_figure(const Study& study, const ResultGrid& results, const Group&
   return f;
 }
 
+// The head of a comparison table, of a set or of one scenario: a metric a row, a column
+// per controller and one for the paper's figures.
+void table_head(std::ostringstream& md, const Study& study) {
+  md << "| metric |";
+  for (const auto& c : study.controllers) md << " " << c.name << " |";
+  md << " paper |\n|---|";
+  for (std::size_t c = 0; c < study.controllers.size(); ++c) md << "---:|";
+  md << "---|\n";
+}
+
 // The set's table: each controller's mean (95% half-width) and paired improvement.
 void set_table(std::ostringstream& md, const Study& study, const ResultGrid& results, const Group& group,
                int passive) {
   const int first = group.members.front();
   md << group.members.size() << " scenarios (their per-road values are in metrics.json), first "
      << study.scenarios[first].name << ": " << study.scenario_descriptions[first] << "\n\n";
-  md << "| metric |";
-  for (const auto& c : study.controllers) md << " " << c.name << " |";
-  md << " paper |\n|---|";
-  for (std::size_t c = 0; c < study.controllers.size(); ++c) md << "---:|";
-  md << "---|\n";
+  table_head(md, study);
   for (const auto& key : metric_keys(results[first])) {
     md << "| `" << key << "` |";
     for (std::size_t c = 0; c < study.controllers.size(); ++c) {
@@ -306,11 +312,7 @@ std::string comparison_markdown(const Study& study, const ResultGrid& results) {
     const int s = group.members.front();
     const std::string& scenario = study.scenarios[s].name;
     md << "### " << scenario << "\n\n" << study.scenario_descriptions[s] << "\n\n";
-    md << "| metric |";
-    for (const auto& c : study.controllers) md << " " << c.name << " |";
-    md << " paper |\n|---|";
-    for (std::size_t c = 0; c < study.controllers.size(); ++c) md << "---:|";
-    md << "---|\n";
+    table_head(md, study);
     for (const auto& key : metric_keys(results[s])) {
       md << "| `" << key << "` |";
       std::optional<double> reference;
