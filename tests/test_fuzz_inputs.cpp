@@ -79,21 +79,13 @@ std::vector<std::string> study_seeds() {
           fixtures::class_c_road("road", 36, 0.3, 0.1),
       "include = [\"/dev/zero\"]\n" + tiny_study(),
       "include = [\"part.toml\", \"part.toml\"]\n" + tiny_study(),
-      tiny_study(R"(
-[design.c]
-key = "controller.skyhook.c_sky_front_Nspm"
-lower = 1e5
-upper = 3e5
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }]
-[[constraint]]
-metric = "max_stroke_use"
-op = "<="
-value = 0.98
-aggregate = "mean"
-[optimize]
-controller = "skyhook"
-algorithms = ["GN_DIRECT_L"]
+      tiny_study("\n" +
+    fixtures::design("c", {"controller.skyhook.c_sky_front_Nspm"}, "1e5", "3e5") +
+    fixtures::objective({"rms_heave_acc_mps2"}) +
+    fixtures::constraint("max_stroke_use", "<=", "0.98") +
+    "aggregate = \"mean\"\n" +
+    fixtures::optimize_head("skyhook") +
+    R"(algorithms = ["GN_DIRECT_L"]
 max_evaluations = 3
 local_evaluations = 0
 )"),

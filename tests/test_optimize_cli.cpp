@@ -33,29 +33,12 @@ const std::string kStudy =
     fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
     fixtures::class_c_road("short_c", 50, 4.0, 1.0) +
     fixtures::class_c_road("short_c_empty", 50, 3.0, 1.0, "load_case = \"empty\"\n") +
-    R"([design.c_sky_front]
-key = "controller.compensated_skyhook.c_sky_front_Nspm"
-lower = 1.0e5
-upper = 3.0e6
-scale = "log"
-[design.c_sky_rear]
-key = "controller.compensated_skyhook.c_sky_rear_Nspm"
-lower = 1.0e5
-upper = 3.0e6
-scale = "log"
-[design.k_roll]
-key = "controller.compensated_skyhook.k_roll"
-lower = 0.0
-upper = 3.0
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }, { metric = "rms_roll_acc_radps2" }]
-[[constraint]]
-metric = "bumpstop_hits"
-op = "=="
-value = 0
-[optimize]
-controller = "compensated_skyhook"
-algorithms = ["GN_DIRECT_L", "GN_ISRES", "GN_CRS2_LM", "GN_ESCH"]
+    fixtures::design("c_sky_front", {"controller.compensated_skyhook.c_sky_front_Nspm"}, "1.0e5", "3.0e6", "log") +
+    fixtures::design("c_sky_rear", {"controller.compensated_skyhook.c_sky_rear_Nspm"}, "1.0e5", "3.0e6", "log") +
+    fixtures::design("k_roll", {"controller.compensated_skyhook.k_roll"}, "0.0", "3.0") +
+    fixtures::objective({"rms_heave_acc_mps2", "rms_roll_acc_radps2"}) +
+    fixtures::constraint("bumpstop_hits", "==", "0") + fixtures::optimize_head("compensated_skyhook") +
+    R"(algorithms = ["GN_DIRECT_L", "GN_ISRES", "GN_CRS2_LM", "GN_ESCH"]
 searches = 3
 max_evaluations = 120
 local_evaluations = 40

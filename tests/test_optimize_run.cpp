@@ -30,21 +30,12 @@ const fs::path kDir = fixtures::scratch_dir("hydroride_test_optimize_run");
 const std::string kScenario = fixtures::class_c_road("short_c", 50, 3.0, 1.0, "seed = 3\n");
 
 // One variable: the fixed opening of a passive valve, against the default passive truck.
-const char* kOpeningStudy = R"(
-[study]
-controllers = ["passive", "tuned"]
-[controller.passive]
-[controller.tuned]
-law = "passive"
-[design.opening]
-key = "controller.tuned.passive_opening"
-lower = 0.05
-upper = 1.0
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }, { metric = "rms_pitch_acc_radps2" }]
-[optimize]
-controller = "tuned"
-algorithms = ["GN_DIRECT_L"]
+const std::string kOpeningStudy =
+    fixtures::study_of_controllers({"passive", "tuned"}) + "law = \"passive\"\n" +
+    fixtures::design("opening", {"controller.tuned.passive_opening"}, "0.05", "1.0") +
+    fixtures::objective({"rms_heave_acc_mps2", "rms_pitch_acc_radps2"}) +
+    fixtures::optimize_head("tuned") +
+    R"(algorithms = ["GN_DIRECT_L"]
 local = "LN_BOBYQA"
 max_evaluations = 30
 local_evaluations = 30
@@ -54,32 +45,16 @@ local_xtol_rel = 1e-6
 // Gains, orifices and a precharge low enough for some designs to sit on their bump stops.
 const std::string kGainsStudy =
     fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
-    R"([design.c_sky]
-keys = ["controller.compensated_skyhook.c_sky_front_Nspm", "controller.compensated_skyhook.c_sky_rear_Nspm"]
-lower = 1.0e5
-upper = 3.0e6
-scale = "log"
-[design.k_roll]
-key = "controller.compensated_skyhook.k_roll"
-lower = 0.0
-upper = 3.0
-[design.precharge_rear]
-key = "strut.rear.precharge_Pa"
-lower = 1.5e6
-upper = 4.0e6
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }, { metric = "rms_roll_acc_radps2" }]
-[[constraint]]
-metric = "bumpstop_hits"
-op = "=="
-value = 0
-[[constraint]]
-metric = "max_stroke_use"
-op = "<="
-value = 0.95
-[optimize]
-controller = "compensated_skyhook"
-algorithms = ["GN_DIRECT_L", "GN_ISRES", "GN_CRS2_LM"]
+    fixtures::design(
+        "c_sky", {"controller.compensated_skyhook.c_sky_front_Nspm", "controller.compensated_skyhook.c_sky_rear_Nspm"},
+        "1.0e5", "3.0e6", "log") +
+    fixtures::design("k_roll", {"controller.compensated_skyhook.k_roll"}, "0.0", "3.0") +
+    fixtures::design("precharge_rear", {"strut.rear.precharge_Pa"}, "1.5e6", "4.0e6") +
+    fixtures::objective({"rms_heave_acc_mps2", "rms_roll_acc_radps2"}) +
+    fixtures::constraint("bumpstop_hits", "==", "0") +
+    fixtures::constraint("max_stroke_use", "<=", "0.95") +
+    fixtures::optimize_head("compensated_skyhook") +
+    R"(algorithms = ["GN_DIRECT_L", "GN_ISRES", "GN_CRS2_LM"]
 searches = 2
 max_evaluations = 40
 local_evaluations = 15

@@ -20,32 +20,22 @@ const std::string kStudy =
     fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
     fixtures::class_c_road("short_c", 50, 2.0, 0.5) +
     fixtures::class_c_road("short_c_empty", 50, 2.0, 0.5, "load_case = \"empty\"\n") +
-    R"([design.c_sky]
-keys = ["controller.compensated_skyhook.c_sky_front_Nspm", "controller.compensated_skyhook.c_sky_rear_Nspm"]
-lower = 1.0e5
-upper = 3.0e6
-scale = "log"
-[design.orifice_front]
-key = "strut.front.orifice_diameter_m"
-lower = 0.002
-upper = 0.006
-[objective]
+    fixtures::design(
+        "c_sky", {"controller.compensated_skyhook.c_sky_front_Nspm", "controller.compensated_skyhook.c_sky_rear_Nspm"},
+        "1.0e5", "3.0e6", "log") +
+    fixtures::design("orifice_front", {"strut.front.orifice_diameter_m"}, "0.002", "0.006") +
+    R"([objective]
 terms = [{ metric = "rms_heave_acc_mps2", weight = 2.0 },
          { metric = "rms_roll_acc_radps2", scenarios = ["short_c"], aggregate = "worst" }]
 aggregate = "mean"
-[[constraint]]
-metric = "bumpstop_hits"
-op = "=="
-value = 0
-[[constraint]]
-metric = "rms_dyn_tyre_load_ratio"
-op = "<="
-value = 1.1
-relative = true
+)" +
+    fixtures::constraint("bumpstop_hits", "==", "0") +
+    fixtures::constraint("rms_dyn_tyre_load_ratio", "<=", "1.1") +
+    R"(relative = true
 scenarios = ["short_c_empty"]
-[optimize]
-controller = "compensated_skyhook"
-algorithms = ["GN_DIRECT_L", "GN_ISRES"]
+)" +
+    fixtures::optimize_head("compensated_skyhook") +
+    R"(algorithms = ["GN_DIRECT_L", "GN_ISRES"]
 searches = 3
 max_evaluations = 40
 )";

@@ -101,14 +101,10 @@ TEST_CASE("simulate --design gives the designed controller the design and leaves
 
 TEST_CASE("bad sets and aggregates are one line naming the key, exit 2") {
   const std::string base = kStudy;
-  const std::string tail = R"(
-[design.k_roll]
-key = "controller.compensated_skyhook.k_roll"
-lower = 0.0
-upper = 2.0
-[optimize]
-controller = "compensated_skyhook"
-algorithms = ["GN_DIRECT_L"]
+  const std::string tail = "\n" +
+    fixtures::design("k_roll", {"controller.compensated_skyhook.k_roll"}, "0.0", "2.0") +
+    fixtures::optimize_head("compensated_skyhook") +
+    R"(algorithms = ["GN_DIRECT_L"]
 max_evaluations = 4
 local = "none"
 )";
@@ -151,30 +147,14 @@ warmup_s = 0.5
 seed = 5
 [validation]
 seeds = "201..212"
-[design.c_sky_front]
-key = "controller.compensated_skyhook.c_sky_front_Nspm"
-lower = 3.0e4
-upper = 1.0e7
-scale = "log"
-[design.c_sky_rear]
-key = "controller.compensated_skyhook.c_sky_rear_Nspm"
-lower = 3.0e4
-upper = 1.0e7
-scale = "log"
-[design.k_roll]
-key = "controller.compensated_skyhook.k_roll"
-lower = 0.0
-upper = 3.0
-[design.orifice_rear]
-key = "strut.rear.orifice_diameter_m"
-lower = 0.0005
-upper = 0.006
-scale = "log"
-[objective]
-terms = [{ metric = "peak_roll_acc_radps2" }]
-[optimize]
-controller = "compensated_skyhook"
-algorithms = ["GN_CRS2_LM"]
+)" +
+    fixtures::design("c_sky_front", {"controller.compensated_skyhook.c_sky_front_Nspm"}, "3.0e4", "1.0e7", "log") +
+    fixtures::design("c_sky_rear", {"controller.compensated_skyhook.c_sky_rear_Nspm"}, "3.0e4", "1.0e7", "log") +
+    fixtures::design("k_roll", {"controller.compensated_skyhook.k_roll"}, "0.0", "3.0") +
+    fixtures::design("orifice_rear", {"strut.rear.orifice_diameter_m"}, "0.0005", "0.006", "log") +
+    fixtures::objective({"peak_roll_acc_radps2"}) +
+    fixtures::optimize_head("compensated_skyhook") +
+    R"(algorithms = ["GN_CRS2_LM"]
 searches = 2
 max_evaluations = 150
 local = "none"

@@ -62,19 +62,11 @@ height_m = 5.0
 )") +
     fixtures::class_c_road("c_loaded", 50, 2.0, 0.5) +
     fixtures::class_c_road("c_empty", 40, 2.0, 0.5, "load_case = \"empty\"\n") +
-    R"([design.precharge_front]
-key = "strut.front.precharge_Pa"
-lower = 1.0e6
-upper = 6.0e6
-[design.c_sky]
-key = "controller.skyhook.c_sky_front_Nspm"
-lower = 1.0e5
-upper = 3.0e6
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }, { metric = "cab_iso2631_wk_rms_mps2" }]
-[optimize]
-controller = "skyhook"
-fidelity = "spectral"
+    fixtures::design("precharge_front", {"strut.front.precharge_Pa"}, "1.0e6", "6.0e6") +
+    fixtures::design("c_sky", {"controller.skyhook.c_sky_front_Nspm"}, "1.0e5", "3.0e6") +
+    fixtures::objective({"rms_heave_acc_mps2", "cab_iso2631_wk_rms_mps2"}) +
+    fixtures::optimize_head("skyhook") +
+    R"(fidelity = "spectral"
 algorithms = ["GN_DIRECT_L"]
 max_evaluations = 10
 local = "none"
@@ -275,16 +267,10 @@ stroke_m = 1.0
 law = "passive"
 )") +
     fixtures::class_c_road("road", 72, 2.0, 0.5) +
-    R"([design.damping]
-keys = ["strut.front.damping_Nspm", "strut.rear.damping_Nspm"]
-lower = 150.0
-upper = 4000.0
-scale = "log"
-[objective]
-terms = [{ metric = "corner_rms_vertical_acc_mps2" }]
-[optimize]
-controller = "tuned"
-fidelity = "spectral"
+    fixtures::design("damping", {"strut.front.damping_Nspm", "strut.rear.damping_Nspm"}, "150.0", "4000.0", "log") +
+    fixtures::objective({"corner_rms_vertical_acc_mps2"}) +
+    fixtures::optimize_head("tuned") +
+    R"(fidelity = "spectral"
 algorithms = ["GN_DIRECT_L"]
 max_evaluations = 40
 local = "LN_BOBYQA"

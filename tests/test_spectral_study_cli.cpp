@@ -43,26 +43,14 @@ law = "passive"
 road = "long_slope"
 speed_kmh = 30
 duration_s = 3.0
-[design.orifice_front]
-key = "strut.front.orifice_diameter_m"
-lower = 0.0005
-upper = 0.006
-scale = "log"
-[design.orifice_rear]
-key = "strut.rear.orifice_diameter_m"
-lower = 0.0005
-upper = 0.006
-scale = "log"
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }, { metric = "rms_pitch_acc_radps2" }]
-[[constraint]]
-metric = "rms_dyn_tyre_load_ratio"
-op = "<="
-value = 1.1
-relative = true
-[optimize]
-controller = "tuned"
-fidelity = "spectral"
+)" +
+    fixtures::design("orifice_front", {"strut.front.orifice_diameter_m"}, "0.0005", "0.006", "log") +
+    fixtures::design("orifice_rear", {"strut.rear.orifice_diameter_m"}, "0.0005", "0.006", "log") +
+    fixtures::objective({"rms_heave_acc_mps2", "rms_pitch_acc_radps2"}) +
+    fixtures::constraint("rms_dyn_tyre_load_ratio", "<=", "1.1") +
+    "relative = true\n" +
+    fixtures::optimize_head("tuned") +
+    R"(fidelity = "spectral"
 scenarios = ["c_loaded", "c_empty"]
 algorithms = ["GN_DIRECT_L"]
 max_evaluations = 40
@@ -260,29 +248,15 @@ road_class = "C"
 speed_kmh = 50
 duration_s = 3.0
 warmup_s = 1.0
-[design.c_sky_front]
-key = "controller.compensated_skyhook.c_sky_front_Nspm"
-lower = 1.0e5
-upper = 3.0e6
-scale = "log"
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }]
-[optimize]
-controller = "compensated_skyhook"
-fidelity = "spectral"
+)" +
+    fixtures::design("c_sky_front", {"controller.compensated_skyhook.c_sky_front_Nspm"}, "1.0e5", "3.0e6", "log") +
+    fixtures::objective({"rms_heave_acc_mps2"}) +
+    fixtures::optimize_head("compensated_skyhook") +
+    R"(fidelity = "spectral"
 algorithms = ["GN_DIRECT_L"]
-[uncertain.payload]
-key = "scenario.payload_fraction"
-distribution = "uniform"
-lower = 0.8
-upper = 1.05
-[uncertain.gas_temperature]
-key = "scenario.gas_temperature_K"
-distribution = "triangular"
-lower = 283.0
-mode = 293.0
-upper = 308.0
-[uncertainty]
+)" +
+    fixtures::uncertain_payload_and_gas_temperature() +
+    R"([uncertainty]
 samples = 24
 metrics = ["rms_heave_acc_mps2", "rms_travel_m"]
 )";

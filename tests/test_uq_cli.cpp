@@ -22,38 +22,20 @@ const fs::path kDir = fixtures::scratch_dir("hydroride_test_uq_cli");
 const std::string kStudy =
     fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
     fixtures::class_c_road("short_c", 50, 3.0, 1.0) +
-    R"([design.c_sky_front]
-key = "controller.compensated_skyhook.c_sky_front_Nspm"
-lower = 1.0e5
-upper = 3.0e6
-scale = "log"
-[design.k_pitch]
-key = "controller.compensated_skyhook.k_pitch"
-lower = 0.0
-upper = 2.0
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }]
-[optimize]
-controller = "compensated_skyhook"
-algorithms = ["GN_DIRECT_L"]
+    fixtures::design("c_sky_front", {"controller.compensated_skyhook.c_sky_front_Nspm"}, "1.0e5", "3.0e6", "log") +
+    fixtures::design("k_pitch", {"controller.compensated_skyhook.k_pitch"}, "0.0", "2.0") +
+    fixtures::objective({"rms_heave_acc_mps2"}) +
+    fixtures::optimize_head("compensated_skyhook") +
+    R"(algorithms = ["GN_DIRECT_L"]
 [uncertain.precharge_tolerance]
 keys = ["strut.front.precharge_Pa", "strut.rear.precharge_Pa"]
 factor = true
 distribution = "normal"
 mean = 1.0
 std = 0.01
-[uncertain.payload]
-key = "scenario.payload_fraction"
-distribution = "uniform"
-lower = 0.8
-upper = 1.05
-[uncertain.gas_temperature]
-key = "scenario.gas_temperature_K"
-distribution = "triangular"
-lower = 283.0
-mode = 293.0
-upper = 308.0
-[sensitivity]
+)" +
+    fixtures::uncertain_payload_and_gas_temperature() +
+    R"([sensitivity]
 metrics = ["rms_heave_acc_mps2", "rms_pitch_acc_radps2"]
 sobol_samples = 24
 bootstrap = 20

@@ -16,15 +16,10 @@ namespace {
 const std::string kStudy =
     fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
     fixtures::class_c_road("short_c", 40, 3.0, 1.0) +
-    R"([design.c_sky_front]
-key = "controller.compensated_skyhook.c_sky_front_Nspm"
-lower = 1.0e5
-upper = 3.0e6
-[objective]
-terms = [{ metric = "rms_heave_acc_mps2" }]
-[optimize]
-controller = "compensated_skyhook"
-algorithms = ["GN_DIRECT_L"]
+    fixtures::design("c_sky_front", {"controller.compensated_skyhook.c_sky_front_Nspm"}, "1.0e5", "3.0e6") +
+    fixtures::objective({"rms_heave_acc_mps2"}) +
+    fixtures::optimize_head("compensated_skyhook") +
+    R"(algorithms = ["GN_DIRECT_L"]
 [uncertain.payload]
 key = "scenario.payload_fraction"
 distribution = "uniform"
