@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "hydroride/input_error.hpp"
 #include "hydroride/road.hpp"
 #include "hydroride/scenario.hpp"
 #include "hydroride/simulate.hpp"
@@ -62,6 +63,17 @@ inline hydroride::Scenario iso_scenario(char road_class, double speed_mps, doubl
   s.duration_s = duration_s;
   s.warmup_s = warmup_s;
   return s;
+}
+
+// The message with which the reference study refuses the override `set` ("key=value", as
+// --set takes it), or "(no error)" when it takes it.
+inline std::string reference_study_error(const std::string& set) {
+  try {
+    hydroride::studies::load_study("", {set});
+  } catch (const hydroride::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 inline std::string run_command(const std::string& arguments, int& exit_code) {

@@ -146,14 +146,7 @@ TEST_CASE("the body points' DEL keys follow the frame keys, only with the frame 
 }
 
 TEST_CASE("the body points' Wöhler exponent: the table's by default, its own, bad ones named") {
-  auto error_of = [](const std::string& set) {
-    try {
-      studies::load_study("", {set});
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
+  const auto error_of = fixtures::reference_study_error;
   CHECK(studies::load_study("", {"truck.fatigue.wohler_exponent=4"}).truck.fatigue.body_point_wohler_exponent == 4.0);
   const auto own = studies::load_study("", {"truck.fatigue.body_points.wohler_exponent=5"}).truck.fatigue;
   CHECK(own.body_point_wohler_exponent == 5.0);

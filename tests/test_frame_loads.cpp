@@ -186,14 +186,7 @@ TEST_CASE("frame metrics come after every other key and leave them bit for bit u
 }
 
 TEST_CASE("bad S-N settings are one-line errors naming the key") {
-  auto error_of = [](const std::string& set) {
-    try {
-      studies::load_study("", {set});
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
+  const auto error_of = fixtures::reference_study_error;
   CHECK_THAT(error_of("truck.fatigue.wohler_exponent=0"),
              Catch::Contains("truck.fatigue.wohler_exponent = 0") && Catch::Contains("must be > 0"));
   CHECK_THAT(error_of("truck.fatigue.twist.wohler_exponent=-3"),
