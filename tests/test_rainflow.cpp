@@ -21,23 +21,18 @@ std::map<double, double> counts_by_range(const std::vector<Cycle>& cycles) {
   return out;
 }
 
-std::vector<double> sorted_full_ranges(const std::vector<Cycle>& cycles) {
+// The ranges of the cycles counted `count` times (1: full cycles, 0.5: half), in order.
+std::vector<double> sorted_ranges(const std::vector<Cycle>& cycles, double count) {
   std::vector<double> out;
   for (const Cycle& c : cycles) {
-    if (c.count == 1.0) out.push_back(c.range);
+    if (c.count == count) out.push_back(c.range);
   }
   std::sort(out.begin(), out.end());
   return out;
 }
 
-std::vector<double> sorted_half_ranges(const std::vector<Cycle>& cycles) {
-  std::vector<double> out;
-  for (const Cycle& c : cycles) {
-    if (c.count == 0.5) out.push_back(c.range);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<double> sorted_full_ranges(const std::vector<Cycle>& cycles) { return sorted_ranges(cycles, 1.0); }
+std::vector<double> sorted_half_ranges(const std::vector<Cycle>& cycles) { return sorted_ranges(cycles, 0.5); }
 
 }  // namespace
 
