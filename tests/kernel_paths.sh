@@ -7,13 +7,8 @@
 set -u
 binary=$1
 study=$2/studies/paper.toml
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+# shellcheck source=shell_checks.sh
+source "$(dirname "$0")/shell_checks.sh"
 
 ran=()
 for path in v4 v3 v2; do

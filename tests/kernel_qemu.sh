@@ -15,13 +15,8 @@ set -u
 binary=$1
 study=$2/tests/mpi/tiny_study.toml
 qemu=$3
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+# shellcheck source=shell_checks.sh
+source "$(dirname "$0")/shell_checks.sh"
 
 env -u HYDRORIDE_KERNEL "$binary" simulate "$study" --out "$scratch/here" >/dev/null || fail "the run on this machine"
 no_fma=glibc.cpu.hwcaps=-AVX,-AVX2,-FMA,-FMA4,-AVX512F,-AVX512DQ,-AVX512BW,-AVX512VL,-AVX512CD,-BMI1,-BMI2,-LZCNT,-MOVBE
