@@ -391,39 +391,8 @@ std::string variable_repr(const VariableInfo& v) {
   return text.str();
 }
 
-}  // namespace
-
-PYBIND11_MODULE(hydroride, m) {
-  // The version and commit of the build, as `hydroride --version` prints them.
-  m.attr("__version__") = hydroride::studies::project_version();
-  m.attr("build_commit") = hydroride::studies::build_commit();
-  m.doc() = R"doc(hydroride: the semi-active hydro-pneumatic suspension of a mining truck, from Python.
-
-The engine of the `hydroride` command (C++), batch-first: load a study, evaluate a
-batch of designs into numpy arrays, hand `Study.evaluate` to an optimiser, read one
-run's time series. The numbers are the command line's, bit for bit.
-
-    import numpy as np, hydroride
-    study = hydroride.Study("studies/tune_gains.toml",
-                            sets={"scenario.class_c_50kmh.duration_s": 10})
-    study.variables                       # names, bounds, scales, keys
-    X = np.array([[3e5, 6e5, 1.0, 1.0]])  # physical units, the study's variable order
-    r = study.evaluate(X)                 # r.metrics: n x scenarios x metrics
-    r.objective, r.constraints, r.feasible
-    series = study.simulate(X[0], scenario="class_c_50kmh")   # dict of numpy arrays
-
-Bad input (a study file, a key, a value, the shape of X) raises ValueError with the
-command line's one-line message. Long calls release the GIL.
-)doc";
-
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const InputError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    }
-  });
-
+// The classes and functions of the module, in the order their signatures name them.
+void bind_design_variable(py::module_& m) {
   py::class_<VariableInfo>(m, "DesignVariable",
                            "One design variable of a study's [design.<name>] table (physical units).")
       .def_readonly("name", &VariableInfo::name, "The variable's name (the [design.<name>] table's).")
@@ -434,7 +403,9 @@ command line's one-line message. Long calls release the GIL.
                     "'linear', or 'log' (the optimiser searches it evenly in log(value)).")
       .def_readonly("start", &VariableInfo::start, "The design's start value (default: the study's value).")
       .def("__repr__", &variable_repr);
+}
 
+void bind_evaluation(py::module_& m) {
   py::class_<Result>(m, "Evaluation", R"doc(The results of one batch (Study.evaluate).
 
 Attributes:
@@ -487,23 +458,11 @@ For designs of a study with an [objective] (else None):
                std::to_string(r.scenario_names.size()) + " scenarios x " + std::to_string(r.metric_names.size()) +
                " metrics" + (r.objective.is_none() ? "" : ", scored") + ">";
       });
+}
 
-  py::class_<StudyFacade>(m, "Study", R"doc(A study file, layered over the embedded reference truck.
-
-Study(path, sets=None)
-
-    path   the study file (TOML), e.g. "studies/paper.toml".
-    sets   {"dotted.key": value} overrides, as `--set key=value` on the command line:
-           numbers, bools, strings (taken as the command line's text) or lists.
-           E.g. {"scenario.class_c_50kmh.duration_s": 6, "strut.front.precharge_Pa": 3.1e6}.
-
-A study with an [optimize] table (and its [design.<name>], [objective] and [[constraint]]
-tables, as `hydroride optimize` reads them) has design variables; evaluate(X) runs
-designs of its designed controller. Any study runs its controllers: evaluate().
-
-Raises ValueError with the command line's one-line message for a missing file, an
-unknown key, a bad value.
-)doc")
+// Study: its constructor and what it tells of the study, then what it runs.
+void add_study_properties(py::class_<StudyFacade>& study) {
+  study
       .def(py::init(&make_study), py::arg("path"), py::arg("sets") = py::none())
       .def_property_readonly("path", &StudyFacade::path, "The study file.")
       .def_property_readonly("name", [](const StudyFacade& s) { return s.study().name; }, "The study's name.")
@@ -546,7 +505,11 @@ unknown key, a bad value.
       .def_property_readonly("constraint_names", &StudyFacade::constraint_names,
                              "The [[constraint]] names, in the order of Evaluation.constraints' columns.")
       .def_property_readonly("reference", &StudyFacade::reference_controller,
-                             "The [objective]'s reference controller, or ''.")
+                             "The [objective]'s reference controller, or ''.");
+}
+
+void add_study_runs(py::class_<StudyFacade>& study) {
+  study
       .def("evaluate", &evaluate, py::arg("X") = py::none(), py::kw_only(), py::arg("controllers") = py::none(),
            py::arg("threads") = 0, py::arg("budget") = 1.0, R"doc(Evaluate a batch; returns an Evaluation.
 
@@ -585,7 +548,30 @@ not ok warns (RuntimeWarning) and its series stops where it did. The GIL is rele
                " controllers, " + std::to_string(s.study().scenarios.size()) + " scenarios, " +
                std::to_string(s.variables().size()) + " design variables>";
       });
+}
 
+void bind_study(py::module_& m) {
+  py::class_<StudyFacade> study(m, "Study", R"doc(A study file, layered over the embedded reference truck.
+
+Study(path, sets=None)
+
+    path   the study file (TOML), e.g. "studies/paper.toml".
+    sets   {"dotted.key": value} overrides, as `--set key=value` on the command line:
+           numbers, bools, strings (taken as the command line's text) or lists.
+           E.g. {"scenario.class_c_50kmh.duration_s": 6, "strut.front.precharge_Pa": 3.1e6}.
+
+A study with an [optimize] table (and its [design.<name>], [objective] and [[constraint]]
+tables, as `hydroride optimize` reads them) has design variables; evaluate(X) runs
+designs of its designed controller. Any study runs its controllers: evaluate().
+
+Raises ValueError with the command line's one-line message for a missing file, an
+unknown key, a bad value.
+)doc");
+  add_study_properties(study);
+  add_study_runs(study);
+}
+
+void bind_road_and_strut(py::module_& m) {
   m.def("road", &road, py::kw_only(), py::arg("profile") = py::none(), py::arg("road_class") = py::none(),
         py::arg("level") = py::none(), py::arg("method") = py::none(), py::arg("length_m") = py::none(),
         py::arg("dx_m") = py::none(), py::arg("x_start_m") = py::none(), py::arg("seed") = py::none(),
@@ -637,4 +623,43 @@ Returns a dict: 'columns' (dict of float64 arrays, the CSV's columns), 'load_cas
 spring_rate_Npm, strut_frequency_Hz, series_frequency_Hz), 'table', 'feasible' (False
 when infeasible in every load case, where the command exits 2) and 'infeasible_reason'.
 )doc");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(hydroride, m) {
+  // The version and commit of the build, as `hydroride --version` prints them.
+  m.attr("__version__") = hydroride::studies::project_version();
+  m.attr("build_commit") = hydroride::studies::build_commit();
+  m.doc() = R"doc(hydroride: the semi-active hydro-pneumatic suspension of a mining truck, from Python.
+
+The engine of the `hydroride` command (C++), batch-first: load a study, evaluate a
+batch of designs into numpy arrays, hand `Study.evaluate` to an optimiser, read one
+run's time series. The numbers are the command line's, bit for bit.
+
+    import numpy as np, hydroride
+    study = hydroride.Study("studies/tune_gains.toml",
+                            sets={"scenario.class_c_50kmh.duration_s": 10})
+    study.variables                       # names, bounds, scales, keys
+    X = np.array([[3e5, 6e5, 1.0, 1.0]])  # physical units, the study's variable order
+    r = study.evaluate(X)                 # r.metrics: n x scenarios x metrics
+    r.objective, r.constraints, r.feasible
+    series = study.simulate(X[0], scenario="class_c_50kmh")   # dict of numpy arrays
+
+Bad input (a study file, a key, a value, the shape of X) raises ValueError with the
+command line's one-line message. Long calls release the GIL.
+)doc";
+
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  bind_design_variable(m);
+  bind_evaluation(m);
+  bind_study(m);
+  bind_road_and_strut(m);
 }
