@@ -182,27 +182,11 @@ std::string scenario_table_text(const toml::table& table, bool without_seed) {
   return out.str();
 }
 
-std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document, const std::string& name) {
-  const toml::table& root = document.root();
-  const auto* scenarios = root.get_as<toml::table>("scenario");
-  const auto* sets = root.get_as<toml::table>("scenario_set");
-  const bool is_scenario = scenarios && scenarios->get_as<toml::table>(name);
-  const bool is_set = sets && sets->get_as<toml::table>(name);
-  if (is_scenario && is_set)
-    throw InputError(document.origin("scenario_set." + name) + ": [scenario_set." + name +
-                     "]: a [scenario." + name + "] has the same name; give the set another");
-  if (is_scenario) {
-    ScenarioMember m;
-    m.name = m.group = m.template_name = name;
-    m.path = "scenario." + name;
-    m.table = *scenarios->get_as<toml::table>(name);
-    return {m};
-  }
-  if (!is_set) throw InputError(document.name() + ": no [scenario." + name + "] or [scenario_set." + name + "] table");
+namespace {
 
-  const std::string path = "scenario_set." + name;
-  TableReader set(document, *sets->get_as<toml::table>(name), path);
-  // The templates: the first axis of the grid.
+// A set's templates: the [scenario.<name>] tables its members copy, the first axis of its
+// grid.
+Axis read_templates(TableReader& set, const toml::table* scenarios) {
   Axis templates{"template", {}, {}};
   set.skip("template");
   const toml::node* t = set.node("template");
@@ -222,8 +206,11 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
     if (!scenarios || !scenarios->get_as<toml::table>(tname))
       set.fail("template", "'" + tname + "' has no [scenario." + tname + "] table");
   }
-  const double set_weight = set.positive_or("weight", 1.0);
+  return templates;
+}
 
+// The set's [grid]: an axis per key.
+std::vector<Axis> read_grid(TableReader& set) {
   std::vector<Axis> axes;
   if (auto grid = set.optional_table("grid")) {
     for (const auto& key : grid->keys()) {
@@ -234,6 +221,11 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
     if (axes.empty()) grid->fail_table("an empty grid: give at least one key with a list or range");
     grid->finish();
   }
+  return axes;
+}
+
+// The set's [weights]: one per value of an axis of the grid, or of the templates.
+void read_axis_weights(TableReader& set, Axis& templates, std::vector<Axis>& axes) {
   if (auto weights = set.optional_table("weights")) {
     for (const auto& key : weights->keys()) {
       Axis* axis = key == "template" ? &templates : nullptr;
@@ -250,14 +242,21 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
     }
     weights->finish();
   }
+}
 
-  // Samples: drawn once, member by member, variables in key order.
-  int count = 0;
+// The set's [sample]: its variables and their values, drawn once, member by member,
+// variables in key order.
+struct Samples {
+  int count = 0;  // 0: the set samples nothing
   std::vector<Variable> variables;
   std::vector<toml::array> draws;  // per sample, the variables' values
+};
+
+Samples read_samples(TableReader& set, const std::vector<Axis>& axes) {
+  Samples drawn;
   if (auto sample = set.optional_table("sample")) {
     if (!sample->has("count")) sample->fail("count", "missing (the number of members to draw)");
-    count = static_cast<int>(sample->integer_or("count", 0, 1, 100000));
+    drawn.count = static_cast<int>(sample->integer_or("count", 0, 1, 100000));
     // The draws' own seed: not "seed", which is the scenario key of the road's seed.
     const auto seed = static_cast<std::uint64_t>(sample->integer_or("sample_seed", 1, 0, INT64_MAX));
     for (const auto& key : sample->keys()) {
@@ -268,27 +267,30 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
       for (const auto& a : axes) {
         if (a.key == key) sample->fail(key, "is also a grid key; vary it in one of the two");
       }
-      variables.push_back(read_variable(*sample, key, count));
+      drawn.variables.push_back(read_variable(*sample, key, drawn.count));
     }
-    if (variables.empty()) sample->fail_table("samples nothing: give at least one variable's distribution");
+    if (drawn.variables.empty()) sample->fail_table("samples nothing: give at least one variable's distribution");
     std::mt19937_64 engine(seed);
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < drawn.count; ++i) {
       toml::array values;
-      for (const auto& v : variables) v.append_draw(uniform_open(engine), i, values);
-      draws.push_back(std::move(values));
+      for (const auto& v : drawn.variables) v.append_draw(uniform_open(engine), i, values);
+      drawn.draws.push_back(std::move(values));
     }
     sample->finish();
   }
-  if (axes.empty() && variables.empty() && templates.values.size() < 2)
-    set.fail_table("an empty set: give a [" + path + ".grid] or a [" + path + ".sample]");
-  set.finish();
+  return drawn;
+}
 
-  // The product: templates, then the grid's keys (last fastest), then the samples.
-  std::vector<Axis*> all{&templates};
-  for (auto& a : axes) all.push_back(&a);
+// The members, the product of the templates, then the grid's keys (last fastest), then the
+// samples; each weighs the set's weight times its values' weights.
+std::vector<ScenarioMember> members_of(const TableReader& set, const std::string& name, const toml::table* scenarios,
+                                       const Axis& templates, const std::vector<Axis>& axes, double set_weight,
+                                       const Samples& drawn) {
+  std::vector<const Axis*> all{&templates};
+  for (const auto& a : axes) all.push_back(&a);
   std::size_t total = 1;
   for (const Axis* a : all) total *= a->values.size();
-  const std::size_t samples = count > 0 ? static_cast<std::size_t>(count) : 1;
+  const std::size_t samples = drawn.count > 0 ? static_cast<std::size_t>(drawn.count) : 1;
   if (total * samples > 100000) set.fail_table("expands to more than 100000 members");
   std::vector<ScenarioMember> members;
   std::vector<std::size_t> index(all.size(), 0);
@@ -321,22 +323,55 @@ std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document,
       base.table.insert_or_assign(a.key, value);
       base.name += "/" + a.key + "=" + member_value_text(value);
     }
-    if (count == 0) {
+    if (drawn.count == 0) {
       members.push_back(std::move(base));
       continue;
     }
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < drawn.count; ++i) {
       ScenarioMember m = base;
       m.name += "/sample=" + std::to_string(i + 1);
-      for (std::size_t v = 0; v < variables.size(); ++v) {
-        const toml::node& value = *draws[i].get(v);
-        m.table.insert_or_assign(variables[v].key, value);
-        m.name += "/" + variables[v].key + "=" + member_value_text(value);
+      for (std::size_t v = 0; v < drawn.variables.size(); ++v) {
+        const toml::node& value = *drawn.draws[i].get(v);
+        m.table.insert_or_assign(drawn.variables[v].key, value);
+        m.name += "/" + drawn.variables[v].key + "=" + member_value_text(value);
       }
       members.push_back(std::move(m));
     }
   }
   return members;
+}
+
+}  // namespace
+
+std::vector<ScenarioMember> expand_scenario_entry(const StudyDocument& document, const std::string& name) {
+  const toml::table& root = document.root();
+  const auto* scenarios = root.get_as<toml::table>("scenario");
+  const auto* sets = root.get_as<toml::table>("scenario_set");
+  const bool is_scenario = scenarios && scenarios->get_as<toml::table>(name);
+  const bool is_set = sets && sets->get_as<toml::table>(name);
+  if (is_scenario && is_set)
+    throw InputError(document.origin("scenario_set." + name) + ": [scenario_set." + name +
+                     "]: a [scenario." + name + "] has the same name; give the set another");
+  if (is_scenario) {
+    ScenarioMember m;
+    m.name = m.group = m.template_name = name;
+    m.path = "scenario." + name;
+    m.table = *scenarios->get_as<toml::table>(name);
+    return {m};
+  }
+  if (!is_set) throw InputError(document.name() + ": no [scenario." + name + "] or [scenario_set." + name + "] table");
+
+  const std::string path = "scenario_set." + name;
+  TableReader set(document, *sets->get_as<toml::table>(name), path);
+  Axis templates = read_templates(set, scenarios);
+  const double set_weight = set.positive_or("weight", 1.0);
+  std::vector<Axis> axes = read_grid(set);
+  read_axis_weights(set, templates, axes);
+  const Samples drawn = read_samples(set, axes);
+  if (axes.empty() && drawn.variables.empty() && templates.values.size() < 2)
+    set.fail_table("an empty set: give a [" + path + ".grid] or a [" + path + ".sample]");
+  set.finish();
+  return members_of(set, name, scenarios, templates, axes, set_weight, drawn);
 }
 
 }  // namespace hydroride::studies
