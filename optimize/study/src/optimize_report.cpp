@@ -439,34 +439,8 @@ void write_best_json(const std::filesystem::path& file, const studies::Study& st
   studies::write_stamped_json(file, root);
 }
 
-std::string summary_markdown(const studies::Study& study, const OptimizeSpec& spec, const OptimizeRun& run) {
-  const Names names = names_of(study, spec);
-  std::ostringstream md;
-  md << "# " << study.name << ": design of `" << spec.controller << "`\n\n";
-  if (spec.fidelity == Fidelity::spectral)
-    md << "Fidelity: **spectral** (every point answered by the linear model, no simulation; the training figures "
-          "below are spectral RMS values, the validation and the confirmation simulated).\n\n";
-  if (run.best < 0) {
-    md << "No design was evaluated.\n";
-    return md.str();
-  }
-  const LoggedEvaluation& best = run.evaluations[run.best];
-  const LoggedEvaluation* start = run.start >= 0 ? &run.evaluations[run.start] : nullptr;
-  const int base_row = run.passive >= 0 ? run.passive : run.reference;
-  const std::string base_name = controller_of(study, spec, run, base_row);
-  md << "Best design: objective **" << fmt(best.score.objective, "%.5g") << "** (reference `"
-     << spec.objective.reference << "` = " << fmt(run.reference_objective, "%.5g");
-  if (start) md << ", start design = " << fmt(start->score.objective, "%.5g");
-  md << "; lower is better), " << (best.score.feasible ? "**feasible**" : "**not feasible**: " + infeasibility(spec, best))
-     << ". Found by search " << best.search << " (`" << best.algorithm << "`, seed "
-     << run.searches[best.search].spec.seed << "), evaluation " << best.eval << ", " << best.phase
-     << " phase.\n\n";
-  const int rows = static_cast<int>(run.evaluations.size());
-  md << rows << " evaluations in " << run.searches.size() << " searches and the reference designs ("
-     << run.session_evaluations << " evaluated in the last session, " << run.replayed_evaluations
-     << " replayed from evaluations.csv); " << fmt(run.total_time_s, "%.1f") << " s in all (last session "
-     << fmt(run.session_time_s, "%.1f") << " s).\n\n";
-
+// The summary's sections, in the order they stand in it.
+void design_section(std::ostringstream& md, const OptimizeSpec& spec, const LoggedEvaluation& best) {
   md << "## Design\n\n| variable | keys | lower | upper | scale | start | best |\n|---|---|---:|---:|---|---:|---:|\n";
   for (std::size_t i = 0; i < spec.variables.size(); ++i) {
     const auto& v = spec.variables[i];
@@ -476,7 +450,10 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
        << (v.scale == Scale::log ? "log" : "linear") << " | " << fmt(spec.start[i], "%.5g") << " | "
        << fmt(best.values[i], "%.5g") << " |\n";
   }
+}
 
+void objective_section(std::ostringstream& md, const OptimizeSpec& spec, const Names& names, const OptimizeRun& run,
+                       const LoggedEvaluation* start, const LoggedEvaluation& best) {
   md << "\n## Objective\n\nEach term is its metric over the reference's (1 for the reference), "
         "aggregated over its scenarios.\n\n| metric | weight | aggregate | scenarios | start | best |\n"
         "|---|---:|---|---|---:|---:|\n";
@@ -490,43 +467,32 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
     md << "| `" << t.metric << "` | " << fmt(t.weight) << " | " << studies::describe(t.aggregate) << " | " << scenarios
        << " | " << term(static_cast<int>(k), start) << " | " << term(static_cast<int>(k), &best) << " |\n";
   }
+}
 
-  if (!spec.constraints.empty()) {
-    md << "\n## Constraints\n\nNormalised values: <= 0 holds.\n\n| constraint | bound | scenarios | reference | start | best |\n"
-          "|---|---|---|---:|---:|---:|\n";
-    for (std::size_t c = 0; c < spec.constraints.size(); ++c) {
-      const auto& k = spec.constraints[c];
-      const std::string scenarios = group_list(names, k.scenarios);
-      auto cell = [&](const LoggedEvaluation& row) {
-        return fmt(row.score.constraints[c]) + (row.score.constraints[c] <= 0.0 ? " ok" : " **violated**");
-      };
-      const std::string aggregate =
-          k.aggregate.kind == Aggregate::worst ? std::string() : studies::describe(k.aggregate) + " of ";
-      md << "| " << k.name << " | `" << aggregate << k.metric << " " << constraint_op_text(k.op) << " "
-         << fmt(k.value, "%.6g") << (k.relative ? " x reference" : "") << "` | " << scenarios << " | " << cell(run.evaluations[run.reference])
-         << " | " << (start ? cell(*start) : "-") << " | " << cell(best) << " |\n";
-    }
+void constraints_section(std::ostringstream& md, const OptimizeSpec& spec, const Names& names, const OptimizeRun& run,
+                         const LoggedEvaluation* start, const LoggedEvaluation& best) {
+  if (spec.constraints.empty()) return;
+  md << "\n## Constraints\n\nNormalised values: <= 0 holds.\n\n| constraint | bound | scenarios | reference | start | best |\n"
+        "|---|---|---|---:|---:|---:|\n";
+  for (std::size_t c = 0; c < spec.constraints.size(); ++c) {
+    const auto& k = spec.constraints[c];
+    const std::string scenarios = group_list(names, k.scenarios);
+    auto cell = [&](const LoggedEvaluation& row) {
+      return fmt(row.score.constraints[c]) + (row.score.constraints[c] <= 0.0 ? " ok" : " **violated**");
+    };
+    const std::string aggregate =
+        k.aggregate.kind == Aggregate::worst ? std::string() : studies::describe(k.aggregate) + " of ";
+    md << "| " << k.name << " | `" << aggregate << k.metric << " " << constraint_op_text(k.op) << " "
+       << fmt(k.value, "%.6g") << (k.relative ? " x reference" : "") << "` | " << scenarios << " | " << cell(run.evaluations[run.reference])
+       << " | " << (start ? cell(*start) : "-") << " | " << cell(best) << " |\n";
   }
+}
 
-  if (run.confirmation.ran) confirmation_section(md, spec, run);
-
-  const PointResult& base = run.evaluations[base_row].result;
-  const PointResult* failsafe = run.end.has_failsafe ? &run.end.failsafe : nullptr;
-  md << "\n## Scenarios (training)\n\nImprovements are 100 (1 - value / " << base_name
-     << "); positive is better. A set's figures are means over its members with the half-width of their 95% "
-        "interval (Student's t); its improvements are paired, road by road, with their 95% interval in brackets. "
-        "The paper's figures are for its own truck (docs/model.md 9).";
-  const bool spectral = spec.fidelity == Fidelity::spectral;
-  if (spectral)
-    md << " The figures here are spectral, so seed-free: the members of a set that differ only in their road seed "
-          "share one value, printed exactly and without an interval (it has no spread).";
-  if (failsafe)
-    md << " *Failsafe* is the best design's hardware with the valve held at the passive opening: the truck "
-          "when the controller fails.";
-  md << "\n";
-  scenario_sections(md, study, spec, names, base_name, base, best.result, start ? &start->result : nullptr, failsafe,
-                    spectral);
-
+// The validation roads: the objective on them, warnings of overfitting, training against
+// validation per group, and their scenario tables; or why there are none.
+void validation_section(std::ostringstream& md, const studies::Study& study, const OptimizeSpec& spec,
+                        const Names& names, const OptimizeRun& run, const LoggedEvaluation& best,
+                        const PointResult& base, const std::string& base_name, bool spectral) {
   if (run.end.validated) {
     const ValidationView view = validation_view(study, spec);
     const Names vnames = names_of(view.study, view.spec);
@@ -566,12 +532,9 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
     md << "\n## Validation\n\nThe study has no `[validation]` table: every figure above is about the roads "
           "the search was tuned on, and may not hold on others.\n";
   }
-  md << "\n## Cost\n\n" << rows << " evaluations, each a design on all " << names.scenarios.size()
-     << " training scenarios; " << fmt(run.total_time_s, "%.1f") << " s in all (last session "
-     << fmt(run.session_time_s, "%.1f") << " s); CPU time of the last session " << fmt(run.cpu_time_s, "%.1f")
-     << " s (this process, every thread).\n";
-  if (spec.fidelity == Fidelity::spectral || !spec.spectral_columns.empty()) md << "\n" << speed_line(run.speed) << "\n";
+}
 
+void searches_section(std::ostringstream& md, const OptimizeRun& run) {
   md << "\n## Searches\n\n| search | algorithm | seed | evaluations | best objective | feasible | NLopt result |\n"
         "|---:|---|---:|---:|---:|---|---|\n";
   for (const auto& r : run.searches) {
@@ -584,6 +547,67 @@ std::string summary_markdown(const studies::Study& study, const OptimizeSpec& sp
        << (o.has_best ? fmt(o.best_score.objective, "%.5g") : "-") << " | "
        << (o.has_best && o.best_score.feasible ? "yes" : "no") << " | " << result << " |\n";
   }
+}
+
+std::string summary_markdown(const studies::Study& study, const OptimizeSpec& spec, const OptimizeRun& run) {
+  const Names names = names_of(study, spec);
+  std::ostringstream md;
+  md << "# " << study.name << ": design of `" << spec.controller << "`\n\n";
+  if (spec.fidelity == Fidelity::spectral)
+    md << "Fidelity: **spectral** (every point answered by the linear model, no simulation; the training figures "
+          "below are spectral RMS values, the validation and the confirmation simulated).\n\n";
+  if (run.best < 0) {
+    md << "No design was evaluated.\n";
+    return md.str();
+  }
+  const LoggedEvaluation& best = run.evaluations[run.best];
+  const LoggedEvaluation* start = run.start >= 0 ? &run.evaluations[run.start] : nullptr;
+  const int base_row = run.passive >= 0 ? run.passive : run.reference;
+  const std::string base_name = controller_of(study, spec, run, base_row);
+  md << "Best design: objective **" << fmt(best.score.objective, "%.5g") << "** (reference `"
+     << spec.objective.reference << "` = " << fmt(run.reference_objective, "%.5g");
+  if (start) md << ", start design = " << fmt(start->score.objective, "%.5g");
+  md << "; lower is better), " << (best.score.feasible ? "**feasible**" : "**not feasible**: " + infeasibility(spec, best))
+     << ". Found by search " << best.search << " (`" << best.algorithm << "`, seed "
+     << run.searches[best.search].spec.seed << "), evaluation " << best.eval << ", " << best.phase
+     << " phase.\n\n";
+  const int rows = static_cast<int>(run.evaluations.size());
+  md << rows << " evaluations in " << run.searches.size() << " searches and the reference designs ("
+     << run.session_evaluations << " evaluated in the last session, " << run.replayed_evaluations
+     << " replayed from evaluations.csv); " << fmt(run.total_time_s, "%.1f") << " s in all (last session "
+     << fmt(run.session_time_s, "%.1f") << " s).\n\n";
+
+  design_section(md, spec, best);
+  objective_section(md, spec, names, run, start, best);
+  constraints_section(md, spec, names, run, start, best);
+
+  if (run.confirmation.ran) confirmation_section(md, spec, run);
+
+  const PointResult& base = run.evaluations[base_row].result;
+  const PointResult* failsafe = run.end.has_failsafe ? &run.end.failsafe : nullptr;
+  md << "\n## Scenarios (training)\n\nImprovements are 100 (1 - value / " << base_name
+     << "); positive is better. A set's figures are means over its members with the half-width of their 95% "
+        "interval (Student's t); its improvements are paired, road by road, with their 95% interval in brackets. "
+        "The paper's figures are for its own truck (docs/model.md 9).";
+  const bool spectral = spec.fidelity == Fidelity::spectral;
+  if (spectral)
+    md << " The figures here are spectral, so seed-free: the members of a set that differ only in their road seed "
+          "share one value, printed exactly and without an interval (it has no spread).";
+  if (failsafe)
+    md << " *Failsafe* is the best design's hardware with the valve held at the passive opening: the truck "
+          "when the controller fails.";
+  md << "\n";
+  scenario_sections(md, study, spec, names, base_name, base, best.result, start ? &start->result : nullptr, failsafe,
+                    spectral);
+
+  validation_section(md, study, spec, names, run, best, base, base_name, spectral);
+  md << "\n## Cost\n\n" << rows << " evaluations, each a design on all " << names.scenarios.size()
+     << " training scenarios; " << fmt(run.total_time_s, "%.1f") << " s in all (last session "
+     << fmt(run.session_time_s, "%.1f") << " s); CPU time of the last session " << fmt(run.cpu_time_s, "%.1f")
+     << " s (this process, every thread).\n";
+  if (spec.fidelity == Fidelity::spectral || !spec.spectral_columns.empty()) md << "\n" << speed_line(run.speed) << "\n";
+
+  searches_section(md, run);
   md << "\n![convergence](convergence.svg)\n";
   return md.str();
 }
