@@ -170,6 +170,37 @@ const CoefficientEstimate& DamperFit::coefficient(std::string_view key) const {
   throw std::out_of_range("no fit coefficient " + std::string(key));
 }
 
+namespace {
+
+// The estimate of every coefficient: the file's value, the fitted one and, for a free one,
+// its standard error and 95% interval (`t95`: Student's t for the fit's degrees of
+// freedom), with a note for one that ends on a bound of its range.
+void add_estimates(DamperFit& fit, const FitModel& model, const DamperCoefficients<double>& file,
+                   const DamperCoefficients<double>& solution, const detail::Uncertainty& uncertainty, double t95) {
+  for (std::size_t k = 0; k < kCoefficients; ++k) {
+    const CoefficientInfo& info = coefficient_info(k);
+    CoefficientEstimate estimate;
+    estimate.key = std::string(info.key);
+    estimate.free = model.free[k];
+    estimate.initial = file[k];
+    estimate.value = solution[k];
+    if (estimate.free) {
+      estimate.std_error = uncertainty.std_error[k];
+      estimate.ci95_low = estimate.value - t95 * estimate.std_error;
+      estimate.ci95_high = estimate.value + t95 * estimate.std_error;
+      const double tolerance = 1e-8 * info.solver_scale;
+      estimate.at_bound = estimate.value <= info.lower + tolerance || estimate.value >= info.upper - tolerance;
+      if (estimate.at_bound)
+        fit.notes.push_back(estimate.key + " = " + number_text(estimate.value) +
+                            " sits on a bound of its range [" + number_text(info.lower) + ", " +
+                            number_text(info.upper) + "]: its standard error assumes an unconstrained minimum");
+    }
+    fit.coefficients.push_back(estimate);
+  }
+}
+
+}  // namespace
+
 DamperFit fit_damper(const StrutParams& strut, const BenchData& data, const FitOptions& options) {
   if (strut.type != StrutType::hydropneumatic)
     throw InputError("the damper fit needs a hydropneumatic strut: a type = \"linear\" strut has no orifices");
@@ -267,27 +298,7 @@ DamperFit fit_damper(const StrutParams& strut, const BenchData& data, const FitO
   for (const std::size_t k : uncertainty.correlated) fit.correlation_keys.emplace_back(coefficient_info(k).key);
   fit.correlation = uncertainty.correlation;
 
-  const double t95 = student_t_two_sided(0.95, n - p);
-  for (std::size_t k = 0; k < kCoefficients; ++k) {
-    const CoefficientInfo& info = coefficient_info(k);
-    CoefficientEstimate estimate;
-    estimate.key = std::string(info.key);
-    estimate.free = model.free[k];
-    estimate.initial = file[k];
-    estimate.value = best.solution[k];
-    if (estimate.free) {
-      estimate.std_error = uncertainty.std_error[k];
-      estimate.ci95_low = estimate.value - t95 * estimate.std_error;
-      estimate.ci95_high = estimate.value + t95 * estimate.std_error;
-      const double tolerance = 1e-8 * info.solver_scale;
-      estimate.at_bound = estimate.value <= info.lower + tolerance || estimate.value >= info.upper - tolerance;
-      if (estimate.at_bound)
-        fit.notes.push_back(estimate.key + " = " + number_text(estimate.value) +
-                            " sits on a bound of its range [" + number_text(info.lower) + ", " +
-                            number_text(info.upper) + "]: its standard error assumes an unconstrained minimum");
-    }
-    fit.coefficients.push_back(estimate);
-  }
+  add_estimates(fit, model, file, best.solution, uncertainty, student_t_two_sided(0.95, n - p));
   fit.fitted = with_coefficients(strut, best.solution);
   return fit;
 }
