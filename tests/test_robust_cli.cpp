@@ -133,13 +133,9 @@ local = "none"
 TEST_CASE("a design tuned on one road is validated on others, with a warning where it falls short") {
   // Tuned on one short road, the search fits that road's realization; on 12 others its
   // improvement is smaller, and the summary says so.
-  const std::string study = fixtures::write_text(kDir, "overfit.toml", R"(
-[study]
-controllers = ["passive", "compensated_skyhook"]
-scenarios = ["one_road"]
-[controller.passive]
-[controller.compensated_skyhook]
-[scenario.one_road]
+  const std::string study = fixtures::write_text(kDir, "overfit.toml",
+    fixtures::study_of_controllers({"passive", "compensated_skyhook"}, "scenarios = [\"one_road\"]\n") +
+    R"([scenario.one_road]
 road_class = "D"
 speed_kmh = 50
 duration_s = 2.5

@@ -238,17 +238,9 @@ enabled = false
 TEST_CASE("sensitivity and uncertainty studies take the study's spectral fidelity too") {
   // The compensated skyhook's ideal linear counterpart under uncertain payload, gas
   // temperature and precharge: each sample one linear model, no simulation.
-  const std::string study = R"(
-[study]
-controllers = ["passive", "compensated_skyhook"]
-[controller.passive]
-[controller.compensated_skyhook]
-[scenario.c_loaded]
-road_class = "C"
-speed_kmh = 50
-duration_s = 3.0
-warmup_s = 1.0
-)" +
+  const std::string study =
+    fixtures::study_of_controllers({"passive", "compensated_skyhook"}) +
+    fixtures::class_c_road("c_loaded", 50, 3.0, 1.0) +
     fixtures::design("c_sky_front", {"controller.compensated_skyhook.c_sky_front_Nspm"}, "1.0e5", "3.0e6", "log") +
     fixtures::objective({"rms_heave_acc_mps2"}) +
     fixtures::optimize_head("compensated_skyhook") +
