@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydroride/studies/atomic_file.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/version.hpp"
 
 namespace hydroride::optimize::uq {
@@ -21,17 +22,10 @@ std::string fixed(double value, int digits = 3) {
   return text;
 }
 
-std::string general(double value) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
+std::string general(double value) { return studies::number_text("%.4g", value); }
 
-std::string exact(double value) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+// Every digit a double needs to be read back the same.
+std::string exact(double value) { return studies::number_text("%.17g", value); }
 
 json index_json(const IndexEstimate& e) {
   return {{"value", e.value}, {"low", e.low}, {"high", e.high}, {"resolved", e.resolved}};
@@ -159,8 +153,7 @@ std::string summary_markdown(const SensitivityRun& run) {
 
 void write_sensitivity_outputs(const std::filesystem::path& dir, const SensitivityRun& run) {
   json root = to_json(run);
-  studies::stamp_version(root);
-  studies::write_file_atomically(dir / "sensitivity.json", root.dump(2) + "\n");
+  studies::write_stamped_json(dir / "sensitivity.json", root);
   studies::write_file_atomically(dir / "summary.md", summary_markdown(run));
   if (run.sobol) {
     studies::AtomicFile file(dir / "sobol_indices.csv");
