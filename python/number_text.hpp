@@ -2,15 +2,12 @@
 // user reads back is the one that was refused.
 #pragma once
 
-#include <cstdio>
 #include <string>
+
+#include "hydroride/studies/number_text.hpp"
 
 namespace hydroride::python {
 
-inline std::string number_text(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+inline std::string number_text(double value) { return studies::number_text("%.17g", value); }
 
 }  // namespace hydroride::python

@@ -412,6 +412,29 @@ ScenarioList read_scenario_entries(const StudyDocument& document, TableReader& r
   return list;
 }
 
+// [validation] seeds: "a..b" or a list of road seeds (integers >= 0), at most 10 000.
+std::vector<std::int64_t> validation_seeds(TableReader& table) {
+  table.skip("seeds");
+  std::vector<std::int64_t> seeds;
+  const toml::node* node = table.node("seeds");
+  if (const auto* text = node->as_string()) {
+    const std::optional<IntegerRange> range = integer_range(text->get());
+    if (!range || range->first < 0) table.fail("seeds", "expected a range of road seeds \"a..b\" or a list of them");
+    if (range->last < range->first) table.fail("seeds", "a range with no members (a..b needs a <= b)");
+    if (range->count() > 10000) table.fail("seeds", "more than 10000 validation seeds");
+    for (long long v = range->first; v <= range->last; ++v) seeds.push_back(v);
+  } else if (const auto* array = node->as_array(); array && !array->empty()) {
+    for (const auto& item : *array) {
+      const auto* i = item.as_integer();
+      if (!i || i->get() < 0) table.fail("seeds", "expected a list of road seeds (integers >= 0)");
+      seeds.push_back(i->get());
+    }
+  } else {
+    table.fail("seeds", "expected a range of road seeds \"a..b\" or a non-empty list of them");
+  }
+  return seeds;
+}
+
 // The held-out validation scenarios: given, or the training scenarios on random roads
 // again on other seeds. Scenarios on deterministic roads (the long slope) have no other
 // realization: they join as they are, so every objective term has its scenarios.
@@ -430,24 +453,7 @@ ScenarioList read_validation(const StudyDocument& document, TableReader table, S
     for (auto& member : expand_scenario_entry(document, entry)) training.push_back(std::move(member));
   }
   if (has_seeds) {
-    table.skip("seeds");
-    std::vector<std::int64_t> seeds;
-    const toml::node* node = table.node("seeds");
-    if (const auto* text = node->as_string()) {
-      const std::optional<IntegerRange> range = integer_range(text->get());
-      if (!range || range->first < 0) table.fail("seeds", "expected a range of road seeds \"a..b\" or a list of them");
-      if (range->last < range->first) table.fail("seeds", "a range with no members (a..b needs a <= b)");
-      if (range->count() > 10000) table.fail("seeds", "more than 10000 validation seeds");
-      for (long long v = range->first; v <= range->last; ++v) seeds.push_back(v);
-    } else if (const auto* array = node->as_array(); array && !array->empty()) {
-      for (const auto& item : *array) {
-        const auto* i = item.as_integer();
-        if (!i || i->get() < 0) table.fail("seeds", "expected a list of road seeds (integers >= 0)");
-        seeds.push_back(i->get());
-      }
-    } else {
-      table.fail("seeds", "expected a range of road seeds \"a..b\" or a non-empty list of them");
-    }
+    const std::vector<std::int64_t> seeds = validation_seeds(table);
     // One group of validation roads per distinct training scenario (up to its seed).
     std::vector<std::string> done;
     for (std::size_t k = 0; k < training.size(); ++k) {

@@ -54,6 +54,68 @@ RunGrid MpiExecutor::run_spectral(const std::vector<Scenario>& scenarios, const 
   return run_grid(scenarios, &spectra, candidates, threads);
 }
 
+std::vector<Cell> MpiExecutor::plan_job_cells(int scenarios, int candidates, int threads) const {
+  // Block-sized pieces for every thread of the job, grouped so that a cell fills a
+  // rank's threads while each rank still gets about three cells, for the balance.
+  const int ranks = static_cast<int>(rank_threads_.size());
+  const auto threads_of = [&](int rank) { return threads > 0 ? threads : rank_threads_[rank]; };
+  int slots = 0;
+  for (int r = 0; r < ranks; ++r) slots += threads_of(r);
+  const int piece = block_cell_size(scenarios, candidates, slots);
+  const int pieces = scenarios * ((candidates + piece - 1) / piece);
+  const int group = std::clamp(pieces / (3 * ranks), 1, std::max(1, threads_of(ranks > 1 ? 1 : 0)));
+  return plan_cells(scenarios, candidates, piece * group);
+}
+
+std::vector<char> MpiExecutor::cell_message(int k, const Cell& cell, std::uint64_t scenario_id,
+                                            const std::vector<RoadSpectrum>* spectra,
+                                            const std::vector<Candidate>& candidates, int threads) {
+  ByteWriter out;
+  out.u64(static_cast<std::uint64_t>(k));
+  out.u64(scenario_id);
+  out.i32(threads);
+  out.i32(spectra ? kSpectralCell : kSimulatedCell);
+  if (spectra) encode(out, (*spectra)[cell.scenario]);
+  out.u64(static_cast<std::uint64_t>(cell.count));
+  for (int m = 0; m < cell.count; ++m) encode(out, candidates[cell.first + m]);
+  return out.take();
+}
+
+void MpiExecutor::send_scenario_once(int rank, const CachedScenario& scenario, Outbox& outbox) {
+  if (!sent_[rank].insert(scenario.id).second) return;
+  const auto t0 = Clock::now();
+  outbox.post(scenario.bytes, rank, kScenarioTag);
+  ++scenarios_sent_;
+  scenario_bytes_ += static_cast<double>(scenario.bytes.size());
+  scenario_send_s_ += seconds_between(t0, Clock::now());
+}
+
+int MpiExecutor::take_result(const Message& message, Clock::time_point received, const std::vector<Cell>& cells,
+                             const std::vector<Clock::time_point>& sent_at, const std::vector<char>& sent_to_idle,
+                             RunGrid& grid, std::string& error) {
+  ByteReader in(message.bytes);
+  const auto k = static_cast<std::size_t>(in.u64());
+  const int outcome = in.i32();
+  const double busy_s = in.f64();
+  RankStats& stats = stats_[message.source];
+  ++stats.cells;
+  stats.busy_s += busy_s;
+  ++remote_cells_;
+  result_bytes_back_ += static_cast<double>(message.bytes.size());
+  if (sent_to_idle.at(k)) {
+    ++idle_round_trips_;
+    round_trip_overhead_s_ += seconds_between(sent_at[k], received) - busy_s;
+  }
+  const Cell& cell = cells.at(k);
+  if (outcome == kRan) {
+    for (int m = 0; m < cell.count; ++m) grid[cell.scenario][cell.first + m] = decode_run_result(in);
+  } else {
+    error = "rank " + std::to_string(message.source) + ": " + in.str() +
+            " (the evaluations recorded so far are kept for --resume)";
+  }
+  return outcome;
+}
+
 RunGrid MpiExecutor::run_grid(const std::vector<Scenario>& scenarios, const std::vector<RoadSpectrum>* spectra,
                               const std::vector<Candidate>& candidates, int threads) {
   std::lock_guard lock(batch_mutex_);
@@ -64,15 +126,7 @@ RunGrid MpiExecutor::run_grid(const std::vector<Scenario>& scenarios, const std:
   RunGrid grid(scenarios.size(), std::vector<RunResult>(candidates.size()));
   if (scenario_count == 0 || n == 0) return grid;
 
-  // Block-sized pieces for every thread of the job, grouped so that a cell fills a
-  // rank's threads while each rank still gets about three cells, for the balance.
-  const auto threads_of = [&](int rank) { return threads > 0 ? threads : rank_threads_[rank]; };
-  int slots = 0;
-  for (int r = 0; r < ranks; ++r) slots += threads_of(r);
-  const int piece = block_cell_size(scenario_count, n, slots);
-  const int pieces = scenario_count * ((n + piece - 1) / piece);
-  const int group = std::clamp(pieces / (3 * ranks), 1, std::max(1, threads_of(ranks > 1 ? 1 : 0)));
-  const std::vector<Cell> cells = plan_cells(scenario_count, n, piece * group);
+  const std::vector<Cell> cells = plan_job_cells(scenario_count, n, threads);
   std::vector<const CachedScenario*> scenario_of(scenarios.size());
   for (int s = 0; s < scenario_count; ++s) scenario_of[s] = &cached(scenarios[s]);
 
@@ -98,23 +152,11 @@ RunGrid MpiExecutor::run_grid(const std::vector<Scenario>& scenarios, const std:
     const auto t0 = Clock::now();
     const Cell& cell = cells[k];
     const CachedScenario& scenario = *scenario_of[cell.scenario];
-    if (sent_[rank].insert(scenario.id).second) {
-      outbox.post(scenario.bytes, rank, kScenarioTag);
-      ++scenarios_sent_;
-      scenario_bytes_ += static_cast<double>(scenario.bytes.size());
-      scenario_send_s_ += seconds_between(t0, Clock::now());
-    }
+    send_scenario_once(rank, scenario, outbox);
     const auto cell_start = Clock::now();
-    ByteWriter out;
-    out.u64(static_cast<std::uint64_t>(k));
-    out.u64(scenario.id);
-    out.i32(threads);
-    out.i32(spectra ? kSpectralCell : kSimulatedCell);
-    if (spectra) encode(out, (*spectra)[cell.scenario]);
-    out.u64(static_cast<std::uint64_t>(cell.count));
-    for (int m = 0; m < cell.count; ++m) encode(out, candidates[cell.first + m]);
-    cell_bytes_out_ += static_cast<double>(out.bytes().size());
-    outbox.post(out.take(), rank, kCellTag);
+    std::vector<char> message = cell_message(k, cell, scenario.id, spectra, candidates, threads);
+    cell_bytes_out_ += static_cast<double>(message.size());
+    outbox.post(std::move(message), rank, kCellTag);
     sent_at[k] = t0;
     sent_to_idle[k] = held[rank] == 0;
     ++held[rank];
@@ -143,10 +185,9 @@ RunGrid MpiExecutor::run_grid(const std::vector<Scenario>& scenarios, const std:
       try {
         const auto t0 = Clock::now();
         const Cell& cell = cells[k];
-        const std::vector<Candidate> block(candidates.begin() + cell.first,
-                                           candidates.begin() + cell.first + cell.count);
-        const RoadSpectrum* spectrum = spectra ? &(*spectra)[cell.scenario] : nullptr;
-        auto results = run_cell(scenarios[cell.scenario], spectrum, block, threads);
+        auto results = run_cell(scenarios[cell.scenario], spectra ? &(*spectra)[cell.scenario] : nullptr,
+                                {candidates.begin() + cell.first, candidates.begin() + cell.first + cell.count},
+                                threads);
         std::move(results.begin(), results.end(), grid[cell.scenario].begin() + cell.first);
         ++stats_[0].cells;
         stats_[0].busy_s += seconds_between(t0, Clock::now());
@@ -167,26 +208,11 @@ RunGrid MpiExecutor::run_grid(const std::vector<Scenario>& scenarios, const std:
     --outstanding;
     --held[message.source];
     try {
-      ByteReader in(message.bytes);
-      const auto k = static_cast<std::size_t>(in.u64());
-      const int outcome = in.i32();
-      const double busy_s = in.f64();
-      RankStats& stats = stats_[message.source];
-      ++stats.cells;
-      stats.busy_s += busy_s;
-      ++remote_cells_;
-      result_bytes_back_ += static_cast<double>(message.bytes.size());
-      if (sent_to_idle.at(k)) {
-        ++idle_round_trips_;
-        round_trip_overhead_s_ += seconds_between(sent_at[k], t0) - busy_s;
-      }
-      const Cell& cell = cells.at(k);
-      if (outcome == kRan) {
-        for (int m = 0; m < cell.count; ++m) grid[cell.scenario][cell.first + m] = decode_run_result(in);
-      } else {
+      std::string error;
+      const int outcome = take_result(message, t0, cells, sent_at, sent_to_idle, grid, error);
+      if (outcome != kRan) {
         if (remote_error.empty()) {
-          remote_error = "rank " + std::to_string(message.source) + ": " + in.str() +
-                       " (the evaluations recorded so far are kept for --resume)";
+          remote_error = std::move(error);
           remote_outcome = outcome;
         }
         failed = true;

@@ -6,6 +6,7 @@
 // report at the end.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -18,6 +19,9 @@
 #include "hydroride/cluster/cell_executor.hpp"
 
 namespace hydroride::cluster::mpi {
+
+struct Message;
+class Outbox;
 
 class MpiExecutor final : public CellExecutor {
  public:
@@ -45,6 +49,19 @@ class MpiExecutor final : public CellExecutor {
     double busy_s = 0.0;
   };
   const CachedScenario& cached(const Scenario& scenario);
+  // The cells of a batch for every thread of the job (`threads` per rank, 0: each rank's own).
+  std::vector<Cell> plan_job_cells(int scenarios, int candidates, int threads) const;
+  // Cell k's message: its scenario's id, the threads, its kind (and spectrum), candidates.
+  static std::vector<char> cell_message(int k, const Cell& cell, std::uint64_t scenario_id,
+                                        const std::vector<RoadSpectrum>* spectra,
+                                        const std::vector<Candidate>& candidates, int threads);
+  // Posts `scenario` to `rank` unless that rank holds it already.
+  void send_scenario_once(int rank, const CachedScenario& scenario, Outbox& outbox);
+  // A worker's result message into the grid (and the statistics); its outcome, with the
+  // error text of a cell that did not run in `error`.
+  int take_result(const Message& message, std::chrono::steady_clock::time_point received,
+                  const std::vector<Cell>& cells, const std::vector<std::chrono::steady_clock::time_point>& sent_at,
+                  const std::vector<char>& sent_to_idle, RunGrid& grid, std::string& error);
   // Either kind of batch: `spectra` null for the simulator's cells.
   RunGrid run_grid(const std::vector<Scenario>& scenarios, const std::vector<RoadSpectrum>* spectra,
                    const std::vector<Candidate>& candidates, int threads);
