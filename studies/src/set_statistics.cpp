@@ -8,8 +8,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <boost/math/distributions/non_central_t.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
+#include <boost/math/special_functions/beta.hpp>
 
 namespace hydroride::studies {
 
@@ -166,6 +168,37 @@ double probability_of(const AggregateSpec& spec, const std::vector<double>& valu
   return hits / total;
 }
 
+void check_chance(const AggregateSpec& spec) {
+  check_level("aggregate (chance)", "coverage", spec.coverage);
+  check_level("aggregate (chance)", "confidence", spec.confidence);
+}
+
+// The smallest value whose share of members at or below it is shown >= coverage.
+double clopper_pearson_limit(const AggregateSpec& spec, const std::vector<double>& values,
+                             const std::vector<double>& weights) {
+  const std::vector<std::size_t> order = ascending_order(values);
+  double total = 0.0;
+  for (const std::size_t i : order) total += weights[i];
+  const double n = kish(weights);
+  double cumulative = 0.0;
+  for (const std::size_t i : order) {
+    if (weights[i] == 0.0) continue;
+    cumulative += weights[i];
+    const double share = std::min(1.0, cumulative / total + kShareTolerance);
+    if (clopper_pearson_lower(share * n, n, spec.confidence) >= spec.coverage) return values[i];
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+double normal_limit(const AggregateSpec& spec, const std::vector<double>& values,
+                    const std::vector<double>& weights) {
+  if (all_equal(values)) return values.front();
+  const double n = kish(weights);
+  if (!(n > 1.0)) fail("aggregate (chance)", "a normal tolerance limit needs more than one member");
+  const double mean = weighted_mean(values, weights);
+  return mean + normal_tolerance_factor(n, spec.coverage, spec.confidence) * std_of(values, weights, mean);
+}
+
 void check_pair(const char* function, const std::vector<double>& design,
                 const std::vector<double>& reference) {
   if (design.size() != reference.size())
@@ -187,6 +220,7 @@ const char* aggregate_kind_name(AggregateKind kind) {
     case AggregateKind::cvar: return "cvar";
     case AggregateKind::mean_plus_k_std: return "mean_plus_k_std";
     case AggregateKind::probability: return "probability";
+    case AggregateKind::chance: return "chance";
   }
   return "unknown";
 }
@@ -194,8 +228,18 @@ const char* aggregate_kind_name(AggregateKind kind) {
 std::optional<AggregateKind> parse_aggregate_kind(std::string_view name) {
   for (const AggregateKind kind :
        {AggregateKind::mean, AggregateKind::worst, AggregateKind::quantile, AggregateKind::cvar,
-        AggregateKind::mean_plus_k_std, AggregateKind::probability})
+        AggregateKind::mean_plus_k_std, AggregateKind::probability, AggregateKind::chance})
     if (name == aggregate_kind_name(kind)) return kind;
+  return std::nullopt;
+}
+
+const char* chance_bound_name(ChanceBound bound) {
+  return bound == ChanceBound::normal ? "normal" : "clopper_pearson";
+}
+
+std::optional<ChanceBound> parse_chance_bound(std::string_view name) {
+  for (const ChanceBound bound : {ChanceBound::normal, ChanceBound::clopper_pearson})
+    if (name == chance_bound_name(bound)) return bound;
   return std::nullopt;
 }
 
@@ -228,6 +272,9 @@ std::string describe(const AggregateSpec& spec) {
     case AggregateKind::probability:
       return std::string("P(") + event_op_symbol(spec.event_op) + " " +
              number_text(spec.event_threshold) + ")";
+    case AggregateKind::chance:
+      return "chance " + number_text(spec.coverage) + " at " + number_text(spec.confidence) + " (" +
+             chance_bound_name(spec.bound) + ")";
   }
   return "unknown";
 }
@@ -264,6 +311,10 @@ double aggregate(const AggregateSpec& spec, const std::vector<double>& values,
       if (std::isnan(spec.event_threshold))
         fail("aggregate (probability)", "the event threshold is NaN");
       return probability_of(spec, values, w);
+    case AggregateKind::chance:
+      check_chance(spec);
+      return spec.bound == ChanceBound::normal ? normal_limit(spec, values, w)
+                                               : clopper_pearson_limit(spec, values, w);
   }
   fail("aggregate", "unknown aggregate kind");
 }
@@ -347,6 +398,37 @@ ProportionInterval event_probability(const AggregateSpec& spec, const std::vecto
   probability.kind = AggregateKind::probability;
   const double p = aggregate(probability, values, weights);
   return wilson_interval(p, effective_sample_size(weights, values.size()), confidence);
+}
+
+double clopper_pearson_lower(double successes, double n, double confidence) {
+  if (!(n > 0.0) || !std::isfinite(n))
+    fail("clopper_pearson_lower", "n = " + number_text(n) + ": must be finite and > 0");
+  if (!(successes >= 0.0 && successes <= n))
+    fail("clopper_pearson_lower", "successes = " + number_text(successes) + ": must be in [0, n]");
+  check_level("clopper_pearson_lower", "confidence", confidence);
+  if (successes == 0.0) return 0.0;
+  // The lower end is the (1 - confidence)-quantile of Beta(successes, n - successes + 1).
+  return boost::math::ibeta_inv(successes, n - successes + 1.0, 1.0 - confidence);
+}
+
+double normal_tolerance_factor(double n, double coverage, double confidence) {
+  if (!(n > 1.0) || !std::isfinite(n))
+    fail("normal_tolerance_factor", "n = " + number_text(n) + ": must be finite and > 1");
+  check_level("normal_tolerance_factor", "coverage", coverage);
+  check_level("normal_tolerance_factor", "confidence", confidence);
+  const double root_n = std::sqrt(n);
+  const boost::math::non_central_t_distribution<double> t(n - 1.0, normal_quantile(coverage) * root_n);
+  return boost::math::quantile(t, confidence) / root_n;
+}
+
+int chance_members_needed(double coverage, double confidence) {
+  check_level("chance_members_needed", "coverage", coverage);
+  check_level("chance_members_needed", "confidence", confidence);
+  int n = static_cast<int>(std::ceil(std::log(1.0 - confidence) / std::log(coverage)));
+  // The logarithms' rounding can land the ceiling one off either way; the bound decides.
+  while (n > 1 && clopper_pearson_lower(n - 1, n - 1, confidence) >= coverage) --n;
+  while (clopper_pearson_lower(n, n, confidence) < coverage) ++n;
+  return std::max(n, 1);
 }
 
 double student_t_quantile(double p, double dof) {

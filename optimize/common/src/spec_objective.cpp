@@ -5,6 +5,7 @@
 #include <set>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/optimize/common/report_writing.hpp"
 #include "hydroride/optimize/common/spec_reading.hpp"
 
 namespace hydroride::optimize::detail {
@@ -17,6 +18,24 @@ using studies::TableReader;
 // Metrics that count events: their probability aggregate needs no event ("> 0").
 bool is_count_metric(const std::string& metric) { return metric == "bumpstop_hits"; }
 
+// A chance aggregate's coverage, confidence and bound; none of them on another aggregate.
+void read_chance(TableReader& table, studies::AggregateSpec& spec) {
+  const bool chance = spec.kind == Aggregate::chance;
+  for (const char* key : {"coverage", "confidence", "bound"}) {
+    if (!chance && table.has(key)) table.fail(key, "only a chance aggregate takes a " + std::string(key));
+  }
+  if (!chance) return;
+  spec.coverage = table.number_or("coverage", spec.coverage);
+  if (!(spec.coverage > 0.0 && spec.coverage < 1.0)) table.fail("coverage", "a share of roads must lie in (0, 1)");
+  spec.confidence = table.number_or("confidence", spec.confidence);
+  if (!(spec.confidence > 0.0 && spec.confidence < 1.0)) table.fail("confidence", "a confidence must lie in (0, 1)");
+  if (table.has("bound")) {
+    const auto bound = studies::parse_chance_bound(table.string("bound"));
+    if (!bound) table.fail("bound", "expected normal or clopper_pearson");
+    spec.bound = *bound;
+  }
+}
+
 }  // namespace
 
 studies::AggregateSpec read_aggregate(TableReader& table, const studies::AggregateSpec& fallback, bool constraint,
@@ -25,13 +44,16 @@ studies::AggregateSpec read_aggregate(TableReader& table, const studies::Aggrega
   if (table.has("aggregate")) {
     const auto kind = studies::parse_aggregate_kind(table.string("aggregate"));
     if (!kind)
-      table.fail("aggregate", constraint ? "expected worst, mean, quantile, cvar, mean_plus_k_std or probability"
-                                         : "expected mean, worst, quantile, cvar or mean_plus_k_std");
+      table.fail("aggregate", constraint
+                                  ? "expected worst, mean, quantile, cvar, mean_plus_k_std, probability or chance"
+                                  : "expected mean, worst, quantile, cvar or mean_plus_k_std");
     spec.kind = *kind;
   }
-  if (spec.kind == Aggregate::probability && !constraint)
-    table.fail("aggregate", "a probability bounds a constraint; an objective term takes mean, worst, quantile, "
-                            "cvar or mean_plus_k_std");
+  if ((spec.kind == Aggregate::probability || spec.kind == Aggregate::chance) && !constraint)
+    table.fail("aggregate", std::string("a ") + studies::aggregate_kind_name(spec.kind) +
+                                " bounds a constraint; an objective term takes mean, worst, quantile, cvar or "
+                                "mean_plus_k_std");
+  read_chance(table, spec);
   const bool tail = spec.kind == Aggregate::quantile || spec.kind == Aggregate::cvar;
   if (tail || table.has("q")) {
     if (!tail) table.fail("q", "only a quantile or cvar aggregate takes a level q");
@@ -110,6 +132,31 @@ Objective read_objective(const StudyDocument& document, const studies::Study& st
   return objective;
 }
 
+namespace {
+
+// A chance constraint bounds the upper tail (op "<="), and the roads it is taken over
+// must be able to show its coverage: a normal limit needs two, Clopper-Pearson as many
+// as chance_members_needed (every one of them keeping the bound).
+void check_chance_constraint(TableReader& table, const Constraint& c) {
+  if (c.op != ConstraintOp::less_equal)
+    table.fail("op", "a chance constraint bounds the share of roads below its value: op must be \"<=\"");
+  const auto& a = c.aggregate;
+  const std::size_t roads = c.scenarios.size();
+  if (a.bound == studies::ChanceBound::normal && roads < 2)
+    table.fail("scenarios", "a normal chance bound needs at least 2 scenarios, the constraint has " +
+                                std::to_string(roads));
+  if (a.bound == studies::ChanceBound::clopper_pearson) {
+    const int needed = studies::chance_members_needed(a.coverage, a.confidence);
+    if (roads < static_cast<std::size_t>(needed))
+      table.fail("coverage", std::to_string(roads) + " scenarios cannot show a coverage of " + fmt(a.coverage) +
+                                 " with confidence " + fmt(a.confidence) + " by Clopper-Pearson (it takes " +
+                                 std::to_string(needed) + " that all keep the bound); give more roads, a lower "
+                                 "coverage or confidence, or bound = \"normal\"");
+  }
+}
+
+}  // namespace
+
 std::vector<Constraint> read_constraints(const StudyDocument& document, const EvaluatedScenarios& evaluated,
                                          MetricCatalog& metrics) {
   TableReader root = TableReader::root(document);
@@ -127,6 +174,7 @@ std::vector<Constraint> read_constraints(const StudyDocument& document, const Ev
     c.aggregate = read_aggregate(table, studies::AggregateSpec{Aggregate::worst}, true, c.metric);
     if (c.aggregate.kind == Aggregate::probability && !(c.value >= 0.0 && c.value <= 1.0))
       table.fail("value", "a probability bound must lie in [0, 1]");
+    if (c.aggregate.kind == Aggregate::chance) check_chance_constraint(table, c);
     const char* suffix = c.op == ConstraintOp::less_equal ? "_le" : c.op == ConstraintOp::greater_equal ? "_ge" : "_eq";
     c.name = table.string_or("name", c.metric + suffix);
     if (!is_plain_name(c.name)) table.fail("name", "must be letters, digits and _");

@@ -21,8 +21,11 @@
 namespace hydroride::studies {
 
 // How the values of one metric over the members of a scenario set become one number.
-enum class AggregateKind { mean, worst, quantile, cvar, mean_plus_k_std, probability };
+enum class AggregateKind { mean, worst, quantile, cvar, mean_plus_k_std, probability, chance };
 enum class EventOp { greater, greater_equal, less, less_equal };
+// How a chance aggregate bounds the share of members: normal (a tolerance limit from the
+// members' mean and spread) or clopper_pearson (an order statistic, distribution-free).
+enum class ChanceBound { normal, clopper_pearson };
 
 struct AggregateSpec {
   AggregateKind kind = AggregateKind::mean;
@@ -30,6 +33,9 @@ struct AggregateSpec {
   double k = 1.0;  // mean + k std
   EventOp event_op = EventOp::greater;  // probability: P(metric <op> threshold)
   double event_threshold = 0.0;
+  double coverage = 0.95;    // chance: the share of all roads the value must bound
+  double confidence = 0.9;   // chance: the one-sided confidence that it does
+  ChanceBound bound = ChanceBound::normal;
 };
 
 // "mean", "worst", "quantile", "cvar", "mean_plus_k_std", "probability".
@@ -41,7 +47,12 @@ const char* event_op_symbol(EventOp op);
 // The inverse of event_op_symbol; nullopt for any other text.
 std::optional<EventOp> parse_event_op(std::string_view symbol);
 
-// For reports: "mean", "worst", "quantile 0.9", "CVaR 0.9", "mean + 1 std", "P(> 0)".
+// "normal", "clopper_pearson"; the inverse gives nullopt for any other text.
+const char* chance_bound_name(ChanceBound bound);
+std::optional<ChanceBound> parse_chance_bound(std::string_view name);
+
+// For reports: "mean", "worst", "quantile 0.9", "CVaR 0.9", "mean + 1 std", "P(> 0)",
+// "chance 0.95 at 0.9 (normal)".
 std::string describe(const AggregateSpec& spec);
 // Whether `value` satisfies spec's event (value <op> event_threshold).
 bool event_holds(const AggregateSpec& spec, double value);
@@ -56,7 +67,15 @@ bool event_holds(const AggregateSpec& spec, double value);
 //   its weight above q); between the q-quantile and the worst; for equal weights with
 //   (1-q) n = m, the mean of the m largest;
 // - mean_plus_k_std: mean + k * weighted_std;
-// - probability: the weighted share of members for which event_holds.
+// - probability: the weighted share of members for which event_holds;
+// - chance: an upper limit that at least `coverage` of all roads (the members' population)
+//   stay below, with one-sided `confidence`, so "chance <= v" is the chance constraint
+//   P(metric <= v) >= coverage at that confidence:
+//   - normal: mean + k std with the normal tolerance factor of n_eff members,
+//     k = t'^{-1}(confidence; n_eff - 1, z_coverage sqrt(n_eff)) / sqrt(n_eff) (noncentral t);
+//   - clopper_pearson: the smallest member value x whose weighted share s of members <= x
+//     has a Clopper-Pearson lower bound (s n_eff successes of n_eff) >= coverage; +infinity
+//     when even the largest has not (chance_members_needed says how many it takes).
 double aggregate(const AggregateSpec& spec, const std::vector<double>& values,
                  const std::vector<double>& weights = {});
 
@@ -105,6 +124,17 @@ ProportionInterval wilson_interval(double p, double n, double confidence = 0.95)
 ProportionInterval event_probability(const AggregateSpec& spec, const std::vector<double>& values,
                                      const std::vector<double>& weights = {},
                                      double confidence = 0.95);
+
+// The one-sided lower confidence bound on a binomial proportion from `successes` of `n`
+// trials (Clopper-Pearson, exact): the p at which P(X >= successes | n, p) = 1 - confidence;
+// 0 for no successes. For successes = n it is (1 - confidence)^(1/n).
+double clopper_pearson_lower(double successes, double n, double confidence);
+// The one-sided normal tolerance factor k: mean + k std bounds `coverage` of the
+// population with `confidence`, from n > 1 members.
+double normal_tolerance_factor(double n, double coverage, double confidence);
+// The fewest equally weighted members whose all keeping a bound shows `coverage` with
+// `confidence` by Clopper-Pearson: ceil(ln(1 - confidence) / ln(coverage)).
+int chance_members_needed(double coverage, double confidence);
 
 // The p-quantile of Student's t with dof > 0 degrees of freedom (may be fractional;
 // infinite dof gives the normal quantile), and of the standard normal; p in (0, 1).
