@@ -4,15 +4,16 @@
     scripts/plot_front.py DIR [--variables NAME NAME] [--study FILE]
 
 DIR/front.png: the front (and the NSGA-II peer's, when it ran) over every evaluated
-design, faded, with the marker designs (passive, skyhook, the paper's) labelled; on the
+design, faded, the front points of either that break a constraint on the validation roads
+crossed out, with the marker designs (passive, skyhook, the paper's) labelled; on the
 left everything up to the reference point, markers included, on the right the fronts
 close up. Each axis names its objective, the metric's unit and its reference (1 = the
 reference design). DIR/front_variables.png: design variables (default: the first two)
 along the front, against the first objective; a variable the study searches on a log
 scale is drawn on a log axis, in its display unit (MPa, kN s/m, mm). With three
 objectives the third is the colour. Reads DIR/front.json, DIR/front.csv and, when it is
-there, DIR/evaluations.csv (git-ignored: without it the faded cloud and the peer's front
-are left out). The variables' scales come from the study: --study, else
+there, DIR/evaluations.csv (git-ignored: without it the faded cloud is left out, and the
+peer's front too unless front.json keeps it). The variables' scales come from the study: --study, else
 studies/<study name>.toml of the repository.
 """
 import argparse
@@ -72,7 +73,7 @@ def main():
     evaluations = ps.read_csv(evaluations_path, columns + ["status", "search", "phase", "feasible"])[1] \
         if evaluations_path.exists() else []
     if not evaluations:
-        print(f"plot_front.py: no {evaluations_path}: the evaluated designs and the peer's front left out",
+        print(f"plot_front.py: no {evaluations_path}: the evaluated designs left out",
               file=sys.stderr)
     three = len(names) == 3
     ref = ps.field(summary, summary_path, "reference_point")
@@ -81,11 +82,24 @@ def main():
         return list(zip(*(ps.numbers(path, rows, c) for c in columns))) if rows else []
 
     faded = points_of([r for r in evaluations if r["status"] == "ok" and r["search"] != "-1"], evaluations_path)
-    peer_rows = [r for r in evaluations if r["phase"] == "peer" and r["feasible"] == "1"]
-    peer = non_dominated(points_of(peer_rows, evaluations_path))
+    peer_summary = summary.get("peer", {})
+    if "points" in peer_summary:  # the peer's front as front.json keeps it, validated like ours
+        peer = [tuple(p["objectives"][n] for n in names) for p in peer_summary["points"]]
+    else:
+        peer_rows = [r for r in evaluations if r["phase"] == "peer" and r["feasible"] == "1"]
+        peer = non_dominated(points_of(peer_rows, evaluations_path))
     ours = points_of(front, args.dir / "front.csv")
+    # Front points (ours and the peer's) that break a constraint on the validation roads.
+    broken = [tuple(p["objectives"][n] for n in names)
+              for p in summary.get("points", []) + peer_summary.get("points", [])
+              if p.get("validation", {}).get("feasible") is False]
     markers = [(m["name"], [m["objectives"][n] for n in names]) for m in summary.get("markers", [])
                if m["objectives"].get(names[0]) is not None]
+
+    def held(points):
+        """", 12 of 40 feasible on validation" for front.json points that were validated."""
+        flags = [p["validation"]["feasible"] for p in points if "validation" in p]
+        return f", {sum(flags)} of {len(flags)} feasible on validation" if flags else ""
 
     def draw(ax, whole_view):
         if faded:
@@ -93,10 +107,15 @@ def main():
                        label="every evaluated design, feasible or not")
         if peer:
             ax.plot([p[0] for p in peer], [p[1] for p in peer], "s", ms=4, mfc="none", color="tab:orange",
-                    label=f"NSGA-II front (hypervolume {summary['peer']['hypervolume']:.4g})")
+                    label=f"NSGA-II front (hypervolume {summary['peer']['hypervolume']:.4g}"
+                    f"{held(peer_summary.get('points', []))})")
         look = dict(c=[p[2] for p in ours], cmap="viridis") if three else dict(color="tab:blue")
         points = ax.scatter([p[0] for p in ours], [p[1] for p in ours], s=18, zorder=3,
-                            label=f"front (hypervolume {summary['hypervolume']:.4g})", **look)
+                            label=f"front (hypervolume {summary['hypervolume']:.4g}{held(summary.get('points', []))})",
+                            **look)
+        if broken:
+            ax.plot([p[0] for p in broken], [p[1] for p in broken], "x", ms=7, color="tab:red", zorder=4,
+                    label=f"{len(broken)} front points that break a constraint on the validation roads")
         for name, o in markers:
             # The whole view's limits hold every marker: drawn unclipped, none is cut in half.
             ax.plot(o[0], o[1], "k^", ms=8, zorder=4, clip_on=not whole_view)
@@ -133,7 +152,9 @@ def main():
             pad = 0.1 * (high - low) if high > low else 0.01 * max(abs(low), 1e-12)
             limits(low - pad, high + pad)
     if not evaluations:  # the figure says what it leaves out, not only stderr
-        whole.text(0.99, 0.01, "evaluations.csv not present: the evaluated designs\nand the NSGA-II front are not drawn",
+        left_out = "the evaluated designs" if peer or "peer" not in summary else \
+            "the evaluated designs\nand the NSGA-II front"
+        whole.text(0.99, 0.01, f"evaluations.csv not present: {left_out} are not drawn",
                    transform=whole.transAxes, ha="right", va="bottom", fontsize=8, color="0.35")
     whole.set_title(f"{summary['study']}: {len(front)} front points of {summary['evaluations']} evaluations")
     close.set_title("the fronts close up (markers outside it not shown)")

@@ -248,6 +248,15 @@ class TestStudies(ScriptCase):
                                                  "phase": ["chebyshev", "peer", "peer"], "feasible": [1, 1, 1]})
         self.assert_wrote(self.run_script("plot_front.py", self.dir), *pngs)
         self.assert_bad_input(self.run_script("plot_front.py", self.dir, "--variables", "nope"), "nope")
+        # The peer's front kept in front.json, validated like ours: drawn without the evaluations.
+        (self.dir / "evaluations.csv").unlink()
+        summary = json.loads((self.dir / "front.json").read_text())
+        summary["peer"]["points"] = [
+            {"objectives": {"ride": 0.78, "attitude": 0.92}, "validation": {"feasible": True}},
+            {"objectives": {"ride": 0.88, "attitude": 0.79}, "validation": {"feasible": False}}]
+        summary["points"] = [{"objectives": {"ride": 0.8, "attitude": 0.9}, "validation": {"feasible": False}}]
+        (self.dir / "front.json").write_text(json.dumps(summary))
+        self.assert_wrote(self.run_script("plot_front.py", self.dir), *pngs)
 
     def test_convergence(self):
         n = 30

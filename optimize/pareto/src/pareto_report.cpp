@@ -189,6 +189,42 @@ std::vector<std::string> validation_warnings(const ParetoSpec& spec, const Paret
   return warnings;
 }
 
+// The peer's front points as ours are written: design, objectives, where NSGA-II found
+// them, and their validation objectives, feasibility and constraints.
+Json peer_points_json(const ParetoSpec& spec, const ParetoRun& run) {
+  Json points = Json::array();
+  for (std::size_t p = 0; p < run.peer.front.points.size(); ++p) {
+    const auto& row = run.evaluations[run.peer.front.points[p]];
+    Json point = {{"design", design_of(spec, row)}, {"objectives", objectives_of(spec, row)}, {"eval", row.eval}};
+    if (run.validation.ran) {
+      const auto& score = run.validation.peer_scores[p];
+      point["validation"] = {{"objectives", named(spec, score.objectives)},
+                             {"feasible", score.feasible},
+                             {"constraints", constraints_of(spec, score)}};
+    }
+    points.push_back(std::move(point));
+  }
+  return points;
+}
+
+Json judgement_json(const FrontJudgement& j) {
+  Json out = {{"front_points", j.points},
+              {"hypervolume", j.hypervolume},
+              {"widest_gap", number(j.widest_gap)},
+              {"dominated_by_other", j.dominated_by_other}};
+  if (j.validated)
+    out["validation"] = {{"feasible_points", j.validation_feasible},
+                         {"front_points", j.validation_points},
+                         {"hypervolume", j.validation_hypervolume},
+                         {"widest_gap", number(j.validation_widest_gap)},
+                         {"dominated_by_other", j.validation_dominated_by_other}};
+  return out;
+}
+
+Json comparison_json(const FrontComparison& c) {
+  return {{"ours", judgement_json(c.ours)}, {"peer", judgement_json(c.peer)}};
+}
+
 }  // namespace
 
 void write_front_csv(const std::filesystem::path& file, const ParetoSpec& spec, const ParetoRun& run) {
@@ -325,7 +361,9 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
                  {"generations", run.peer.generations},
                  {"evaluations", run.peer.evaluations}};
     peer.update(quality_json(run.peer.front));
+    peer["points"] = peer_points_json(spec, run);
     json["peer"] = peer;
+    json["comparison"] = comparison_json(run.comparison);
   }
   studies::stamp_version(json);
   write_file_atomically(file, json.dump(2) + "\n");
@@ -345,6 +383,7 @@ std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpe
     md << "| " << run.peer.algorithm << " (pagmo2, population " << run.peer.population << ", "
        << run.peer.generations << " generations) | " << run.peer.evaluations << " | " << run.peer.front.points.size()
        << " | " << fmt(run.peer.front.hypervolume, "%.5g") << " | " << fmt(run.peer.front.spread) << " |\n";
+  if (run.comparison.ran) md << comparison_markdown(method_label(spec.method), run);
   if (run.front.beyond_reference > 0)
     md << "\n" << run.front.beyond_reference
        << " front points lie beyond the reference point and add nothing to the hypervolume.\n";

@@ -176,11 +176,18 @@ ParetoValidation validate_front(const studies::Study& study, const ParetoSpec& s
   std::vector<Candidate> batch;
   for (const auto& m : run.markers) batch.push_back(validation.study_candidate(m.name));
   for (const int k : run.front.points) batch.push_back(problem.candidate(run.evaluations[k].values));
+  // The peer's front after ours: judged on the same roads, its results not kept.
+  for (const int k : run.peer.front.points) batch.push_back(problem.candidate(run.evaluations[k].values));
   auto results = SimulatorEvaluator(validation, executor, threads).run(batch);
   const ObjectiveScorer scorer(vspec, validation, results.front());
+  const std::size_t ours_end = run.markers.size() + run.front.points.size();
   for (std::size_t k = 0; k < results.size(); ++k) {
     Score first;
     const MultiScore score = scorer.score(results[k], first);
+    if (k >= ours_end) {
+      out.peer_scores.push_back(score);
+      continue;
+    }
     const bool marker = k < run.markers.size();
     if (!marker) out.point_intervals.push_back(scorer.intervals(results[k]));
     (marker ? out.markers : out.points).push_back(std::move(results[k]));
@@ -231,6 +238,24 @@ FrontConfirmation confirm_front(const ParetoSpec& spec, const DesignProblem& pro
     out.rank_correlation.push_back(spearman_rank_correlation(spectral, simulated));
   }
   return out;
+}
+
+// One front's side of the comparison: its training objectives and, validated, its
+// validation objectives and feasibility.
+FrontSide side_of(const ParetoRun& run, const std::vector<int>& points, const std::vector<MultiScore>& validation) {
+  FrontSide side;
+  for (const int k : points) side.training.push_back(run.evaluations[k].objectives);
+  side.validated = run.validation.ran;
+  for (const auto& score : validation) {
+    side.validation.push_back(score.objectives);
+    side.validation_feasible.push_back(score.feasible);
+  }
+  return side;
+}
+
+FrontComparison compare_with_peer(const ParetoSpec& spec, const ParetoRun& run) {
+  return compare_fronts(side_of(run, run.front.points, run.validation.point_scores),
+                        side_of(run, run.peer.front.points, run.validation.peer_scores), spec.reference_point);
 }
 
 std::vector<std::string> marker_designs(const ParetoSpec& spec) {
@@ -364,6 +389,7 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
   run.speed.time_candidates = evaluator.time_tally().candidates;
   run.speed.time_seconds = evaluator.time_tally().seconds;
   run.validation = validate_front(study, spec, problem, run, executor, options.threads);
+  if (run.peer.ran) run.comparison = compare_with_peer(spec, run);
   if (spec.design.fidelity == Fidelity::spectral) run.confirmation = confirm_front(spec, problem, evaluator, run);
   return run;
 }

@@ -5,7 +5,10 @@
 //               reference_point, evaluations (the method's), front_points, spread, the
 //               points themselves, the marker designs (and whether the front dominates
 //               each, by which point), the subproblems, and, when the peer ran, peer:
-//               algorithm, population, generations, evaluations, hypervolume, front_points;
+//               algorithm, population, generations, evaluations, hypervolume, front_points,
+//               its points as ours are written (design, objectives, validation), and
+//               comparison: per front (ours, peer) its hypervolume, widest gap and the
+//               points the other front dominates, on training and validation roads;
 //               with [validation], each point's and marker's objectives, constraints and
 //               paired improvements on the held-out scenarios, and the warnings; for a
 //               spectral study, time_domain_confirmation: each front point simulated,
@@ -29,6 +32,9 @@ namespace hydroride::optimize {
 void write_front_csv(const std::filesystem::path& file, const ParetoSpec& spec, const ParetoRun& run);
 void write_front_json(const std::filesystem::path& file, const studies::Study& study, const ParetoSpec& spec,
                       const ParetoRun& run);
+// The summary's comparison of the method (labelled `method`) with the peer: both fronts'
+// hypervolume, widest gap and mutual dominance on training and validation roads.
+std::string comparison_markdown(const std::string& method, const ParetoRun& run);
 std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpec& spec, const ParetoRun& run);
 
 // Writes the three into `dir`.

@@ -20,6 +20,7 @@
 #include "hydroride/optimize/common/design_problem.hpp"
 #include "hydroride/optimize/common/evaluation_log.hpp"
 #include "hydroride/optimize/common/run_directory.hpp"
+#include "hydroride/optimize/pareto/front_comparison.hpp"
 #include "hydroride/optimize/pareto/pareto_method.hpp"
 #include "hydroride/optimize/pareto/pareto_spec.hpp"
 #include "hydroride/studies/set_statistics.hpp"
@@ -57,12 +58,14 @@ struct PeerReport {
   FrontQuality front;
 };
 
-// The front points and the marker designs on the held-out validation scenarios, scored
-// there with the same objectives and constraints (empty without [validation]).
+// The front points, the peer's and the marker designs on the held-out validation
+// scenarios, scored there with the same objectives and constraints (empty without
+// [validation]).
 struct ParetoValidation {
   bool ran = false;
   std::vector<PointResult> points, markers;     // parallel to front.points and markers
   std::vector<MultiScore> point_scores, marker_scores;
+  std::vector<MultiScore> peer_scores;          // parallel to peer.front.points
   std::vector<ObjectiveIntervals> point_intervals;  // parallel to points
   std::vector<std::string> metric_names, scenario_names, groups;
   std::vector<double> weights;
@@ -94,6 +97,7 @@ struct ParetoRun {
   int session_evaluations = 0;
   std::vector<std::string> metric_names;      // of the results' metrics
   ParetoValidation validation;
+  FrontComparison comparison;                 // the method's front against the peer's, when it ran
   FrontConfirmation confirmation;             // a spectral study's
   FidelitySpeed speed;                        // this session's evaluations per fidelity
 };
