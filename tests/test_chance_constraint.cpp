@@ -83,6 +83,13 @@ TEST_CASE("the normal tolerance factor matches the printed tables") {
   CHECK(aggregate(chance(0.95, 0.95, ChanceBound::normal), values) ==
         Approx(5.5 + k * std::sqrt(55.0 / 6.0)).epsilon(1e-12));
   CHECK(aggregate(chance(0.95, 0.95, ChanceBound::normal), {3, 3, 3}) == 3.0);
+  // The lower tail: mean - k std, and the order statistic from the bottom.
+  AggregateSpec lower = chance(0.95, 0.95, ChanceBound::normal);
+  lower.lower_tail = true;
+  CHECK(aggregate(lower, values) == Approx(5.5 - k * std::sqrt(55.0 / 6.0)).epsilon(1e-12));
+  lower = chance(0.6, 0.9, ChanceBound::clopper_pearson);
+  lower.lower_tail = true;
+  CHECK(aggregate(lower, values) == 2.0);
   CHECK(describe(chance(0.95, 0.9, ChanceBound::normal)) == "chance 0.95 at 0.9 (normal)");
 }
 
@@ -130,8 +137,10 @@ TEST_CASE("a chance constraint reads from its keys, and bad ones name the key") 
   CHECK(a.coverage == 0.9);
   CHECK(a.confidence == 0.8);
   CHECK(a.bound == ChanceBound::normal);
+  CHECK_FALSE(a.lower_tail);
+  CHECK(read(with("op = \"<=\"", "op = \">=\"")).constraints[0].aggregate.lower_tail);
   const std::pair<std::string, std::string> cases[] = {
-      {with("op = \"<=\"", "op = \">=\""), "constraint[0].op = \">=\": a chance constraint bounds the share"},
+      {with("op = \"<=\"", "op = \"==\""), "constraint[0].op = \"==\": a chance constraint bounds the share"},
       {with("coverage = 0.9", "coverage = 1.0"), "constraint[0].coverage = 1: a share of roads must lie in (0, 1)"},
       {with("confidence = 0.8", "confidence = 0.8\nbound = \"wilson\""),
        "constraint[0].bound = \"wilson\": expected normal or clopper_pearson"},

@@ -273,7 +273,7 @@ std::string describe(const AggregateSpec& spec) {
       return std::string("P(") + event_op_symbol(spec.event_op) + " " +
              number_text(spec.event_threshold) + ")";
     case AggregateKind::chance:
-      return "chance " + number_text(spec.coverage) + " at " + number_text(spec.confidence) + " (" +
+      return std::string(spec.lower_tail ? "lower " : "") + "chance " + number_text(spec.coverage) + " at " + number_text(spec.confidence) + " (" +
              chance_bound_name(spec.bound) + ")";
   }
   return "unknown";
@@ -311,10 +311,15 @@ double aggregate(const AggregateSpec& spec, const std::vector<double>& values,
       if (std::isnan(spec.event_threshold))
         fail("aggregate (probability)", "the event threshold is NaN");
       return probability_of(spec, values, w);
-    case AggregateKind::chance:
+    case AggregateKind::chance: {
       check_chance(spec);
-      return spec.bound == ChanceBound::normal ? normal_limit(spec, values, w)
-                                               : clopper_pearson_limit(spec, values, w);
+      // The lower tail is the upper one of the negated values.
+      const double sign = spec.lower_tail ? -1.0 : 1.0;
+      std::vector<double> signed_values = values;
+      for (double& v : signed_values) v *= sign;
+      return sign * (spec.bound == ChanceBound::normal ? normal_limit(spec, signed_values, w)
+                                                       : clopper_pearson_limit(spec, signed_values, w));
+    }
   }
   fail("aggregate", "unknown aggregate kind");
 }

@@ -28,7 +28,8 @@ without_times() {
       sed -E -e 's/[0-9.]+ s in all \(last session [0-9.]+ s\)/<time>/' \
         -e 's/CPU time of the last session [0-9.]+ s/<cpu time>/' \
         -e 's/(replayed from evaluations\.csv\), )[0-9.]+ s\./\1<time>./' \
-        -e 's/^(Speed of this session:).*/\1 <speed>/' "$file" ;;
+        -e 's/^(Speed of this session:).*/\1 <speed>/' \
+        -e 's/^(Cost of this session:).*/\1 <cost>/' "$file" ;;
     *.json)
       # The version, commit and kernel path that wrote a run are not its numbers; nor is the trade-off
       # study's wall time.

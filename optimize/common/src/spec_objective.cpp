@@ -134,12 +134,14 @@ Objective read_objective(const StudyDocument& document, const studies::Study& st
 
 namespace {
 
-// A chance constraint bounds the upper tail (op "<="), and the roads it is taken over
-// must be able to show its coverage: a normal limit needs two, Clopper-Pearson as many
-// as chance_members_needed (every one of them keeping the bound).
-void check_chance_constraint(TableReader& table, const Constraint& c) {
-  if (c.op != ConstraintOp::less_equal)
-    table.fail("op", "a chance constraint bounds the share of roads below its value: op must be \"<=\"");
+// A chance constraint bounds the upper tail (op "<=") or the lower one (">="), and the
+// roads it is taken over must be able to show its coverage: a normal limit needs two,
+// Clopper-Pearson as many as chance_members_needed (every one of them keeping the bound).
+void check_chance_constraint(TableReader& table, Constraint& c) {
+  if (c.op == ConstraintOp::equal)
+    table.fail("op", "a chance constraint bounds the share of roads on one side of its value: op must be \"<=\" "
+                     "or \">=\"");
+  c.aggregate.lower_tail = c.op == ConstraintOp::greater_equal;
   const auto& a = c.aggregate;
   const std::size_t roads = c.scenarios.size();
   if (a.bound == studies::ChanceBound::normal && roads < 2)

@@ -454,6 +454,7 @@ std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpe
                                : std::string("**no**"))
        << " |\n";
   }
+  md << cost_markdown(method_label(spec.method), run);
   return md.str();
 }
 

@@ -36,6 +36,7 @@ struct AggregateSpec {
   double coverage = 0.95;    // chance: the share of all roads the value must bound
   double confidence = 0.9;   // chance: the one-sided confidence that it does
   ChanceBound bound = ChanceBound::normal;
+  bool lower_tail = false;   // chance: a lower limit instead (for a ">=" bound)
 };
 
 // "mean", "worst", "quantile", "cvar", "mean_plus_k_std", "probability".
@@ -75,7 +76,10 @@ bool event_holds(const AggregateSpec& spec, double value);
 //     k = t'^{-1}(confidence; n_eff - 1, z_coverage sqrt(n_eff)) / sqrt(n_eff) (noncentral t);
 //   - clopper_pearson: the smallest member value x whose weighted share s of members <= x
 //     has a Clopper-Pearson lower bound (s n_eff successes of n_eff) >= coverage; +infinity
-//     when even the largest has not (chance_members_needed says how many it takes).
+//     when even the largest has not (chance_members_needed says how many it takes);
+//   with lower_tail, the same for the lower tail: a limit at least `coverage` of all roads
+//   stay above (mean - k std; the largest value with the share at or above it shown;
+//   -infinity when none is), for "chance >= v".
 double aggregate(const AggregateSpec& spec, const std::vector<double>& values,
                  const std::vector<double>& weights = {});
 

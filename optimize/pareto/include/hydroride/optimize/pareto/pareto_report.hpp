@@ -16,8 +16,8 @@
 //               roads, or null) and, with [validation], validation_objectives,
 //               validation_objectives_ci95 and validation_feasible
 //   summary.md  the same for reading
-// None of it depends on the machine, the thread count or interruptions (the run times
-// are in evaluations.csv only).
+// None of it depends on the machine, the thread count or interruptions, but the Cost
+// section's line "Cost of this session: ..." (the run times are in evaluations.csv).
 #pragma once
 
 #include <filesystem>
@@ -35,6 +35,9 @@ void write_front_json(const std::filesystem::path& file, const studies::Study& s
 // The summary's comparison of the method (labelled `method`) with the peer: both fronts'
 // hypervolume, widest gap and mutual dominance on training and validation roads.
 std::string comparison_markdown(const std::string& method, const ParetoRun& run);
+// The summary's Cost section: designs and scenario runs per stage, and this session's
+// wall-clock time (the only line of the summary that depends on the machine).
+std::string cost_markdown(const std::string& method, const ParetoRun& run);
 std::string pareto_summary_markdown(const studies::Study& study, const ParetoSpec& spec, const ParetoRun& run);
 
 // Writes the three into `dir`.
