@@ -121,6 +121,21 @@ TEST_CASE("Every front point is feasible and no evaluated point dominates it") {
   REQUIRE(run.peer.ran);
   CHECK(run.peer.evaluations >= run.method_evaluations);
   CHECK(run.front.hypervolume > 0.0);
+  // The comparison judges the same two fronts the summary's first table reports.
+  REQUIRE(run.comparison.ran);
+  CHECK(run.comparison.ours.hypervolume == run.front.hypervolume);
+  CHECK(run.comparison.peer.hypervolume == run.peer.front.hypervolume);
+  CHECK(run.comparison.peer.points == static_cast<int>(run.peer.front.points.size()));
+  CHECK_THAT(read_text(kDir / "archive" / "summary.md"), Catch::Contains("## The method against the peer") &&
+                                                            Catch::Contains("## Cost"));
+}
+
+TEST_CASE("The peer's budget is a multiple of the method's") {
+  const Loaded l = load(fixtures::write_text(kDir, "budget.toml", kStudy), {"pareto.peer.budget=2"});
+  const ParetoRun run = run_into(l, kDir / "budget", 2);
+  CHECK(run.peer.evaluations >= 2 * run.method_evaluations);
+  // population x (generations + 1): the least whole number of generations past 2x.
+  CHECK(run.peer.evaluations < 2 * run.method_evaluations + 2 * run.peer.population);
 }
 
 TEST_CASE("The same front at 1 and 2 threads") {
@@ -172,6 +187,7 @@ TEST_CASE("Bad Pareto studies are refused with one line naming the key") {
   CHECK_THAT(beaten, Contains("reference_point") && Contains("passive scores 1"));
   CHECK_THAT(refused({"pareto.reference_point=[1.5]"}), Contains("expected 2 numbers"));
   CHECK_THAT(refused({"pareto.peer.population=10"}), Contains("multiple of 4"));
+  CHECK_THAT(refused({"pareto.peer.budget=0.5"}), Contains("pareto.peer.budget") && Contains("[1, 100]"));
   CHECK_THAT(refused({"pareto.epsilon.algorithm=\"GN_MLSL_LDS\""}), Contains("needs a local optimiser"));
   CHECK_THAT(refused({"pareto.methods=[\"screen\", \"pascoletti\"]"}), Contains("methods") && Contains("chebyshev"));
   CHECK_THAT(refused({"pareto.chebyshev.divisions=0"}), Contains("pareto.chebyshev") && Contains("divisions"));

@@ -315,8 +315,9 @@ ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Stud
   if (spec.peer.enabled) {
     Nsga2Settings settings;
     settings.population = spec.peer.population;
-    // At least the method's evaluations: population x (generations + 1).
-    settings.generations = std::max(1, (method_rows + settings.population - 1) / settings.population - 1);
+    // At least `budget` times the method's evaluations: population x (generations + 1).
+    const int budget = static_cast<int>(std::ceil(spec.peer.budget * method_rows));
+    settings.generations = std::max(1, (budget + settings.population - 1) / settings.population - 1);
     settings.seed = static_cast<std::uint32_t>(spec.peer.seed);
     // Deb's usual choice: one variable mutated per child on average.
     settings.mutation_probability = 1.0 / spec.method.dimension;

@@ -264,6 +264,9 @@ ParetoSpec read_pareto_spec(const studies::StudyDocument& document, const studie
     spec.peer.population = static_cast<int>(peer->integer_or("population", spec.peer.population, 8, 100000));
     if (spec.peer.population % 4 != 0) peer->fail("population", "NSGA-II needs a multiple of 4");
     spec.peer.seed = static_cast<std::uint64_t>(peer->integer_or("seed", 1, 0, INT32_MAX));
+    spec.peer.budget = peer->number_or("budget", 1.0);
+    if (!(spec.peer.budget >= 1.0 && spec.peer.budget <= 100.0))
+      peer->fail("budget", "the peer's evaluations over the method's: a number in [1, 100]");
     peer->finish();
   }
   if (spec.peer.enabled && !nsga2_available())

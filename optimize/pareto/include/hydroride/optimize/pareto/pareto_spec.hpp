@@ -8,7 +8,8 @@
 // example, is documented in docs/study-files.md. The subproblems' algorithms are NLopt's
 // local derivative-free ones (LN_...); they see the constraints and the epsilon bounds as
 // penalties (pareto_method.hpp). The peer's generations are chosen so that it evaluates
-// at least as many points as the method did: the comparison is at equal budget.
+// at least `budget` times as many points as the method did (1: the comparison is at
+// equal budget; 2: the method at half the peer's).
 #pragma once
 
 #include <cstdint>
@@ -34,6 +35,7 @@ struct PeerSettings {
   std::string algorithm = "nsga2";
   int population = 32;
   std::uint64_t seed = 1;
+  double budget = 1.0;  // the peer's evaluations over the method's, in [1, 100]
 };
 
 struct ParetoSpec {
