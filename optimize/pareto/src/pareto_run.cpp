@@ -271,9 +271,9 @@ std::vector<std::string> marker_designs(const ParetoSpec& spec) {
 ParetoRun run_pareto(const studies::StudyDocument& document, const studies::Study& study, const ParetoSpec& spec,
                      const RunOptions& options, cluster::CellExecutor& executor) {
   const DesignProblem problem(study, spec.design);
-  // The method's evaluations, and as many again for the peer (it runs at equal budget),
-  // checked against the budget before anything is written.
-  const double planned = planned_evaluations(spec.method) * (spec.peer.enabled ? 2.0 : 1.0);
+  // The method's evaluations, and the peer's `budget` times as many, checked against the
+  // run's budget before anything is written.
+  const double planned = planned_evaluations(spec.method) * (1.0 + (spec.peer.enabled ? spec.peer.budget : 0.0));
   studies::check_study_run(document.name() + ": pareto, the whole run", planned,
                            static_cast<double>(spec.design.variables.size() +
                                                problem.metric_names().size() * problem.scenarios().size()),
