@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/opencrg_file.hpp"
 #include "hydroride/studies/text_file.hpp"
 #include "opencrg_header.hpp"
@@ -21,11 +22,7 @@ using crg::Column;
 using crg::ColumnKind;
 using crg::Header;
 
-std::string text_of(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
+std::string text_of(double value) { return number_text("%.17g", value); }
 
 // u0 and du: REFERENCE_LINE_INCREMENT is mandatory (the libraries' fallback, 0.01 m, is
 // not the spec's); a virtual U: channel must agree with the header where both give one.

@@ -10,6 +10,7 @@
 
 #include "hydroride/design_space.hpp"
 #include "hydroride/input_error.hpp"
+#include "hydroride/studies/number_text.hpp"
 #include "hydroride/studies/table_reader.hpp"
 
 namespace hydroride::optimize::uq {
@@ -19,11 +20,7 @@ namespace {
 using studies::StudyDocument;
 using studies::TableReader;
 
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
+std::string number_text(double value) { return studies::number_text("%.6g", value); }
 
 std::vector<std::string> strings(TableReader& table, std::string_view key) {
   const auto* node = table.node(key);
