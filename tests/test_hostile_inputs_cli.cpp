@@ -252,6 +252,9 @@ TEST_CASE("case 4: a study driver checks its whole run before its first evaluati
   }
 }
 
+// Not in the AddressSanitizer build: its shadow memory alone reserves terabytes of address
+// space, so no binary of that build starts under ulimit -v.
+#if !defined(__SANITIZE_ADDRESS__)
 TEST_CASE("case 4 under ulimit -v 1 GB: each refusal comes before any large allocation") {
   // Each run below would need 4 GB to 300 GB if it allocated on its counts first; with
   // 1 GB of address space, a bad_alloc or a signal would show that it had.
@@ -267,6 +270,7 @@ TEST_CASE("case 4 under ulimit -v 1 GB: each refusal comes before any large allo
   check_refused(bounded("rainflow " + signal + " --range-bins 100000 --mean-bins 100000 --out " + (kDir / "v_bins").string()),
                 "3.2e+11 bytes, past the budget");
 }
+#endif
 
 TEST_CASE("case 5: a study's name cannot choose where results go") {
   // Where the names would lead from kDir's results/optimize/: beside kDir, and into it.
